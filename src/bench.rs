@@ -1,0 +1,141 @@
+//! Throughput measurements of the solver on a 3D liquid-tin lattice.
+//!
+//! The lattice is a cube of tin at ρ0 with h = 1.2 dx (cubic spline, ~55
+//! neighbours), a small random velocity field and position jitter so that
+//! the Riemann solver and limiter do real work. Timings use a caller-given
+//! clock so this module stays free of process state.
+
+use crate::physics::eos::{Material, MieGruneisen};
+use crate::physics::kernel::{Dimension, Kernel, KernelKind};
+use crate::physics::lattice::{Shape, fill};
+use crate::physics::neighbors::build_neighbour_list;
+use crate::physics::particles::Particles;
+use crate::physics::rates::{PairFields, PairLoop, Reconstruction, gradients};
+use crate::physics::riemann::Impedance;
+use crate::physics::{Simulation, SolverConfig};
+use crate::physics::eos::EquationOfState;
+use glam::DVec3;
+use rand::{RngExt, SeedableRng};
+use serde::Serialize;
+
+/// A 3D tin cube of about `n` particles, spacing 100 nm.
+pub fn tin_lattice(n: usize, seed: u64) -> (SolverConfig, Particles) {
+    let side = (n as f64).cbrt().round().max(2.0);
+    let dx = 1e-7;
+    let l = side * dx;
+    let pts = fill(Shape::Box { min: DVec3::ZERO, max: DVec3::splat(l) }, dx, Dimension::Three, |_| true);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut p = Particles::default();
+    let rho0 = MieGruneisen::tin().rho0;
+    for x in pts {
+        let jitter = DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5;
+        let v = (DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5) * 20.0;
+        p.push(x + jitter * 0.05 * dx, v, rho0 * (1.0 + 1e-3 * (rng.random::<f64>() - 0.5)), 1e4, rho0 * dx * dx * dx, 1.2 * dx, 0);
+    }
+    let config = SolverConfig {
+        dimension: Dimension::Three,
+        kernel: KernelKind::CubicSpline,
+        smoothing_length_factor: 1.2,
+        reconstruction: Reconstruction::Muscl,
+        impedance: Impedance::Acoustic,
+        cfl: 0.3,
+        boundaries: vec![],
+        domain: None,
+        dt_floor_s: 0.0,
+        smoothing_length_cap: 2.0,
+        materials: vec![Material::MieGruneisen(MieGruneisen::tin())],
+    };
+    (config, p)
+}
+
+/// Timings of one configuration.
+#[derive(Clone, Debug, Serialize)]
+pub struct BenchResult {
+    /// Particles.
+    pub particles: usize,
+    /// Worker threads.
+    pub threads: usize,
+    /// Mean neighbours per particle.
+    pub neighbours_per_particle: f64,
+    /// Neighbour-list build (s).
+    pub neighbour_search_s: f64,
+    /// Pair loop: gradients + rates, first order or MUSCL (s).
+    pub pair_loop_first_order_s: f64,
+    /// Pair loop with MUSCL reconstruction (gradient pass + rates) (s).
+    pub pair_loop_muscl_s: f64,
+    /// One full step of the default (MUSCL) solver (s).
+    pub step_s: f64,
+    /// Particles / step time.
+    pub particle_updates_per_s: f64,
+    /// Directed pair evaluations per second in the MUSCL pair loop
+    /// (gradient and rate passes each count once per pair).
+    pub pair_interactions_per_s: f64,
+}
+
+/// Best-of-`repeats` wall time of `f`, measured with `clock` (seconds).
+fn best(repeats: usize, clock: &dyn Fn() -> f64, mut f: impl FnMut()) -> f64 {
+    (0..repeats.max(1))
+        .map(|_| {
+            let t = clock();
+            f();
+            clock() - t
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Measure one lattice size in the current rayon pool.
+pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult {
+    let (config, particles) = tin_lattice(n, 1);
+    let np = particles.len();
+    let kernel = Kernel::new(KernelKind::CubicSpline, Dimension::Three);
+    let eos = MieGruneisen::tin();
+    let (pressure, sound_speed): (Vec<f64>, Vec<f64>) = particles
+        .density
+        .iter()
+        .zip(&particles.specific_energy)
+        .map(|(r, e)| {
+            let s = eos.state(*r, *e);
+            (s.pressure, s.sound_speed)
+        })
+        .unzip();
+    let slopes = vec![eos.s; np];
+    let mut nl = build_neighbour_list(&particles.position, &particles.smoothing_length, np, Dimension::Three);
+    let neighbour_search_s = best(repeats, clock, || {
+        nl = build_neighbour_list(&particles.position, &particles.smoothing_length, np, Dimension::Three);
+    });
+    let fields = PairFields {
+        n_local: np,
+        position: &particles.position,
+        velocity: &particles.velocity,
+        density: &particles.density,
+        pressure: &pressure,
+        sound_speed: &sound_speed,
+        mass: &particles.mass,
+        smoothing_length: &particles.smoothing_length,
+        shock_slope: &slopes,
+    };
+    let first = PairLoop { kernel, reconstruction: Reconstruction::FirstOrder, impedance: Impedance::Acoustic };
+    let muscl = PairLoop { reconstruction: Reconstruction::Muscl, ..first };
+    let pair_loop_first_order_s = best(repeats, clock, || {
+        std::hint::black_box(first.rates(&fields, &nl, &[]));
+    });
+    let pair_loop_muscl_s = best(repeats, clock, || {
+        let g = gradients(&kernel, &fields, &nl);
+        std::hint::black_box(muscl.rates(&fields, &nl, &g));
+    });
+    let mut sim = Simulation::new(config, particles).expect("benchmark lattice is valid");
+    let step_s = best(repeats, clock, || {
+        sim.step(f64::INFINITY).expect("benchmark step");
+    });
+    BenchResult {
+        particles: np,
+        threads: rayon::current_num_threads(),
+        neighbours_per_particle: nl.pair_count() as f64 / np as f64,
+        neighbour_search_s,
+        pair_loop_first_order_s,
+        pair_loop_muscl_s,
+        step_s,
+        particle_updates_per_s: np as f64 / step_s,
+        pair_interactions_per_s: 2.0 * nl.pair_count() as f64 / pair_loop_muscl_s,
+    }
+}

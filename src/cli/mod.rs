@@ -1,0 +1,4 @@
+//! Subcommand implementations (I/O and printing live here, not in the library).
+pub mod bench;
+pub mod sim;
+pub mod verify;

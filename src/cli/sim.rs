@@ -1,0 +1,66 @@
+//! `droplet-rig sim SCENE.yaml --out DIR`.
+
+use anyhow::{Context, Result, bail};
+use droplet_rig::output::{Snapshot, Summary, drifts, snapshot_name, write_particles_csv};
+use droplet_rig::physics::Simulation;
+use droplet_rig::scene::Scene;
+use std::path::Path;
+use std::time::Instant;
+
+/// Run a scene file and write its outputs.
+pub fn run(scene_path: &Path, out: &Path, spacing_scale: f64) -> Result<()> {
+    let text = std::fs::read_to_string(scene_path).with_context(|| format!("reading {}", scene_path.display()))?;
+    let mut scene = Scene::from_yaml(&text).with_context(|| format!("invalid scene {}", scene_path.display()))?;
+    if !(spacing_scale > 0.0 && spacing_scale.is_finite()) {
+        bail!("--spacing-scale must be a finite number > 0 (got {spacing_scale})");
+    }
+    for r in &mut scene.regions {
+        r.spacing_m *= spacing_scale;
+    }
+    let summary = run_scene(&scene, out)?;
+    println!("{}", serde_json::to_string_pretty(&summary)?);
+    Ok(())
+}
+
+/// Run a parsed scene, writing CSVs at each output time and `summary.json`.
+pub fn run_scene(scene: &Scene, out: &Path) -> Result<Summary> {
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let (config, particles) = scene.build()?;
+    let wall = Instant::now();
+    let mut sim = Simulation::new(config, particles)?;
+    let start = sim.totals();
+    let mut times = scene.output_times_s.clone();
+    times.push(scene.end_time_s);
+    times.sort_by(f64::total_cmp);
+    times.dedup();
+    let mut outputs = Vec::new();
+    for t in times {
+        if let Err(e) = sim.advance_to(t) {
+            // Snapshots already written stay; the failed state (possibly NaN) is not written.
+            let kept: Vec<_> = outputs.iter().map(|s: &Snapshot| s.file.clone()).collect();
+            return Err(anyhow::Error::new(e).context(format!("run stopped at t = {:e} s (snapshots kept: {kept:?})", sim.time_s)));
+        }
+        let file = if t == scene.end_time_s { "particles.csv".to_string() } else { snapshot_name(t) };
+        write_particles_csv(&sim, &out.join(&file))?;
+        if t == scene.end_time_s && scene.output_times_s.contains(&t) {
+            std::fs::copy(out.join(&file), out.join(snapshot_name(t)))?;
+        }
+        outputs.push(Snapshot { t_s: t, file });
+    }
+    let (mass_drift_rel, momentum_drift_rel, energy_drift_rel) = drifts(&start, &sim.totals());
+    let summary = Summary {
+        scene: scene.name.clone(),
+        particles: sim.particles.len(),
+        steps: sim.steps,
+        t_end_s: sim.time_s,
+        wall_s: wall.elapsed().as_secs_f64(),
+        mass_drift_rel,
+        momentum_drift_rel,
+        energy_drift_rel,
+        neighbours_per_particle: sim.pair_count() as f64 / sim.particles.len() as f64,
+        eos_guard_hits: sim.eos_guard_hits,
+        outputs,
+    };
+    std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
+    Ok(summary)
+}

@@ -1,0 +1,82 @@
+//! `droplet-rig`: the command-line entry point. Only this file owns process
+//! state (threads, exit codes, the clock used for wall times).
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+mod cli;
+
+/// A virtual femtosecond-laser / liquid-tin-droplet experiment rig around a
+/// contact-SPH solver.
+#[derive(Parser)]
+#[command(name = "droplet-rig", version, about, long_about = None)]
+struct Cli {
+    /// Worker threads for the solver (default: all cores).
+    #[arg(long, global = true)]
+    threads: Option<usize>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a solver scene described in YAML and write summary.json and
+    /// particle CSVs (x,y,z,vx,vy,vz,rho,p,e,m; SI units) into --out.
+    Sim {
+        /// Scene file (see README, "Scene files").
+        scene: PathBuf,
+        /// Output directory (created if missing).
+        #[arg(long, default_value = "recordings/sim")]
+        out: PathBuf,
+        /// Multiply every region's lattice spacing by this factor (resolution study).
+        #[arg(long, default_value_t = 1.0)]
+        spacing_scale: f64,
+    },
+    /// Run the verification suite against exact solutions and print a table
+    /// (case, N, error, observed order, tolerance, pass). Exits non-zero if
+    /// any case fails.
+    Verify {
+        /// Run the reduced-size cases used by the test suite.
+        #[arg(long)]
+        quick: bool,
+        /// Only run cases whose name contains this text.
+        #[arg(long)]
+        only: Option<String>,
+        /// Also write the table as JSON here.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+    /// Measure pair-loop and full-step throughput of a 3D tin lattice
+    /// (particle-updates/s, pair-interactions/s) on one thread and on all.
+    Bench {
+        /// Particle counts (approximate) to measure.
+        #[arg(long, value_delimiter = ',', default_value = "100000,1000000")]
+        particles: Vec<usize>,
+        /// Timed repetitions per measurement (the best is reported).
+        #[arg(long, default_value_t = 3)]
+        repeats: usize,
+        /// Write the results as JSON here.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}
+
+fn run() -> Result<()> {
+    let cli = Cli::parse();
+    if let Some(n) = cli.threads {
+        rayon::ThreadPoolBuilder::new().num_threads(n).build_global().context("setting --threads")?;
+    }
+    match cli.command {
+        Command::Sim { scene, out, spacing_scale } => cli::sim::run(&scene, &out, spacing_scale),
+        Command::Verify { quick, only, json } => cli::verify::run(quick, only.as_deref(), json.as_deref()),
+        Command::Bench { particles, repeats, json } => cli::bench::run(&particles, repeats, json.as_deref()),
+    }
+}

@@ -1,0 +1,35 @@
+//! Material constants, each in one place with its source.
+//!
+//! Every number the solver uses for a real material lives here. Scenes may
+//! override them, but the defaults come from these constants.
+
+/// Liquid tin, from the seed paper, Table I ("Properties of liquid tin").
+pub mod tin {
+    /// Initial (reference) density ρ0 in kg/m³. Seed, Table I.
+    pub const DENSITY_KG_M3: f64 = 6824.0;
+    /// Bulk sound speed c0 (intercept of the linear Us–up Hugoniot) in m/s. Seed, Table I.
+    pub const SOUND_SPEED_M_S: f64 = 2450.0;
+    /// Slope s of the linear Us–up Hugoniot, dimensionless. Seed, Table I.
+    pub const HUGONIOT_SLOPE: f64 = 1.45;
+    /// Grüneisen parameter Γ0, dimensionless. Seed, Table I.
+    pub const GRUNEISEN: f64 = 1.486;
+    /// Specific heat at constant volume Cv in J/(kg·K). Seed, Table I.
+    pub const SPECIFIC_HEAT_J_KG_K: f64 = 227.0;
+    /// Compression modulus B in Pa. Seed, Table I (37.7 GPa). Note that
+    /// ρ0·c0² = 40.96 GPa; the EOS uses c0, not B.
+    pub const BULK_MODULUS_PA: f64 = 37.7e9;
+    /// Surface tension σ in N/m. Seed, "Equation of state for liquid tin"
+    /// (Kononenko 1972, 0.55 N/m for both Sn and In).
+    pub const SURFACE_TENSION_N_M: f64 = 0.55;
+    /// Melting temperature in K (PHYSICS.md: "T0 ~ 505 K (melting point)").
+    pub const MELTING_TEMPERATURE_K: f64 = 505.0;
+}
+
+/// Dry air is not used; the verification gases are ideal gases whose γ is
+/// given by each benchmark's own definition (Sod: 1.4, Noh: 5/3).
+pub mod verification_gas {
+    /// Adiabatic index of the Sod shock tube (Sod 1978; PHYSICS.md §4.1).
+    pub const SOD_GAMMA: f64 = 1.4;
+    /// Adiabatic index of the Noh implosion (Noh 1987; PHYSICS.md §4.3).
+    pub const NOH_GAMMA: f64 = 5.0 / 3.0;
+}

@@ -1,0 +1,17 @@
+//! The embedded contact-SPH solver: pure computation, no I/O, no ROS, no
+//! wall clock. A researcher can lift this module out and drive it from a
+//! test: build `Particles`, a `SolverConfig`, then `Simulation::step`.
+
+pub mod boundary;
+pub mod eos;
+pub mod exact;
+pub mod kernel;
+pub mod lattice;
+pub mod materials;
+pub mod neighbors;
+pub mod particles;
+pub mod rates;
+pub mod riemann;
+pub mod solver;
+
+pub use solver::{ConservedTotals, Simulation, SolverConfig, SolverError};

@@ -1,0 +1,466 @@
+//! The solver: configuration, one time step, failure checks.
+//!
+//! A step (kick–drift–kick, one rate evaluation per step, second order):
+//!
+//! ```text
+//! v½ = vⁿ + aⁿ dt/2,  ρ½ = ρⁿ + ρ̇ⁿ dt/2,  e½ = eⁿ + ėⁿ dt/2        (kick)
+//! xⁿ⁺¹ = xⁿ + v½ dt                                               (drift)
+//! predicted (v, ρ, e) = half-step values + rateⁿ dt/2 → rateⁿ⁺¹        (evaluate)
+//! vⁿ⁺¹ = v½ + aⁿ⁺¹ dt/2,  ρⁿ⁺¹ = ρ½ + ρ̇ⁿ⁺¹ dt/2,  eⁿ⁺¹ = e½ + ėⁿ⁺¹ dt/2 (kick)
+//! ```
+//!
+//! The evaluation is a fixed sequence of stages, each a function of plain
+//! slices: EOS → halo (ghost) exchange → neighbour search over locals and
+//! ghosts → gradients (MUSCL only) → gradient halo exchange → pair rates.
+//! The solver owns only scratch memory and its configuration; there is no
+//! global mutable state, no I/O and no clock.
+
+use super::boundary::{Boundary, Ghosts, build_ghosts, wrap_periodic};
+use super::eos::{EquationOfState, Material};
+use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
+use super::neighbors::{NeighbourList, build_neighbour_list};
+use super::particles::Particles;
+use super::rates::{Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients};
+use super::riemann::Impedance;
+use glam::DVec3;
+use rayon::prelude::*;
+
+/// Everything that defines the numerics of a run.
+#[derive(Clone, Debug)]
+pub struct SolverConfig {
+    /// Spatial dimension.
+    pub dimension: Dimension,
+    /// Kernel family.
+    pub kernel: KernelKind,
+    /// η_h in h = η_h (m/ρ)^(1/d).
+    pub smoothing_length_factor: f64,
+    /// Reconstruction order.
+    pub reconstruction: Reconstruction,
+    /// Pair impedance.
+    pub impedance: Impedance,
+    /// Courant number C in dt = C h / v_sig.
+    pub cfl: f64,
+    /// Mirror and periodic boundaries (free surface elsewhere).
+    pub boundaries: Vec<Boundary>,
+    /// Particles outside [min, max] stop the run.
+    pub domain: Option<(DVec3, DVec3)>,
+    /// The run stops if dt falls below this (s).
+    pub dt_floor_s: f64,
+    /// h is capped at this multiple of its initial value (cavitated material).
+    pub smoothing_length_cap: f64,
+    /// Material table indexed by `Particles::material`.
+    pub materials: Vec<Material>,
+}
+
+/// Why a run stopped. Each names the particle, the step and the quantity.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolverError {
+    /// A NaN or infinity appeared.
+    #[error("step {step}: particle {particle} has non-finite {quantity} ({value})")]
+    NonFinite {
+        /// Step number.
+        step: u64,
+        /// Particle index.
+        particle: usize,
+        /// Which quantity.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// ρ ≤ 0.
+    #[error("step {step}: particle {particle} has non-positive density {value} kg/m^3")]
+    NegativeDensity {
+        /// Step number.
+        step: u64,
+        /// Particle index.
+        particle: usize,
+        /// ρ (kg/m³).
+        value: f64,
+    },
+    /// e < 0 (beyond round-off).
+    #[error("step {step}: particle {particle} has negative specific internal energy {value} J/kg")]
+    NegativeEnergy {
+        /// Step number.
+        step: u64,
+        /// Particle index.
+        particle: usize,
+        /// e (J/kg).
+        value: f64,
+    },
+    /// dt below the floor.
+    #[error("step {step}: time step {dt_s:e} s fell below the floor {floor_s:e} s (limited by particle {particle})")]
+    TimeStepCollapse {
+        /// Step number.
+        step: u64,
+        /// The time step (s).
+        dt_s: f64,
+        /// The floor (s).
+        floor_s: f64,
+        /// The particle with the smallest limit.
+        particle: usize,
+    },
+    /// A particle left the domain box.
+    #[error("step {step}: particle {particle} left the domain at ({x}, {y}, {z}) m")]
+    LeftDomain {
+        /// Step number.
+        step: u64,
+        /// Particle index.
+        particle: usize,
+        /// x (m).
+        x: f64,
+        /// y (m).
+        y: f64,
+        /// z (m).
+        z: f64,
+    },
+}
+
+/// Scratch owned by the solver between evaluations.
+#[derive(Default)]
+struct Scratch {
+    ghosts: Ghosts,
+    neighbours: NeighbourList,
+    rates: Vec<ParticleRates>,
+}
+
+/// A running simulation: the state, the clock and the solver scratch.
+pub struct Simulation {
+    /// The particle state.
+    pub particles: Particles,
+    /// Simulated time (s).
+    pub time_s: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Number of EOS evaluations where a guard was active.
+    pub eos_guard_hits: u64,
+    config: SolverConfig,
+    pair_loop: PairLoop,
+    slopes: Vec<f64>,
+    scratch: Scratch,
+}
+
+/// Mass, momentum and total energy of the local particles.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConservedTotals {
+    /// Σ m (kg).
+    pub mass: f64,
+    /// Σ m v (kg m/s).
+    pub momentum: DVec3,
+    /// Σ m |v| (kg m/s), the scale for momentum drift.
+    pub momentum_scale: f64,
+    /// Σ m (e + v²/2) (J).
+    pub energy: f64,
+}
+
+/// Borrowed particle state handed to one rate evaluation.
+struct StateView<'a> {
+    position: &'a [DVec3],
+    velocity: &'a [DVec3],
+    density: &'a [f64],
+    energy: &'a [f64],
+    mass: &'a [f64],
+    smoothing_length: &'a [f64],
+    material: &'a [u16],
+}
+
+impl Simulation {
+    /// Set up a run and evaluate the initial rates.
+    pub fn new(config: SolverConfig, particles: Particles) -> Result<Self, SolverError> {
+        let pair_loop = PairLoop {
+            kernel: Kernel::new(config.kernel, config.dimension),
+            reconstruction: config.reconstruction,
+            impedance: config.impedance,
+        };
+        let slopes = config.materials.iter().map(|m| m.shock_slope()).collect();
+        let mut sim = Simulation {
+            particles,
+            time_s: 0.0,
+            steps: 0,
+            eos_guard_hits: 0,
+            config,
+            pair_loop,
+            slopes,
+            scratch: Scratch::default(),
+        };
+        sim.check_state()?;
+        let p = &sim.particles;
+        let view = StateView {
+            position: &p.position,
+            velocity: &p.velocity,
+            density: &p.density,
+            energy: &p.specific_energy,
+            mass: &p.mass,
+            smoothing_length: &p.smoothing_length,
+            material: &p.material,
+        };
+        let (rates, hits) = evaluate(&sim.config, &sim.pair_loop, &sim.slopes, &view, &mut sim.scratch);
+        sim.scratch.rates = rates;
+        sim.eos_guard_hits += hits;
+        Ok(sim)
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &SolverConfig {
+        &self.config
+    }
+
+    /// Directed pair count of the last evaluation.
+    pub fn pair_count(&self) -> usize {
+        self.scratch.neighbours.pair_count()
+    }
+
+    /// Rates of the last evaluation (at the current state).
+    pub fn rates(&self) -> &[ParticleRates] {
+        &self.scratch.rates
+    }
+
+    /// Pressure of each particle at the current state (Pa).
+    pub fn pressures(&self) -> Vec<f64> {
+        let p = &self.particles;
+        (0..p.len())
+            .into_par_iter()
+            .map(|i| self.config.materials[p.material[i] as usize].state(p.density[i], p.specific_energy[i]).pressure)
+            .collect()
+    }
+
+    /// Conserved totals of the current state.
+    pub fn totals(&self) -> ConservedTotals {
+        let p = &self.particles;
+        let mut t = ConservedTotals { mass: 0.0, momentum: DVec3::ZERO, momentum_scale: 0.0, energy: 0.0 };
+        for i in 0..p.len() {
+            let (m, v) = (p.mass[i], p.velocity[i]);
+            t.mass += m;
+            t.momentum += v * m;
+            t.momentum_scale += m * v.length();
+            t.energy += m * (p.specific_energy[i] + 0.5 * v.length_squared());
+        }
+        t
+    }
+
+    /// The stable time step at the current state (s) and its limiting particle:
+    /// min over i of C h_i / v_sig,i, 0.25 sqrt(h_i/|a_i|) and 0.05 ρ_i/|ρ̇_i|
+    /// (PHYSICS.md §1.6).
+    pub fn stable_time_step(&self) -> (f64, usize) {
+        let p = &self.particles;
+        let cfl = self.config.cfl;
+        self.scratch
+            .rates
+            .par_iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let h = p.smoothing_length[i];
+                let mut dt = cfl * h / r.signal_speed.max(f64::MIN_POSITIVE);
+                let a = r.acceleration.length();
+                if a > 0.0 {
+                    dt = dt.min(0.25 * (h / a).sqrt());
+                }
+                if r.density_rate != 0.0 {
+                    dt = dt.min(0.05 * p.density[i] / r.density_rate.abs());
+                }
+                (dt, i)
+            })
+            .reduce(|| (f64::INFINITY, usize::MAX), |a, b| if b.0 < a.0 { b } else { a })
+    }
+
+    /// Take one step of at most `dt_max_s`. Returns the step taken (s).
+    pub fn step(&mut self, dt_max_s: f64) -> Result<f64, SolverError> {
+        let (dt_stable, limiter) = self.stable_time_step();
+        let dt = dt_stable.min(dt_max_s);
+        if !(dt >= self.config.dt_floor_s) && dt_stable < dt_max_s {
+            return Err(SolverError::TimeStepCollapse {
+                step: self.steps,
+                dt_s: dt,
+                floor_s: self.config.dt_floor_s,
+                particle: limiter,
+            });
+        }
+        let half = 0.5 * dt;
+        let old = std::mem::take(&mut self.scratch.rates);
+        let p = &mut self.particles;
+        // Kick and drift.
+        p.velocity.par_iter_mut().zip(&old).for_each(|(v, r)| *v += r.acceleration * half);
+        p.density.par_iter_mut().zip(&old).for_each(|(d, r)| *d += r.density_rate * half);
+        p.specific_energy.par_iter_mut().zip(&old).for_each(|(e, r)| *e += r.energy_rate * half);
+        p.position.par_iter_mut().zip(&p.velocity).for_each(|(x, v)| *x += *v * dt);
+        wrap_periodic(&mut p.position, &self.config.boundaries);
+        // Predicted state for the evaluation at the new positions.
+        let pv: Vec<DVec3> = p.velocity.par_iter().zip(&old).map(|(v, r)| *v + r.acceleration * half).collect();
+        let pd: Vec<f64> = p.density.par_iter().zip(&old).map(|(d, r)| d + r.density_rate * half).collect();
+        let pe: Vec<f64> = p.specific_energy.par_iter().zip(&old).map(|(e, r)| e + r.energy_rate * half).collect();
+        update_smoothing_lengths(p, &pd, &self.config);
+        let view = StateView {
+            position: &p.position,
+            velocity: &pv,
+            density: &pd,
+            energy: &pe,
+            mass: &p.mass,
+            smoothing_length: &p.smoothing_length,
+            material: &p.material,
+        };
+        let (new, hits) = evaluate(&self.config, &self.pair_loop, &self.slopes, &view, &mut self.scratch);
+        self.eos_guard_hits += hits;
+        // Final kick.
+        p.velocity.par_iter_mut().zip(&new).for_each(|(v, r)| *v += r.acceleration * half);
+        p.density.par_iter_mut().zip(&new).for_each(|(d, r)| *d += r.density_rate * half);
+        p.specific_energy.par_iter_mut().zip(&new).for_each(|(e, r)| *e += r.energy_rate * half);
+        let pd = p.density.clone();
+        update_smoothing_lengths(p, &pd, &self.config);
+        self.scratch.rates = new;
+        self.steps += 1;
+        self.time_s += dt;
+        self.check_state()?;
+        Ok(dt)
+    }
+
+    /// Step until `t_end_s` is reached exactly.
+    pub fn advance_to(&mut self, t_end_s: f64) -> Result<(), SolverError> {
+        while self.time_s < t_end_s {
+            let remaining = t_end_s - self.time_s;
+            if remaining <= 1e-12 * t_end_s.abs() {
+                self.time_s = t_end_s;
+                break;
+            }
+            self.step(remaining)?;
+        }
+        Ok(())
+    }
+
+    /// NaN, ρ ≤ 0, e < 0 (beyond the material's round-off tolerance), and
+    /// domain checks on every particle; the first offender is reported.
+    fn check_state(&self) -> Result<(), SolverError> {
+        let p = &self.particles;
+        let step = self.steps;
+        let bad = (0..p.len()).into_par_iter().find_first(|&i| self.particle_error(i).is_some());
+        match bad {
+            None => Ok(()),
+            Some(i) => Err(self.particle_error(i).unwrap_or(SolverError::NonFinite {
+                step,
+                particle: i,
+                quantity: "state",
+                value: f64::NAN,
+            })),
+        }
+    }
+
+    fn particle_error(&self, i: usize) -> Option<SolverError> {
+        let p = &self.particles;
+        let step = self.steps;
+        let (x, v, rho, e) = (p.position[i], p.velocity[i], p.density[i], p.specific_energy[i]);
+        let nonfinite = |quantity: &'static str, value: f64| SolverError::NonFinite { step, particle: i, quantity, value };
+        for (name, val) in [("x", x.x), ("y", x.y), ("z", x.z), ("vx", v.x), ("vy", v.y), ("vz", v.z)] {
+            if !val.is_finite() {
+                return Some(nonfinite(name, val));
+            }
+        }
+        if !rho.is_finite() {
+            return Some(nonfinite("density", rho));
+        }
+        if !e.is_finite() {
+            return Some(nonfinite("specific internal energy", e));
+        }
+        if rho <= 0.0 {
+            return Some(SolverError::NegativeDensity { step, particle: i, value: rho });
+        }
+        let material = &self.config.materials[p.material[i] as usize];
+        if e < -negative_energy_tolerance(material) {
+            return Some(SolverError::NegativeEnergy { step, particle: i, value: e });
+        }
+        if let Some((lo, hi)) = self.config.domain {
+            if x.cmplt(lo).any() || x.cmpgt(hi).any() {
+                return Some(SolverError::LeftDomain { step, particle: i, x: x.x, y: x.y, z: x.z });
+            }
+        }
+        None
+    }
+}
+
+/// How far below zero e may round before it counts as negative: 1e-9 c0²
+/// for Mie–Grüneisen (≈ 6 mJ/kg for tin, 3e-5 K), exactly 0 for an ideal gas.
+fn negative_energy_tolerance(m: &Material) -> f64 {
+    match m {
+        Material::IdealGas(_) => 0.0,
+        Material::MieGruneisen(mg) => 1e-9 * mg.c0 * mg.c0,
+    }
+}
+
+/// h_i = η_h (m_i/ρ_i)^(1/d), capped at `smoothing_length_cap` · h_i(0)
+/// (PHYSICS.md §1.5).
+fn update_smoothing_lengths(p: &mut Particles, density: &[f64], cfg: &SolverConfig) {
+    let (eta, cap, dim) = (cfg.smoothing_length_factor, cfg.smoothing_length_cap, cfg.dimension);
+    p.smoothing_length
+        .par_iter_mut()
+        .zip(&p.initial_smoothing_length)
+        .zip(&p.mass)
+        .zip(density)
+        .for_each(|(((h, h0), m), rho)| *h = (eta * dim.root(m / rho)).min(cap * h0));
+}
+
+/// One rate evaluation: EOS, halo exchange, neighbours, gradients, pair loop.
+/// Returns the rates of the locals and the number of guarded EOS calls.
+fn evaluate(
+    cfg: &SolverConfig,
+    pair_loop: &PairLoop,
+    slopes: &[f64],
+    s: &StateView,
+    scratch: &mut Scratch,
+) -> (Vec<ParticleRates>, u64) {
+    let n = s.position.len();
+    // Stage 1: EOS on locals.
+    let eos: Vec<(f64, f64, bool)> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let st = cfg.materials[s.material[i] as usize].state(s.density[i], s.energy[i]);
+            (st.pressure, st.sound_speed, st.guarded)
+        })
+        .collect();
+    let guard_hits = eos.iter().filter(|t| t.2).count() as u64;
+    // Stage 2: halo exchange (ghost images of locals near mirror/periodic boundaries).
+    let h_max = s.smoothing_length.iter().cloned().fold(0.0, f64::max);
+    scratch.ghosts = build_ghosts(s.position, &cfg.boundaries, SUPPORT * h_max);
+    let g = &scratch.ghosts;
+    let src = |k: usize| g.source[k] as usize;
+    let extend = |local: &[f64]| -> Vec<f64> {
+        let mut v = local.to_vec();
+        v.extend((0..g.len()).map(|k| local[src(k)]));
+        v
+    };
+    let mut position = s.position.to_vec();
+    position.extend_from_slice(&g.position);
+    let mut velocity = s.velocity.to_vec();
+    velocity.extend((0..g.len()).map(|k| g.transform[k].vector(s.velocity[src(k)])));
+    let pressure = extend(&eos.iter().map(|t| t.0).collect::<Vec<_>>());
+    let sound_speed = extend(&eos.iter().map(|t| t.1).collect::<Vec<_>>());
+    let density = extend(s.density);
+    let mass = extend(s.mass);
+    let smoothing_length = extend(s.smoothing_length);
+    let shock_slope = extend(&s.material.iter().map(|&m| slopes[m as usize]).collect::<Vec<_>>());
+    // Stage 3: neighbour search over locals + ghosts.
+    scratch.neighbours = build_neighbour_list(&position, &smoothing_length, n, cfg.dimension);
+    let fields = PairFields {
+        n_local: n,
+        position: &position,
+        velocity: &velocity,
+        density: &density,
+        pressure: &pressure,
+        sound_speed: &sound_speed,
+        mass: &mass,
+        smoothing_length: &smoothing_length,
+        shock_slope: &shock_slope,
+    };
+    // Stages 4–5: gradients and their halo exchange.
+    let grads = if pair_loop.reconstruction == Reconstruction::Muscl {
+        let mut gr = gradients(&pair_loop.kernel, &fields, &scratch.neighbours);
+        let images: Vec<Gradients> = (0..g.len())
+            .map(|k| {
+                let (t, s) = (g.transform[k], gr[src(k)]);
+                Gradients { pressure: t.vector(s.pressure), velocity: t.tensor(s.velocity) }
+            })
+            .collect();
+        gr.extend(images);
+        gr
+    } else {
+        Vec::new()
+    };
+    // Stage 6: pair rates.
+    (pair_loop.rates(&fields, &scratch.neighbours, &grads), guard_hits)
+}

@@ -1,0 +1,204 @@
+//! The verification cases. Each builds its scene from the shipped YAML,
+//! runs the solver and scores the result against `physics::exact`.
+
+use super::{Row, Size, Tolerance, observed_order};
+use crate::physics::eos::MieGruneisen;
+use crate::physics::exact::hugoniot::shock_state;
+use crate::physics::exact::ideal_gas_riemann::{IdealGasRiemann, Primitive};
+use crate::physics::exact::noh::{noh_shock_radius, noh_solution};
+use crate::physics::exact::rarefaction::two_rarefaction as exact_two_rarefaction;
+use crate::physics::{Simulation, SolverConfig};
+use crate::output::drifts;
+use crate::scene::Scene;
+use anyhow::{Context, Result};
+
+const SOD: &str = include_str!("../../tests/verification/sod/scene.yaml");
+const TIN_IMPACT: &str = include_str!("../../tests/verification/tin_impact/scene.yaml");
+const NOH_2D: &str = include_str!("../../tests/verification/noh_2d/scene.yaml");
+const NOH_3D: &str = include_str!("../../tests/verification/noh_3d/scene.yaml");
+const TWO_RAREFACTION: &str = include_str!("../../tests/verification/two_rarefaction/scene.yaml");
+
+/// Parse a shipped scene and scale its lattice spacing.
+fn scene(text: &str, spacing_scale: f64) -> Result<Scene> {
+    let mut s = Scene::from_yaml(text).context("shipped verification scene")?;
+    for r in &mut s.regions {
+        r.spacing_m *= spacing_scale;
+    }
+    Ok(s)
+}
+
+fn simulation(s: &Scene) -> Result<Simulation> {
+    let (config, particles): (SolverConfig, _) = s.build()?;
+    Ok(Simulation::new(config, particles)?)
+}
+
+/// Sod shock tube (PHYSICS.md §4.1): L1 density error against Toro's exact
+/// solver at three resolutions and the observed order. Tolerance: order ≥ 0.6,
+/// the lower end of what shock-capturing SPH shows for ρ (PHYSICS.md §4).
+pub fn sod(size: Size) -> Result<Vec<Row>> {
+    let scales: &[f64] = match size {
+        Size::Quick => &[2.0, 1.0, 0.5],
+        Size::Full => &[1.0, 0.5, 0.25],
+    };
+    let exact = IdealGasRiemann::solve(
+        1.4,
+        Primitive { rho: 1.0, u: 0.0, p: 1.0 },
+        Primitive { rho: 0.125, u: 0.0, p: 0.1 },
+    )
+    .map_err(anyhow::Error::msg)?;
+    let mut rows = Vec::new();
+    let (mut ns, mut errs) = (Vec::new(), Vec::new());
+    for &k in scales {
+        let s = scene(SOD, k)?;
+        let mut sim = simulation(&s)?;
+        let start = sim.totals();
+        sim.advance_to(s.end_time_s)?;
+        let t = sim.time_s;
+        let p = &sim.particles;
+        let l1 = (0..p.len())
+            .map(|i| (p.density[i] - exact.sample(p.position[i].x / t).rho).abs())
+            .sum::<f64>()
+            / p.len() as f64;
+        let n = p.len();
+        let (_, _, de) = drifts(&start, &sim.totals());
+        rows.push(Row::info("sod L1(rho)", n, l1, None));
+        rows.push(Row::error_at_most("sod energy drift", n, de, 1e-3));
+        ns.push(n as f64);
+        errs.push(l1);
+    }
+    let order = observed_order(&ns, &errs);
+    rows.push(Row {
+        case: "sod L1(rho) convergence".into(),
+        particles: *ns.last().unwrap() as usize,
+        error: *errs.last().unwrap(),
+        order: Some(order),
+        tolerance: Some(Tolerance::OrderAtLeast(0.6)),
+        pass: order >= 0.6,
+    });
+    Ok(rows)
+}
+
+/// Position of the right-moving shock: the largest x > 0 where P crosses
+/// half the Hugoniot pressure (linear interpolation between particles).
+fn shock_position(x: &[f64], p: &[f64], half: f64) -> Option<f64> {
+    let mut idx: Vec<usize> = (0..x.len()).filter(|&i| x[i] > 0.0).collect();
+    idx.sort_by(|&a, &b| x[a].total_cmp(&x[b]));
+    idx.windows(2).rev().find(|w| p[w[0]] >= half && p[w[1]] < half).map(|w| {
+        let (a, b) = (w[0], w[1]);
+        x[a] + (half - p[a]) * (x[b] - x[a]) / (p[b] - p[a])
+    })
+}
+
+/// Tin planar impact at ±500 m/s (PHYSICS.md §4.2): plateau P and ρ and the
+/// shock speed in the material frame, each within 1 % of the Hugoniot;
+/// momentum conserved to round-off; energy drift bounded.
+pub fn tin_impact(size: Size) -> Result<Vec<Row>> {
+    let s = scene(TIN_IMPACT, if size == Size::Quick { 2.0 } else { 1.0 })?;
+    let hug = shock_state(&MieGruneisen::tin(), 500.0);
+    let mut sim = simulation(&s)?;
+    let start = sim.totals();
+    let (mut ts, mut xs) = (Vec::new(), Vec::new());
+    for &t in s.output_times_s.iter().chain(std::iter::once(&s.end_time_s)) {
+        sim.advance_to(t)?;
+        let x: Vec<f64> = sim.particles.position.iter().map(|p| p.x).collect();
+        let xs_t = shock_position(&x, &sim.pressures(), 0.5 * hug.pressure).context("no shock found")?;
+        ts.push(t);
+        xs.push(xs_t);
+    }
+    // Lab-frame shock speed from a least-squares line; material frame adds up.
+    let k = ts.len() as f64;
+    let (mt, mx) = (ts.iter().sum::<f64>() / k, xs.iter().sum::<f64>() / k);
+    let slope = ts.iter().zip(&xs).map(|(t, x)| (t - mt) * (x - mx)).sum::<f64>()
+        / ts.iter().map(|t| (t - mt) * (t - mt)).sum::<f64>();
+    let us = slope + hug.particle_velocity;
+    let x_shock = *xs.last().unwrap();
+    let p = sim.pressures();
+    let parts = &sim.particles;
+    let plateau: Vec<usize> = (0..parts.len())
+        .filter(|&i| {
+            let ax = parts.position[i].x.abs();
+            ax > 0.25 * x_shock && ax < 0.75 * x_shock
+        })
+        .collect();
+    let mean = |f: &dyn Fn(usize) -> f64| plateau.iter().map(|&i| f(i)).sum::<f64>() / plateau.len() as f64;
+    let p_mean = mean(&|i| p[i]);
+    let rho_mean = mean(&|i| parts.density[i]);
+    let n = parts.len();
+    let (_, dp, de) = drifts(&start, &sim.totals());
+    let acoustic = MieGruneisen::tin().rho0 * MieGruneisen::tin().c0 * hug.particle_velocity;
+    Ok(vec![
+        Row::error_at_most("tin_impact plateau P (10.833 GPa)", n, (p_mean - hug.pressure).abs() / hug.pressure, 0.01),
+        Row::error_at_most("tin_impact plateau rho (8099.5 kg/m3)", n, (rho_mean - hug.density).abs() / hug.density, 0.01),
+        Row::error_at_most("tin_impact shock speed (3175 m/s)", n, (us - hug.shock_velocity).abs() / hug.shock_velocity, 0.01),
+        Row::error_at_most(
+            "tin_impact plateau vs acoustic 8.36 GPa (must differ)",
+            n,
+            // Passes only when the plateau is closer to the Hugoniot than to the acoustic value.
+            (p_mean - hug.pressure).abs() / (p_mean - acoustic).abs(),
+            0.5,
+        ),
+        Row::error_at_most("tin_impact momentum drift", n, dp, 1e-12),
+        Row::error_at_most("tin_impact energy drift", n, de, 1e-3),
+    ])
+}
+
+/// Noh implosion (PHYSICS.md §4.3), γ = 5/3, t = 0.6: mean post-shock
+/// density over 0.25 r_s < r < 0.75 r_s (away from the origin's wall
+/// heating) within 5 % of 16 (2D) or 10 % of 64 (3D); L1(ρ) on r < 0.5 with
+/// and without r < 3h reported.
+pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
+    let (text, tol) = if dim == 2 { (NOH_2D, 0.05) } else { (NOH_3D, 0.10) };
+    let scale = match (dim, size) {
+        (2, Size::Quick) => 2.0,
+        (_, Size::Quick) => 1.6,
+        _ => 1.0,
+    };
+    let s = scene(text, scale)?;
+    let gamma = 5.0 / 3.0;
+    let mut sim = simulation(&s)?;
+    sim.advance_to(s.end_time_s)?;
+    let t = sim.time_s;
+    let rs = noh_shock_radius(gamma, t);
+    let p = &sim.particles;
+    let post = noh_solution(dim, gamma, t, 0.5 * rs).rho;
+    let r: Vec<f64> = p.position.iter().map(|x| x.length()).collect();
+    let shell: Vec<usize> = (0..p.len()).filter(|&i| r[i] > 0.25 * rs && r[i] < 0.75 * rs).collect();
+    anyhow::ensure!(!shell.is_empty(), "no particles in the post-shock shell");
+    let mean = shell.iter().map(|&i| p.density[i]).sum::<f64>() / shell.len() as f64;
+    let h_post = p.smoothing_length.iter().zip(&r).filter(|(_, r)| **r < rs).map(|(h, _)| *h).fold(0.0, f64::max);
+    let l1 = |r_min: f64| {
+        let sel: Vec<usize> = (0..p.len()).filter(|&i| r[i] < 0.5 && r[i] >= r_min).collect();
+        let max_exact = sel.iter().map(|&i| noh_solution(dim, gamma, t, r[i]).rho).fold(0.0, f64::max);
+        sel.iter().map(|&i| (p.density[i] - noh_solution(dim, gamma, t, r[i]).rho).abs()).sum::<f64>()
+            / (sel.len() as f64 * max_exact)
+    };
+    let name = format!("noh_{dim}d");
+    let n = p.len();
+    Ok(vec![
+        Row::error_at_most(format!("{name} post-shock rho ({post:.0})"), n, (mean - post).abs() / post, tol),
+        Row::info(format!("{name} L1(rho), r < 0.5"), n, l1(0.0), None),
+        Row::info(format!("{name} L1(rho), 3h < r < 0.5"), n, l1(3.0 * h_post), None),
+    ])
+}
+
+/// Two rarefactions meeting in a tin slab at P0 = 1 GPa (PHYSICS.md §4.5a),
+/// fracture off: mean pressure over |x| < 0.1 L at t = 0.75 L/c0 within 5 %
+/// of the exact isentropic centre tension.
+pub fn two_rarefaction(size: Size) -> Result<Vec<Row>> {
+    let s = scene(TWO_RAREFACTION, if size == Size::Quick { 2.0 } else { 1.0 })?;
+    let exact = exact_two_rarefaction(&MieGruneisen::tin(), 1e9);
+    let mut sim = simulation(&s)?;
+    sim.advance_to(s.end_time_s)?;
+    let p = sim.pressures();
+    let x: Vec<f64> = sim.particles.position.iter().map(|v| v.x).collect();
+    let half_width = 0.1 * 20e-6;
+    let sel: Vec<usize> = (0..x.len()).filter(|&i| x[i].abs() < half_width).collect();
+    let mean = sel.iter().map(|&i| p[i]).sum::<f64>() / sel.len() as f64;
+    let n = x.len();
+    Ok(vec![Row::error_at_most(
+        format!("two_rarefaction centre P ({:.3} GPa)", exact.centre_pressure / 1e9),
+        n,
+        (mean - exact.centre_pressure).abs() / exact.centre_pressure.abs(),
+        0.05,
+    )])
+}
