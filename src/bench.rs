@@ -10,7 +10,7 @@ use crate::physics::kernel::{Dimension, Kernel, KernelKind};
 use crate::physics::lattice::{Shape, fill};
 use crate::physics::neighbors::build_neighbour_list;
 use crate::physics::particles::Particles;
-use crate::physics::rates::{PairFields, PairLoop, Reconstruction, gradients};
+use crate::physics::rates::{GradientCorrection, PairFields, PairLoop, Reconstruction, gradients};
 use crate::physics::riemann::Impedance;
 use crate::physics::{Simulation, SolverConfig};
 use crate::physics::eos::EquationOfState;
@@ -38,6 +38,7 @@ pub fn tin_lattice(n: usize, seed: u64) -> (SolverConfig, Particles) {
         smoothing_length_factor: 1.2,
         reconstruction: Reconstruction::Muscl,
         impedance: Impedance::Acoustic,
+        gradient_correction: GradientCorrection::PairLine,
         cfl: 0.3,
         boundaries: vec![],
         domain: None,
@@ -59,9 +60,10 @@ pub struct BenchResult {
     pub neighbours_per_particle: f64,
     /// Neighbour-list build (s).
     pub neighbour_search_s: f64,
-    /// Pair loop: gradients + rates, first order or MUSCL (s).
+    /// Pair loop, first order without correction: one rates pass (s).
     pub pair_loop_first_order_s: f64,
-    /// Pair loop with MUSCL reconstruction (gradient pass + rates) (s).
+    /// Pair loop with MUSCL reconstruction and pair-line gradient
+    /// correction, the solver default (gradient pass + rates) (s).
     pub pair_loop_muscl_s: f64,
     /// One full step of the default (MUSCL) solver (s).
     pub step_s: f64,
@@ -114,13 +116,18 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         smoothing_length: &particles.smoothing_length,
         shock_slope: &slopes,
     };
-    let first = PairLoop { kernel, reconstruction: Reconstruction::FirstOrder, impedance: Impedance::Acoustic };
-    let muscl = PairLoop { reconstruction: Reconstruction::Muscl, ..first };
+    let first = PairLoop {
+        kernel,
+        reconstruction: Reconstruction::FirstOrder,
+        impedance: Impedance::Acoustic,
+        correction: GradientCorrection::None,
+    };
+    let muscl = PairLoop { reconstruction: Reconstruction::Muscl, correction: GradientCorrection::PairLine, ..first };
     let pair_loop_first_order_s = best(repeats, clock, || {
         std::hint::black_box(first.rates(&fields, &nl, &[]));
     });
     let pair_loop_muscl_s = best(repeats, clock, || {
-        let g = gradients(&kernel, &fields, &nl);
+        let g = gradients(&kernel, 3, &fields, &nl);
         std::hint::black_box(muscl.rates(&fields, &nl, &g));
     });
     let mut sim = Simulation::new(config, particles).expect("benchmark lattice is valid");

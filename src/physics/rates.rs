@@ -56,13 +56,52 @@ pub struct PairFields<'a> {
     pub shock_slope: &'a [f64],
 }
 
-/// Pressure gradient and velocity gradient G_ab = ∂v_a/∂x_b of one particle.
-#[derive(Clone, Copy, Debug, Default)]
+/// Pressure gradient, velocity gradient G_ab = ∂v_a/∂x_b, and the
+/// kernel-gradient correction matrix of one particle.
+#[derive(Clone, Copy, Debug)]
 pub struct Gradients {
     /// ∇P (Pa/m).
     pub pressure: DVec3,
     /// ∇v (1/s).
     pub velocity: DMat3,
+    /// L_i = [Σ_j (m_j/ρ_j) ∇_i W_ij ⊗ (x_j − x_i)]⁻¹ (identity where not
+    /// invertible or not used).
+    pub correction: DMat3,
+}
+
+impl Default for Gradients {
+    fn default() -> Self {
+        Gradients { pressure: DVec3::ZERO, velocity: DMat3::ZERO, correction: DMat3::IDENTITY }
+    }
+}
+
+/// Kernel-gradient correction of the pair sums.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GradientCorrection {
+    /// Plain kernel gradients.
+    None,
+    /// Scale |W'| of each pair by κ_ij = e_ij·½(L_i + L_j)·e_ij, the
+    /// corrected-gradient matrix (Rublev & Murzov, arXiv:2410.14646)
+    /// projected on the pair line, so the Riemann problem stays 1D and P*, U*
+    /// stay symmetric (momentum and energy conserved exactly). It removes the
+    /// lattice error of Σ_j V_j |W'| r_ij ≠ 1 (2.2 % for the 1D cubic spline at
+    /// h = 1.2 dx), which otherwise shows up as a 1–2 % fast shock. κ is
+    /// clamped to [0.5, 2] at free surfaces and cracks.
+    PairLine,
+}
+
+/// Range of the pair correction factor κ_ij.
+pub const CORRECTION_CLAMP: (f64, f64) = (0.5, 2.0);
+
+/// Invert M in the first `dim` dimensions; identity if singular.
+fn invert_in_dims(m: DMat3, dim: usize) -> DMat3 {
+    let mut full = m;
+    for a in dim..3 {
+        full.col_mut(a)[a] = 1.0;
+    }
+    let det = full.determinant();
+    if det.abs() > 1e-12 { full.inverse() } else { DMat3::IDENTITY }
 }
 
 /// Time derivatives of one particle and its signal speed.
@@ -87,14 +126,24 @@ pub struct PairLoop {
     pub reconstruction: Reconstruction,
     /// Impedance model of the pair Riemann solver.
     pub impedance: Impedance,
+    /// Kernel-gradient correction.
+    pub correction: GradientCorrection,
 }
 
-/// SPH gradient estimates ∇f_i = Σ_j (m_j/ρ_j)(f_j − f_i) ∇_i W_ij for P and v.
-pub fn gradients(kernel: &Kernel, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
+impl PairLoop {
+    /// Whether the loop needs the gradient pass.
+    pub fn needs_gradients(&self) -> bool {
+        self.reconstruction == Reconstruction::Muscl || self.correction == GradientCorrection::PairLine
+    }
+}
+
+/// SPH gradient estimates ∇f_i = L_i Σ_j (m_j/ρ_j)(f_j − f_i) ∇_i W_ij for P
+/// and v, with the correction matrix L_i (identity in `dim` > used axes).
+pub fn gradients(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
     (0..f.n_local)
         .into_par_iter()
         .map(|i| {
-            let mut g = Gradients::default();
+            let mut g = Gradients { correction: DMat3::ZERO, ..Default::default() };
             let (xi, hi) = (f.position[i], f.smoothing_length[i]);
             for &j in nl.of(i) {
                 let j = j as usize;
@@ -109,7 +158,12 @@ pub fn gradients(kernel: &Kernel, f: &PairFields, nl: &NeighbourList) -> Vec<Gra
                 g.pressure += grad_w * (vol * (f.pressure[j] - f.pressure[i]));
                 let dv = (f.velocity[j] - f.velocity[i]) * vol;
                 g.velocity += DMat3::from_cols(dv * grad_w.x, dv * grad_w.y, dv * grad_w.z);
+                let dx = rij * vol;
+                g.correction += DMat3::from_cols(dx * grad_w.x, dx * grad_w.y, dx * grad_w.z);
             }
+            g.correction = invert_in_dims(g.correction, dim);
+            g.pressure = g.correction * g.pressure;
+            g.velocity *= g.correction;
             g
         })
         .collect()
@@ -147,7 +201,11 @@ impl PairLoop {
                 continue; // coincident pair: no direction, no force
             }
             let e = rij / r;
-            let dw = -self.kernel.derivative(r, 0.5 * (hi + f.smoothing_length[j]));
+            let mut dw = -self.kernel.derivative(r, 0.5 * (hi + f.smoothing_length[j]));
+            if self.correction == GradientCorrection::PairLine {
+                let kappa = 0.5 * (e.dot(grad[i].correction * e) + e.dot(grad[j].correction * e));
+                dw *= kappa.clamp(CORRECTION_CLAMP.0, CORRECTION_CLAMP.1);
+            }
             let (ui, uj) = (vi.dot(e), f.velocity[j].dot(e));
             let mut left = Side {
                 pressure: f.pressure[i],

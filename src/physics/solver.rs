@@ -20,7 +20,7 @@ use super::eos::{EquationOfState, Material};
 use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
 use super::neighbors::{NeighbourList, build_neighbour_list};
 use super::particles::Particles;
-use super::rates::{Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients};
+use super::rates::{GradientCorrection, Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients};
 use super::riemann::Impedance;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -38,6 +38,8 @@ pub struct SolverConfig {
     pub reconstruction: Reconstruction,
     /// Pair impedance.
     pub impedance: Impedance,
+    /// Kernel-gradient correction.
+    pub gradient_correction: GradientCorrection,
     /// Courant number C in dt = C h / v_sig.
     pub cfl: f64,
     /// Mirror and periodic boundaries (free surface elsewhere).
@@ -170,6 +172,7 @@ impl Simulation {
             kernel: Kernel::new(config.kernel, config.dimension),
             reconstruction: config.reconstruction,
             impedance: config.impedance,
+            correction: config.gradient_correction,
         };
         let slopes = config.materials.iter().map(|m| m.shock_slope()).collect();
         let mut sim = Simulation {
@@ -448,12 +451,12 @@ fn evaluate(
         shock_slope: &shock_slope,
     };
     // Stages 4–5: gradients and their halo exchange.
-    let grads = if pair_loop.reconstruction == Reconstruction::Muscl {
-        let mut gr = gradients(&pair_loop.kernel, &fields, &scratch.neighbours);
+    let grads = if pair_loop.needs_gradients() {
+        let mut gr = gradients(&pair_loop.kernel, cfg.dimension.count(), &fields, &scratch.neighbours);
         let images: Vec<Gradients> = (0..g.len())
             .map(|k| {
                 let (t, s) = (g.transform[k], gr[src(k)]);
-                Gradients { pressure: t.vector(s.pressure), velocity: t.tensor(s.velocity) }
+                Gradients { pressure: t.vector(s.pressure), velocity: t.tensor(s.velocity), correction: t.tensor(s.correction) }
             })
             .collect();
         gr.extend(images);

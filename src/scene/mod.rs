@@ -176,6 +176,7 @@ impl Scene {
             smoothing_length_factor: n.smoothing_length_factor,
             reconstruction: n.reconstruction,
             impedance: n.impedance,
+            gradient_correction: n.gradient_correction,
             cfl: n.cfl,
             boundaries: self.boundaries.iter().map(build_boundary).collect(),
             domain: self.domain.map(|d| (DVec3::from(d.min), DVec3::from(d.max))),

@@ -3,7 +3,7 @@
 
 use crate::physics::eos::{GruneisenModel, TensionBranch};
 use crate::physics::kernel::{Dimension, KernelKind};
-use crate::physics::rates::Reconstruction;
+use crate::physics::rates::{GradientCorrection, Reconstruction};
 use crate::physics::riemann::Impedance;
 use crate::physics::boundary::Axis;
 use serde::{Deserialize, Serialize};
@@ -52,6 +52,8 @@ pub struct Numerics {
     pub reconstruction: Reconstruction,
     /// acoustic or shock.
     pub impedance: Impedance,
+    /// none or pair_line.
+    pub gradient_correction: GradientCorrection,
     /// Courant number (0 < C ≤ 1).
     pub cfl: f64,
     /// Minimum time step before the run is stopped (s).
@@ -67,6 +69,7 @@ impl Default for Numerics {
             smoothing_length_factor: 1.2,
             reconstruction: Reconstruction::Muscl,
             impedance: Impedance::Acoustic,
+            gradient_correction: GradientCorrection::PairLine,
             cfl: 0.3,
             dt_floor_s: 1e-30,
             smoothing_length_cap: 2.0,

@@ -8,7 +8,7 @@ numerics:
   kernel: cubic_spline
   smoothing_length_factor: 1.2
   reconstruction: muscl
-  impedance: acoustic
+  impedance: shock
   cfl: 0.3
 boundaries:
   - mirror: {axis: x, position_m: 0.0}
