@@ -1,0 +1,9 @@
+# Noh (1987) implosion, gamma = 5/3, rho0 = 1, u0 = -1, p0 ~ 0.
+source: "Noh, J. Comput. Phys. 72 (1987) 78; PHYSICS.md 4.3"
+shock_radius: "t/3"
+post_shock_density: 16.0        # ((g+1)/(g-1))^2
+post_shock_pressure: 5.3333333  # 16/3
+post_shock_specific_energy: 0.5
+pre_shock_density: "1 + t/r"
+tolerance:
+  post_shock_density_relative: 0.05   # mean over 0.25 r_s < r < 0.75 r_s
