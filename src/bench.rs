@@ -5,6 +5,7 @@
 //! the Riemann solver and limiter do real work. Timings use a caller-given
 //! clock so this module stays free of process state.
 
+use crate::physics::eos::EquationOfState;
 use crate::physics::eos::{Material, MieGruneisen};
 use crate::physics::kernel::{Dimension, Kernel, KernelKind};
 use crate::physics::lattice::{Shape, fill};
@@ -13,7 +14,6 @@ use crate::physics::particles::Particles;
 use crate::physics::rates::{GradientCorrection, PairFields, PairLoop, Reconstruction, gradients};
 use crate::physics::riemann::Impedance;
 use crate::physics::{Simulation, SolverConfig};
-use crate::physics::eos::EquationOfState;
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
@@ -23,14 +23,30 @@ pub fn tin_lattice(n: usize, seed: u64) -> (SolverConfig, Particles) {
     let side = (n as f64).cbrt().round().max(2.0);
     let dx = 1e-7;
     let l = side * dx;
-    let pts = fill(Shape::Box { min: DVec3::ZERO, max: DVec3::splat(l) }, dx, Dimension::Three, |_| true);
+    let pts = fill(
+        Shape::Box {
+            min: DVec3::ZERO,
+            max: DVec3::splat(l),
+        },
+        dx,
+        Dimension::Three,
+        |_| true,
+    );
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut p = Particles::default();
     let rho0 = MieGruneisen::tin().rho0;
     for x in pts {
         let jitter = DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5;
         let v = (DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5) * 20.0;
-        p.push(x + jitter * 0.05 * dx, v, rho0 * (1.0 + 1e-3 * (rng.random::<f64>() - 0.5)), 1e4, rho0 * dx * dx * dx, 1.2 * dx, 0);
+        p.push(
+            x + jitter * 0.05 * dx,
+            v,
+            rho0 * (1.0 + 1e-3 * (rng.random::<f64>() - 0.5)),
+            1e4,
+            rho0 * dx * dx * dx,
+            1.2 * dx,
+            0,
+        );
     }
     let config = SolverConfig {
         dimension: Dimension::Three,
@@ -101,9 +117,19 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         })
         .unzip();
     let slopes = vec![eos.s; np];
-    let mut nl = build_neighbour_list(&particles.position, &particles.smoothing_length, np, Dimension::Three);
+    let mut nl = build_neighbour_list(
+        &particles.position,
+        &particles.smoothing_length,
+        np,
+        Dimension::Three,
+    );
     let neighbour_search_s = best(repeats, clock, || {
-        nl = build_neighbour_list(&particles.position, &particles.smoothing_length, np, Dimension::Three);
+        nl = build_neighbour_list(
+            &particles.position,
+            &particles.smoothing_length,
+            np,
+            Dimension::Three,
+        );
     });
     let fields = PairFields {
         n_local: np,
@@ -122,7 +148,11 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         impedance: Impedance::Acoustic,
         correction: GradientCorrection::None,
     };
-    let muscl = PairLoop { reconstruction: Reconstruction::Muscl, correction: GradientCorrection::PairLine, ..first };
+    let muscl = PairLoop {
+        reconstruction: Reconstruction::Muscl,
+        correction: GradientCorrection::PairLine,
+        ..first
+    };
     let pair_loop_first_order_s = best(repeats, clock, || {
         std::hint::black_box(first.rates(&fields, &nl, &[]));
     });

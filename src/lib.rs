@@ -8,6 +8,8 @@
 //! - [`verify`]: the verification suite against exact solutions;
 //! - [`bench`]: throughput measurements.
 #![warn(missing_docs)]
+// `!(x > 0.0)` is used on purpose: it rejects NaN as well as out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod bench;
 pub mod output;

@@ -72,11 +72,24 @@ fn main() {
 fn run() -> Result<()> {
     let cli = Cli::parse();
     if let Some(n) = cli.threads {
-        rayon::ThreadPoolBuilder::new().num_threads(n).build_global().context("setting --threads")?;
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .context("setting --threads")?;
     }
     match cli.command {
-        Command::Sim { scene, out, spacing_scale } => cli::sim::run(&scene, &out, spacing_scale),
-        Command::Verify { quick, only, json } => cli::verify::run(quick, only.as_deref(), json.as_deref()),
-        Command::Bench { particles, repeats, json } => cli::bench::run(&particles, repeats, json.as_deref()),
+        Command::Sim {
+            scene,
+            out,
+            spacing_scale,
+        } => cli::sim::run(&scene, &out, spacing_scale),
+        Command::Verify { quick, only, json } => {
+            cli::verify::run(quick, only.as_deref(), json.as_deref())
+        }
+        Command::Bench {
+            particles,
+            repeats,
+            json,
+        } => cli::bench::run(&particles, repeats, json.as_deref()),
     }
 }

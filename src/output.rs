@@ -13,7 +13,8 @@ pub const CSV_HEADER: &str = "x,y,z,vx,vy,vz,rho,p,e,m";
 pub fn write_particles_csv(sim: &Simulation, path: &Path) -> Result<()> {
     let p = &sim.particles;
     let pressure = sim.pressures();
-    let file = std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
+    let file =
+        std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
     let mut w = std::io::BufWriter::new(file);
     writeln!(w, "{CSV_HEADER}")?;
     for i in 0..p.len() {
@@ -21,10 +22,20 @@ pub fn write_particles_csv(sim: &Simulation, path: &Path) -> Result<()> {
         writeln!(
             w,
             "{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e}",
-            x.x, x.y, x.z, v.x, v.y, v.z, p.density[i], pressure[i], p.specific_energy[i], p.mass[i]
+            x.x,
+            x.y,
+            x.z,
+            v.x,
+            v.y,
+            v.z,
+            p.density[i],
+            pressure[i],
+            p.specific_energy[i],
+            p.mass[i]
         )?;
     }
-    w.flush().with_context(|| format!("writing {}", path.display()))?;
+    w.flush()
+        .with_context(|| format!("writing {}", path.display()))?;
     Ok(())
 }
 
@@ -75,6 +86,10 @@ pub fn drifts(start: &ConservedTotals, end: &ConservedTotals) -> (f64, f64, f64)
     let scale = start.momentum_scale.max(end.momentum_scale);
     let dp = (end.momentum - start.momentum).length();
     let momentum = if scale > 0.0 { dp / scale } else { dp };
-    let energy = if start.energy != 0.0 { (end.energy - start.energy).abs() / start.energy.abs() } else { (end.energy - start.energy).abs() };
+    let energy = if start.energy != 0.0 {
+        (end.energy - start.energy).abs() / start.energy.abs()
+    } else {
+        (end.energy - start.energy).abs()
+    };
     (mass, momentum, energy)
 }

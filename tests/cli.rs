@@ -42,20 +42,40 @@ fn sim_writes_summary_and_particle_csvs() {
     let scene = dir.join("scene.yaml");
     std::fs::write(&scene, SMALL_SCENE).unwrap();
     let out = dir.join("out");
-    let st = bin().args(["sim", scene.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
-    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let st = bin()
+        .args([
+            "sim",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["particles"], 40);
     assert!(summary["steps"].as_u64().unwrap() > 10);
     assert!((summary["t_end_s"].as_f64().unwrap() - 1e-9).abs() < 1e-21);
-    for key in ["wall_s", "mass_drift_rel", "momentum_drift_rel", "energy_drift_rel"] {
+    for key in [
+        "wall_s",
+        "mass_drift_rel",
+        "momentum_drift_rel",
+        "energy_drift_rel",
+    ] {
         assert!(summary[key].as_f64().is_some(), "missing {key}");
     }
     assert!(summary["momentum_drift_rel"].as_f64().unwrap() < 1e-12);
     let csv = std::fs::read_to_string(out.join("particles.csv")).unwrap();
     let mut lines = csv.lines();
     assert_eq!(lines.next().unwrap(), "x,y,z,vx,vy,vz,rho,p,e,m");
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
     assert_eq!(rows.len(), 40);
     // The impact compressed the middle: some pressure well above 1 GPa, none NaN.
     assert!(rows.iter().all(|r| r.iter().all(|v| v.is_finite())));
@@ -67,28 +87,66 @@ fn sim_error(scene: &str) -> String {
     let dir = tmp(&format!("bad{}", scene.len()));
     let path = dir.join("scene.yaml");
     std::fs::write(&path, scene).unwrap();
-    let st = bin().args(["sim", path.to_str().unwrap(), "--out", dir.join("o").to_str().unwrap()]).output().unwrap();
+    let st = bin()
+        .args([
+            "sim",
+            path.to_str().unwrap(),
+            "--out",
+            dir.join("o").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
     assert!(!st.status.success());
-    assert!(!dir.join("o").join("summary.json").exists(), "a bad scene must not run");
+    assert!(
+        !dir.join("o").join("summary.json").exists(),
+        "a bad scene must not run"
+    );
     String::from_utf8_lossy(&st.stderr).to_string()
 }
 
 #[test]
 fn bad_scenes_are_rejected_naming_field_and_range() {
     let e = sim_error(&SMALL_SCENE.replace("spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [-500.0", "spacing_m: -1.0\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [-500.0"));
-    assert!(e.contains("regions[1].spacing_m") && e.contains("> 0"), "{e}");
+    assert!(
+        e.contains("regions[1].spacing_m") && e.contains("> 0"),
+        "{e}"
+    );
     let e = sim_error(&SMALL_SCENE.replace("dimension: 1", "dimension: 4"));
     assert!(e.contains("dimension") && e.contains("1, 2 or 3"), "{e}");
-    let e = sim_error(&SMALL_SCENE.replace("material: tin\n    shape: {box: {min_m: [0.0", "material: steel\n    shape: {box: {min_m: [0.0"));
-    assert!(e.contains("regions[1].material") && e.contains("tin"), "{e}");
-    let e = sim_error(&SMALL_SCENE.replace("end_time_s: 1.0e-9", "end_time_s: 1.0e-9\nnumerics: {cfl: 3.0}"));
-    assert!(e.contains("numerics.cfl") && e.contains("[0.000001, 1]"), "{e}");
-    let e = sim_error(&SMALL_SCENE.replace("dimension: 1", "dimension: 1\nboundaries: [{mirror: {axis: y, position_m: 0}}]"));
+    let e = sim_error(&SMALL_SCENE.replace(
+        "material: tin\n    shape: {box: {min_m: [0.0",
+        "material: steel\n    shape: {box: {min_m: [0.0",
+    ));
+    assert!(
+        e.contains("regions[1].material") && e.contains("tin"),
+        "{e}"
+    );
+    let e = sim_error(&SMALL_SCENE.replace(
+        "end_time_s: 1.0e-9",
+        "end_time_s: 1.0e-9\nnumerics: {cfl: 3.0}",
+    ));
+    assert!(
+        e.contains("numerics.cfl") && e.contains("[0.000001, 1]"),
+        "{e}"
+    );
+    let e = sim_error(&SMALL_SCENE.replace(
+        "dimension: 1",
+        "dimension: 1\nboundaries: [{mirror: {axis: y, position_m: 0}}]",
+    ));
     assert!(e.contains("boundaries[0].axis"), "{e}");
     let e = sim_error(&SMALL_SCENE.replace("spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [500.0", "spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    specific_energy: {uniform: 1.0}\n    velocity: {uniform: [500.0"));
-    assert!(e.contains("regions[0].pressure_pa") && e.contains("exactly one"), "{e}");
-    let e = sim_error(&SMALL_SCENE.replace("end_time_s: 1.0e-9", "end_time_s: 1.0e-9\nspeed_of_light: 3"));
-    assert!(e.contains("unknown field") && e.contains("speed_of_light"), "{e}");
+    assert!(
+        e.contains("regions[0].pressure_pa") && e.contains("exactly one"),
+        "{e}"
+    );
+    let e = sim_error(&SMALL_SCENE.replace(
+        "end_time_s: 1.0e-9",
+        "end_time_s: 1.0e-9\nspeed_of_light: 3",
+    ));
+    assert!(
+        e.contains("unknown field") && e.contains("speed_of_light"),
+        "{e}"
+    );
     let e = sim_error(&SMALL_SCENE.replace("end_time_s: 1.0e-9", "end_time_s: fast"));
     assert!(e.contains("end_time_s"), "{e}");
 }
@@ -105,11 +163,21 @@ fn every_subcommand_has_help() {
 
 #[test]
 fn verify_prints_the_table_for_a_case() {
-    let o = bin().args(["verify", "--quick", "--only", "two_rarefaction"]).output().unwrap();
+    let o = bin()
+        .args(["verify", "--quick", "--only", "two_rarefaction"])
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
-    assert!(text.contains("case") && text.contains("tolerance") && text.contains("two_rarefaction centre P"));
-    assert!(text.lines().nth(1).unwrap().trim_end().ends_with("yes"), "{text}");
+    assert!(
+        text.contains("case")
+            && text.contains("tolerance")
+            && text.contains("two_rarefaction centre P")
+    );
+    assert!(
+        text.lines().nth(1).unwrap().trim_end().ends_with("yes"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -119,10 +187,15 @@ fn every_shipped_scene_parses_and_builds() {
     for case in std::fs::read_dir(root).unwrap() {
         let case = case.unwrap().path();
         let text = std::fs::read_to_string(case.join("scene.yaml")).unwrap();
-        let scene = droplet_rig::scene::Scene::from_yaml(&text).unwrap_or_else(|e| panic!("{}: {e}", case.display()));
+        let scene = droplet_rig::scene::Scene::from_yaml(&text)
+            .unwrap_or_else(|e| panic!("{}: {e}", case.display()));
         let (_, p) = scene.build().unwrap();
         assert!(p.len() > 100);
-        assert!(case.join("expected.yaml").exists() && case.join("NOTE.md").exists(), "{}", case.display());
+        assert!(
+            case.join("expected.yaml").exists() && case.join("NOTE.md").exists(),
+            "{}",
+            case.display()
+        );
         n += 1;
     }
     assert_eq!(n, droplet_rig::verify::CASES.len());

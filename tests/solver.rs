@@ -34,15 +34,35 @@ fn wave(x: DVec3, k: f64) -> f64 {
 }
 
 fn gas_box(dim: Dimension, dx: f64) -> Particles {
-    let max = DVec3::new(1.0, if dim.count() > 1 { 1.0 } else { 0.0 }, if dim.count() > 2 { 1.0 } else { 0.0 });
+    let max = DVec3::new(
+        1.0,
+        if dim.count() > 1 { 1.0 } else { 0.0 },
+        if dim.count() > 2 { 1.0 } else { 0.0 },
+    );
     let mut p = Particles::default();
-    for x in fill(Shape::Box { min: DVec3::ZERO, max }, dx, dim, |_| true) {
+    for x in fill(
+        Shape::Box {
+            min: DVec3::ZERO,
+            max,
+        },
+        dx,
+        dim,
+        |_| true,
+    ) {
         let mut v = DVec3::new(wave(x, 6.3), wave(x + 0.2, 4.1), wave(x + 0.5, 3.7)) * 0.3;
         for a in dim.count()..3 {
             v[a] = 0.0;
         }
         let rho = 1.0 + 0.2 * wave(x, 2.0 * std::f64::consts::PI);
-        p.push(x, v, rho, 2.5 + 0.5 * wave(x, 5.0), rho * dim.power(dx), 1.2 * dx, 0);
+        p.push(
+            x,
+            v,
+            rho,
+            2.5 + 0.5 * wave(x, 5.0),
+            rho * dim.power(dx),
+            1.2 * dx,
+            0,
+        );
     }
     p
 }
@@ -52,9 +72,17 @@ fn gas_box(dim: Dimension, dx: f64) -> Particles {
 /// (free surfaces all round, so no wall takes momentum).
 #[test]
 fn momentum_to_round_off_and_bounded_energy_drift_in_every_dimension() {
-    for (dim, dx) in [(Dimension::One, 0.005), (Dimension::Two, 0.04), (Dimension::Three, 0.1)] {
+    for (dim, dx) in [
+        (Dimension::One, 0.005),
+        (Dimension::Two, 0.04),
+        (Dimension::Three, 0.1),
+    ] {
         let p = gas_box(dim, dx);
-        let mut sim = Simulation::new(config(dim, vec![], Material::IdealGas(IdealGas { gamma: 1.4 })), p).unwrap();
+        let mut sim = Simulation::new(
+            config(dim, vec![], Material::IdealGas(IdealGas { gamma: 1.4 })),
+            p,
+        )
+        .unwrap();
         let start = sim.totals();
         for _ in 0..40 {
             sim.step(f64::INFINITY).unwrap();
@@ -74,7 +102,11 @@ fn momentum_to_round_off_and_bounded_energy_drift_in_every_dimension() {
 fn energy_drift_shrinks_at_second_order() {
     let drift = |cfl: f64| {
         let p = gas_box(Dimension::One, 0.005);
-        let mut cfg = config(Dimension::One, vec![], Material::IdealGas(IdealGas { gamma: 1.4 }));
+        let mut cfg = config(
+            Dimension::One,
+            vec![],
+            Material::IdealGas(IdealGas { gamma: 1.4 }),
+        );
         cfg.cfl = cfl;
         let mut sim = Simulation::new(cfg, p).unwrap();
         let e0 = sim.totals().energy;
@@ -92,16 +124,40 @@ fn energy_drift_shrinks_at_second_order() {
 fn periodic_box_keeps_a_uniform_advected_state() {
     let mut p = Particles::default();
     let dx = 0.01;
-    for x in fill(Shape::Box { min: DVec3::ZERO, max: DVec3::X }, dx, Dimension::One, |_| true) {
+    for x in fill(
+        Shape::Box {
+            min: DVec3::ZERO,
+            max: DVec3::X,
+        },
+        dx,
+        Dimension::One,
+        |_| true,
+    ) {
         p.push(x, DVec3::new(0.7, 0.0, 0.0), 1.0, 2.5, dx, 1.2 * dx, 0);
     }
-    let b = vec![Boundary::Periodic { axis: Axis::X, min: 0.0, max: 1.0 }];
-    let mut sim = Simulation::new(config(Dimension::One, b, Material::IdealGas(IdealGas { gamma: 1.4 })), p).unwrap();
+    let b = vec![Boundary::Periodic {
+        axis: Axis::X,
+        min: 0.0,
+        max: 1.0,
+    }];
+    let mut sim = Simulation::new(
+        config(
+            Dimension::One,
+            b,
+            Material::IdealGas(IdealGas { gamma: 1.4 }),
+        ),
+        p,
+    )
+    .unwrap();
     sim.advance_to(2.0).unwrap(); // 1.4 box crossings
     let p = &sim.particles;
     assert!(p.position.iter().all(|x| x.x >= 0.0 && x.x < 1.0));
     for i in 0..p.len() {
-        assert!((p.density[i] - 1.0).abs() < 1e-10, "rho[{i}] = {}", p.density[i]);
+        assert!(
+            (p.density[i] - 1.0).abs() < 1e-10,
+            "rho[{i}] = {}",
+            p.density[i]
+        );
         assert!((p.velocity[i].x - 0.7).abs() < 1e-10);
     }
 }
@@ -119,14 +175,33 @@ fn mirror_plane_matches_the_full_symmetric_problem() {
     let dx = 1e-7;
     let make = |min: f64| {
         let mut p = Particles::default();
-        for x in fill(Shape::Box { min: DVec3::splat(min), max: DVec3::splat(5e-6) }, dx, Dimension::One, |_| true) {
+        for x in fill(
+            Shape::Box {
+                min: DVec3::splat(min),
+                max: DVec3::splat(5e-6),
+            },
+            dx,
+            Dimension::One,
+            |_| true,
+        ) {
             p.push(x, DVec3::ZERO, eos.rho0, e0, eos.rho0 * dx, 1.2 * dx, 0);
         }
         p
     };
-    let mirror = vec![Boundary::Mirror { axis: Axis::X, position: 0.0 }];
-    let mut half = Simulation::new(config(Dimension::One, mirror, Material::MieGruneisen(eos)), make(0.0)).unwrap();
-    let mut full = Simulation::new(config(Dimension::One, vec![], Material::MieGruneisen(eos)), make(-5e-6)).unwrap();
+    let mirror = vec![Boundary::Mirror {
+        axis: Axis::X,
+        position: 0.0,
+    }];
+    let mut half = Simulation::new(
+        config(Dimension::One, mirror, Material::MieGruneisen(eos)),
+        make(0.0),
+    )
+    .unwrap();
+    let mut full = Simulation::new(
+        config(Dimension::One, vec![], Material::MieGruneisen(eos)),
+        make(-5e-6),
+    )
+    .unwrap();
     let t = 3e-9;
     half.advance_to(t).unwrap();
     full.advance_to(t).unwrap();
@@ -135,7 +210,9 @@ fn mirror_plane_matches_the_full_symmetric_problem() {
     let off = full.particles.len() - n;
     let mut worst: f64 = 0.0;
     for i in 0..n {
-        assert!((half.particles.position[i].x - full.particles.position[off + i].x).abs() < 1e-3 * dx);
+        assert!(
+            (half.particles.position[i].x - full.particles.position[off + i].x).abs() < 1e-3 * dx
+        );
         worst = worst.max((ph[i] - pf[off + i]).abs());
     }
     // The two runs take different time steps; agreement is to integration error.
@@ -145,40 +222,93 @@ fn mirror_plane_matches_the_full_symmetric_problem() {
 fn one_particle_sim(e: f64, v: DVec3) -> Result<Simulation, SolverError> {
     let mut p = Particles::default();
     p.push(DVec3::ZERO, v, 1.0, e, 0.01, 0.012, 0);
-    p.push(DVec3::new(0.01, 0.0, 0.0), DVec3::ZERO, 1.0, 1.0, 0.01, 0.012, 0);
-    Simulation::new(config(Dimension::One, vec![], Material::IdealGas(IdealGas { gamma: 1.4 })), p)
+    p.push(
+        DVec3::new(0.01, 0.0, 0.0),
+        DVec3::ZERO,
+        1.0,
+        1.0,
+        0.01,
+        0.012,
+        0,
+    );
+    Simulation::new(
+        config(
+            Dimension::One,
+            vec![],
+            Material::IdealGas(IdealGas { gamma: 1.4 }),
+        ),
+        p,
+    )
 }
 
 #[test]
 fn negative_energy_names_the_particle() {
     let err = one_particle_sim(-1.0, DVec3::ZERO).err().unwrap();
-    assert_eq!(err, SolverError::NegativeEnergy { step: 0, particle: 0, value: -1.0 });
+    assert_eq!(
+        err,
+        SolverError::NegativeEnergy {
+            step: 0,
+            particle: 0,
+            value: -1.0
+        }
+    );
     assert!(err.to_string().contains("particle 0"));
 }
 
 #[test]
 fn nan_velocity_names_the_particle_and_quantity() {
-    let err = one_particle_sim(1.0, DVec3::new(f64::NAN, 0.0, 0.0)).err().unwrap();
-    assert!(matches!(err, SolverError::NonFinite { particle: 0, quantity: "vx", .. }), "{err}");
+    let err = one_particle_sim(1.0, DVec3::new(f64::NAN, 0.0, 0.0))
+        .err()
+        .unwrap();
+    assert!(
+        matches!(
+            err,
+            SolverError::NonFinite {
+                particle: 0,
+                quantity: "vx",
+                ..
+            }
+        ),
+        "{err}"
+    );
 }
 
 #[test]
 fn time_step_collapse_stops_the_run() {
     let p = gas_box(Dimension::One, 0.01);
-    let mut cfg = config(Dimension::One, vec![], Material::IdealGas(IdealGas { gamma: 1.4 }));
+    let mut cfg = config(
+        Dimension::One,
+        vec![],
+        Material::IdealGas(IdealGas { gamma: 1.4 }),
+    );
     cfg.dt_floor_s = 1.0; // far above any stable step
     let mut sim = Simulation::new(cfg, p).unwrap();
     let err = sim.step(f64::INFINITY).unwrap_err();
-    assert!(matches!(err, SolverError::TimeStepCollapse { step: 0, .. }), "{err}");
+    assert!(
+        matches!(err, SolverError::TimeStepCollapse { step: 0, .. }),
+        "{err}"
+    );
 }
 
 #[test]
 fn leaving_the_domain_stops_the_run() {
     let mut p = Particles::default();
-    for x in fill(Shape::Box { min: DVec3::ZERO, max: DVec3::X * 0.1 }, 0.01, Dimension::One, |_| true) {
+    for x in fill(
+        Shape::Box {
+            min: DVec3::ZERO,
+            max: DVec3::X * 0.1,
+        },
+        0.01,
+        Dimension::One,
+        |_| true,
+    ) {
         p.push(x, DVec3::new(1.0, 0.0, 0.0), 1.0, 1.0, 0.01, 0.012, 0);
     }
-    let mut cfg = config(Dimension::One, vec![], Material::IdealGas(IdealGas { gamma: 1.4 }));
+    let mut cfg = config(
+        Dimension::One,
+        vec![],
+        Material::IdealGas(IdealGas { gamma: 1.4 }),
+    );
     cfg.domain = Some((DVec3::splat(-1.0), DVec3::splat(0.2)));
     let mut sim = Simulation::new(cfg, p).unwrap();
     let err = sim.advance_to(1.0).unwrap_err();

@@ -59,12 +59,21 @@ fn noh_2d_shock_radius_preshock_density_and_energy() {
     // Pre-shock: rho = 1 + t/r at r = 1.5 r_s.
     let pre = mean(1.4 * rs, 1.6 * rs, &|i| p.density[i]);
     let pre_exact = noh_solution(2, g, t, 1.5 * rs).rho;
-    assert!((pre - pre_exact).abs() / pre_exact < 0.05, "pre-shock {pre} vs {pre_exact}");
+    assert!(
+        (pre - pre_exact).abs() / pre_exact < 0.05,
+        "pre-shock {pre} vs {pre_exact}"
+    );
     // Post-shock specific energy u0^2/2 = 0.5.
     let e = mean(0.25 * rs, 0.75 * rs, &|i| p.specific_energy[i]);
     assert!((e - 0.5).abs() < 0.025, "post-shock e = {e}");
     // Shock radius: where the radial speed crosses 0.5.
     let ur = |i: usize| p.velocity[i].dot(p.position[i]) / r[i];
-    let front = (0..p.len()).filter(|&i| ur(i) > -0.5).map(|i| r[i]).fold(0.0, f64::max);
-    assert!((front - rs).abs() / rs < 0.15, "shock at {front}, exact {rs}");
+    let front = (0..p.len())
+        .filter(|&i| ur(i) > -0.5)
+        .map(|i| r[i])
+        .fold(0.0, f64::max);
+    assert!(
+        (front - rs).abs() / rs < 0.15,
+        "shock at {front}, exact {rs}"
+    );
 }

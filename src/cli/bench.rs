@@ -9,7 +9,9 @@ use std::time::Instant;
 pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
     let epoch = Instant::now();
     let clock = move || epoch.elapsed().as_secs_f64();
-    let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    let all = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1);
     let mut thread_counts = vec![1];
     if all > 1 {
         thread_counts.push(all);
@@ -21,7 +23,10 @@ pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
     );
     for &n in sizes {
         for &t in &thread_counts {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build().context("thread pool")?;
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .context("thread pool")?;
             let r = pool.install(|| measure(n, repeats, &clock));
             println!(
                 "{:>9} {:>7} {:>6.1} {:>10.4} {:>10.4} {:>10.4} {:>10.4} {:>14.3e} {:>14.3e}",

@@ -9,8 +9,10 @@ use std::time::Instant;
 
 /// Run a scene file and write its outputs.
 pub fn run(scene_path: &Path, out: &Path, spacing_scale: f64) -> Result<()> {
-    let text = std::fs::read_to_string(scene_path).with_context(|| format!("reading {}", scene_path.display()))?;
-    let mut scene = Scene::from_yaml(&text).with_context(|| format!("invalid scene {}", scene_path.display()))?;
+    let text = std::fs::read_to_string(scene_path)
+        .with_context(|| format!("reading {}", scene_path.display()))?;
+    let mut scene = Scene::from_yaml(&text)
+        .with_context(|| format!("invalid scene {}", scene_path.display()))?;
     if !(spacing_scale > 0.0 && spacing_scale.is_finite()) {
         bail!("--spacing-scale must be a finite number > 0 (got {spacing_scale})");
     }
@@ -38,9 +40,16 @@ pub fn run_scene(scene: &Scene, out: &Path) -> Result<Summary> {
         if let Err(e) = sim.advance_to(t) {
             // Snapshots already written stay; the failed state (possibly NaN) is not written.
             let kept: Vec<_> = outputs.iter().map(|s: &Snapshot| s.file.clone()).collect();
-            return Err(anyhow::Error::new(e).context(format!("run stopped at t = {:e} s (snapshots kept: {kept:?})", sim.time_s)));
+            return Err(anyhow::Error::new(e).context(format!(
+                "run stopped at t = {:e} s (snapshots kept: {kept:?})",
+                sim.time_s
+            )));
         }
-        let file = if t == scene.end_time_s { "particles.csv".to_string() } else { snapshot_name(t) };
+        let file = if t == scene.end_time_s {
+            "particles.csv".to_string()
+        } else {
+            snapshot_name(t)
+        };
         write_particles_csv(&sim, &out.join(&file))?;
         if t == scene.end_time_s && scene.output_times_s.contains(&t) {
             std::fs::copy(out.join(&file), out.join(snapshot_name(t)))?;
@@ -61,6 +70,9 @@ pub fn run_scene(scene: &Scene, out: &Path) -> Result<Summary> {
         eos_guard_hits: sim.eos_guard_hits,
         outputs,
     };
-    std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
+    std::fs::write(
+        out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?,
+    )?;
     Ok(summary)
 }

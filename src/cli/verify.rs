@@ -15,7 +15,11 @@ pub fn run(quick: bool, only: Option<&str>, json: Option<&Path>) -> Result<()> {
         rows.extend(r);
     }
     if rows.is_empty() {
-        bail!("--only {:?} matches no case (known: {})", only.unwrap_or(""), CASES.join(", "));
+        bail!(
+            "--only {:?} matches no case (known: {})",
+            only.unwrap_or(""),
+            CASES.join(", ")
+        );
     }
     print!("{}", format_table(&rows));
     if let Some(p) = json {

@@ -70,11 +70,17 @@ pub struct GhostTransform {
 
 impl GhostTransform {
     /// The identity map.
-    pub const IDENTITY: GhostTransform = GhostTransform { sign: DVec3::ONE, offset: DVec3::ZERO };
+    pub const IDENTITY: GhostTransform = GhostTransform {
+        sign: DVec3::ONE,
+        offset: DVec3::ZERO,
+    };
 
     /// `outer ∘ self`.
     fn then(self, outer: GhostTransform) -> GhostTransform {
-        GhostTransform { sign: outer.sign * self.sign, offset: outer.sign * self.offset + outer.offset }
+        GhostTransform {
+            sign: outer.sign * self.sign,
+            offset: outer.sign * self.offset + outer.offset,
+        }
     }
     /// Image position.
     #[inline]
@@ -130,7 +136,10 @@ pub fn build_ghosts(positions: &[DVec3], boundaries: &[Boundary], halo: f64) -> 
             let (src, t) = if k < positions.len() {
                 (k as u32, GhostTransform::IDENTITY)
             } else {
-                (g.source[k - positions.len()], g.transform[k - positions.len()])
+                (
+                    g.source[k - positions.len()],
+                    g.transform[k - positions.len()],
+                )
             };
             let x = t.position(positions[src as usize]);
             for outer in boundary_images(b, x, halo) {
@@ -163,7 +172,10 @@ fn boundary_images(b: &Boundary, x: DVec3, halo: f64) -> impl Iterator<Item = Gh
             let mut shift = |s: f64, slot: usize| {
                 let mut offset = DVec3::ZERO;
                 offset[a] = s;
-                out[slot] = Some(GhostTransform { sign: DVec3::ONE, offset });
+                out[slot] = Some(GhostTransform {
+                    sign: DVec3::ONE,
+                    offset,
+                });
             };
             if x[a] - min < halo {
                 shift(max - min, 0);
@@ -201,22 +213,46 @@ mod tests {
     fn two_mirrors_make_corner_images() {
         let pts = vec![DVec3::new(0.1, 0.1, 0.0), DVec3::new(5.0, 0.1, 0.0)];
         let b = [
-            Boundary::Mirror { axis: Axis::X, position: 0.0 },
-            Boundary::Mirror { axis: Axis::Y, position: 0.0 },
+            Boundary::Mirror {
+                axis: Axis::X,
+                position: 0.0,
+            },
+            Boundary::Mirror {
+                axis: Axis::Y,
+                position: 0.0,
+            },
         ];
         let g = build_ghosts(&pts, &b, 1.0);
         let mut got: Vec<_> = g.position.iter().map(|p| (p.x, p.y)).collect();
         got.sort_by(|a, b| a.partial_cmp(b).unwrap());
-        assert_eq!(got, vec![(-0.1, -0.1), (-0.1, 0.1), (0.1, -0.1), (5.0, -0.1)]);
+        assert_eq!(
+            got,
+            vec![(-0.1, -0.1), (-0.1, 0.1), (0.1, -0.1), (5.0, -0.1)]
+        );
         // Velocity of the corner image is reversed in x and y.
-        let k = g.position.iter().position(|p| p.x < 0.0 && p.y < 0.0).unwrap();
-        assert_eq!(g.transform[k].vector(DVec3::new(1.0, 2.0, 3.0)), DVec3::new(-1.0, -2.0, 3.0));
+        let k = g
+            .position
+            .iter()
+            .position(|p| p.x < 0.0 && p.y < 0.0)
+            .unwrap();
+        assert_eq!(
+            g.transform[k].vector(DVec3::new(1.0, 2.0, 3.0)),
+            DVec3::new(-1.0, -2.0, 3.0)
+        );
     }
 
     #[test]
     fn periodic_images_shift_by_the_period() {
-        let pts = vec![DVec3::new(0.05, 0.0, 0.0), DVec3::new(0.5, 0.0, 0.0), DVec3::new(0.97, 0.0, 0.0)];
-        let b = [Boundary::Periodic { axis: Axis::X, min: 0.0, max: 1.0 }];
+        let pts = vec![
+            DVec3::new(0.05, 0.0, 0.0),
+            DVec3::new(0.5, 0.0, 0.0),
+            DVec3::new(0.97, 0.0, 0.0),
+        ];
+        let b = [Boundary::Periodic {
+            axis: Axis::X,
+            min: 0.0,
+            max: 1.0,
+        }];
         let g = build_ghosts(&pts, &b, 0.1);
         let xs: Vec<f64> = g.position.iter().map(|p| p.x).collect();
         assert_eq!(g.source, vec![0, 2]);
@@ -225,7 +261,10 @@ mod tests {
 
     #[test]
     fn tensor_image_is_reflection_conjugate() {
-        let t = GhostTransform { sign: DVec3::new(-1.0, 1.0, 1.0), offset: DVec3::ZERO };
+        let t = GhostTransform {
+            sign: DVec3::new(-1.0, 1.0, 1.0),
+            offset: DVec3::ZERO,
+        };
         let g = DMat3::from_cols_array(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
         let r = DMat3::from_diagonal(t.sign);
         assert_eq!(t.tensor(g), r * g * r);

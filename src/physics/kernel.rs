@@ -201,7 +201,10 @@ mod tests {
                     let d = 1e-6;
                     let fd = (k.value(r + d, h) - k.value(r - d, h)) / (2.0 * d);
                     let an = k.derivative(r, h);
-                    assert!((fd - an).abs() < 1e-7, "{kind:?} {dim:?} r={r}: {an} vs {fd}");
+                    assert!(
+                        (fd - an).abs() < 1e-7,
+                        "{kind:?} {dim:?} r={r}: {an} vs {fd}"
+                    );
                     assert!(an <= 0.0);
                 }
                 assert_eq!(k.value(2.0 * h, h), 0.0);

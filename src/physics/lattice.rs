@@ -32,11 +32,18 @@ pub fn fill(shape: Shape, dx: f64, dim: Dimension, keep: impl Fn(DVec3) -> bool)
     let d = dim.count();
     let (origin, lo, hi) = match shape {
         Shape::Box { min, max } => (min, min, max),
-        Shape::Sphere { centre, radius } => (centre, centre - DVec3::splat(radius), centre + DVec3::splat(radius)),
+        Shape::Sphere { centre, radius } => (
+            centre,
+            centre - DVec3::splat(radius),
+            centre + DVec3::splat(radius),
+        ),
     };
     let mut range = [(0i64, 0i64); 3];
     for (a, r) in range.iter_mut().enumerate().take(d) {
-        *r = (((lo[a] - origin[a]) / dx - 0.5).floor() as i64, ((hi[a] - origin[a]) / dx - 0.5).ceil() as i64);
+        *r = (
+            ((lo[a] - origin[a]) / dx - 0.5).floor() as i64,
+            ((hi[a] - origin[a]) / dx - 0.5).ceil() as i64,
+        );
     }
     let inside = |p: DVec3| match shape {
         // Half-open [min, max): a lattice that does not fit the box exactly
@@ -69,29 +76,64 @@ mod tests {
 
     #[test]
     fn box_fill_counts_and_bounds() {
-        let pts = fill(Shape::Box { min: DVec3::ZERO, max: DVec3::new(1.0, 0.5, 0.25) }, 0.05, Dimension::Three, |_| true);
+        let pts = fill(
+            Shape::Box {
+                min: DVec3::ZERO,
+                max: DVec3::new(1.0, 0.5, 0.25),
+            },
+            0.05,
+            Dimension::Three,
+            |_| true,
+        );
         assert_eq!(pts.len(), 20 * 10 * 5);
-        assert!(pts.iter().all(|p| p.x > 0.0 && p.x < 1.0 && p.z > 0.0 && p.z < 0.25));
+        assert!(
+            pts.iter()
+                .all(|p| p.x > 0.0 && p.x < 1.0 && p.z > 0.0 && p.z < 0.25)
+        );
     }
 
     #[test]
     fn sphere_volume_is_recovered() {
         let r = 1.0;
         let dx = 0.05;
-        let pts = fill(Shape::Sphere { centre: DVec3::ZERO, radius: r }, dx, Dimension::Three, |_| true);
+        let pts = fill(
+            Shape::Sphere {
+                centre: DVec3::ZERO,
+                radius: r,
+            },
+            dx,
+            Dimension::Three,
+            |_| true,
+        );
         let vol = pts.len() as f64 * dx * dx * dx;
         let exact = 4.0 / 3.0 * std::f64::consts::PI;
         assert!((vol - exact).abs() / exact < 0.01, "{vol} vs {exact}");
         // No point on the planes through the centre.
         assert!(pts.iter().all(|p| p.x != 0.0 && p.y != 0.0 && p.z != 0.0));
         // A quarter selection is exactly a quarter by symmetry.
-        let q = fill(Shape::Sphere { centre: DVec3::ZERO, radius: r }, dx, Dimension::Three, |p| p.x > 0.0 && p.y > 0.0);
+        let q = fill(
+            Shape::Sphere {
+                centre: DVec3::ZERO,
+                radius: r,
+            },
+            dx,
+            Dimension::Three,
+            |p| p.x > 0.0 && p.y > 0.0,
+        );
         assert_eq!(4 * q.len(), pts.len());
     }
 
     #[test]
     fn one_dimensional_interval() {
-        let pts = fill(Shape::Box { min: DVec3::splat(-0.5), max: DVec3::splat(0.0) }, 0.1, Dimension::One, |_| true);
+        let pts = fill(
+            Shape::Box {
+                min: DVec3::splat(-0.5),
+                max: DVec3::splat(0.0),
+            },
+            0.1,
+            Dimension::One,
+            |_| true,
+        );
         assert_eq!(pts.len(), 5);
         assert!(pts.iter().all(|p| p.y == 0.0 && p.z == 0.0));
     }

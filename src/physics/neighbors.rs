@@ -87,8 +87,21 @@ impl CellGrid {
             sorted[fill[c as usize] as usize] = i as u32;
             fill[c as usize] += 1;
         }
-        let reach_of = |a: usize| if a < d { ((cell_size * inv_cell).ceil() as i64).max(1) } else { 0 };
-        CellGrid { origin: lo, inv_cell, dims, cell_start, sorted, reach: [reach_of(0), reach_of(1), reach_of(2)] }
+        let reach_of = |a: usize| {
+            if a < d {
+                ((cell_size * inv_cell).ceil() as i64).max(1)
+            } else {
+                0
+            }
+        };
+        CellGrid {
+            origin: lo,
+            inv_cell,
+            dims,
+            cell_start,
+            sorted,
+            reach: [reach_of(0), reach_of(1), reach_of(2)],
+        }
     }
 
     #[inline]
@@ -131,7 +144,12 @@ impl CellGrid {
 
 /// Neighbour lists of the first `n_local` points among `points` (locals then
 /// ghosts), with smoothing lengths `h`. Parallel over locals.
-pub fn build_neighbour_list(points: &[DVec3], h: &[f64], n_local: usize, dim: Dimension) -> NeighbourList {
+pub fn build_neighbour_list(
+    points: &[DVec3],
+    h: &[f64],
+    n_local: usize,
+    dim: Dimension,
+) -> NeighbourList {
     let h_max = h.iter().cloned().fold(0.0, f64::max);
     let grid = CellGrid::build(points, SUPPORT * h_max, dim);
     const CHUNK: usize = 512;
@@ -167,7 +185,10 @@ pub fn build_neighbour_list(points: &[DVec3], h: &[f64], n_local: usize, dim: Di
         }
         neighbours.extend_from_slice(&list);
     }
-    NeighbourList { offsets, neighbours }
+    NeighbourList {
+        offsets,
+        neighbours,
+    }
 }
 
 /// O(N²) oracle with the same criterion; lists are in increasing index order.
@@ -183,7 +204,10 @@ pub fn brute_force_neighbour_list(points: &[DVec3], h: &[f64], n_local: usize) -
         }
         offsets.push(neighbours.len());
     }
-    NeighbourList { offsets, neighbours }
+    NeighbourList {
+        offsets,
+        neighbours,
+    }
 }
 
 #[cfg(test)]
@@ -204,7 +228,11 @@ mod tests {
     #[test]
     fn grid_search_equals_brute_force_on_random_sets() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        for (dim, n) in [(Dimension::One, 300), (Dimension::Two, 800), (Dimension::Three, 1500)] {
+        for (dim, n) in [
+            (Dimension::One, 300),
+            (Dimension::Two, 800),
+            (Dimension::Three, 1500),
+        ] {
             for trial in 0..3 {
                 let pts: Vec<DVec3> = (0..n)
                     .map(|_| {
@@ -220,7 +248,11 @@ mod tests {
                 let n_local = n * 3 / 4; // the rest act as ghosts
                 let fast = build_neighbour_list(&pts, &h, n_local, dim);
                 let slow = brute_force_neighbour_list(&pts, &h, n_local);
-                assert_eq!(sorted_lists(&fast, n_local), sorted_lists(&slow, n_local), "{dim:?} trial {trial}");
+                assert_eq!(
+                    sorted_lists(&fast, n_local),
+                    sorted_lists(&slow, n_local),
+                    "{dim:?} trial {trial}"
+                );
                 if trial < 2 {
                     assert!(slow.pair_count() > n_local, "test must have neighbours");
                 }

@@ -49,10 +49,13 @@ impl Particles {
         self.position.extend_from_slice(&other.position);
         self.velocity.extend_from_slice(&other.velocity);
         self.density.extend_from_slice(&other.density);
-        self.specific_energy.extend_from_slice(&other.specific_energy);
+        self.specific_energy
+            .extend_from_slice(&other.specific_energy);
         self.mass.extend_from_slice(&other.mass);
-        self.smoothing_length.extend_from_slice(&other.smoothing_length);
-        self.initial_smoothing_length.extend_from_slice(&other.initial_smoothing_length);
+        self.smoothing_length
+            .extend_from_slice(&other.smoothing_length);
+        self.initial_smoothing_length
+            .extend_from_slice(&other.initial_smoothing_length);
         self.material.extend_from_slice(&other.material);
     }
 }

@@ -71,7 +71,11 @@ pub struct Gradients {
 
 impl Default for Gradients {
     fn default() -> Self {
-        Gradients { pressure: DVec3::ZERO, velocity: DMat3::ZERO, correction: DMat3::IDENTITY }
+        Gradients {
+            pressure: DVec3::ZERO,
+            velocity: DMat3::ZERO,
+            correction: DMat3::IDENTITY,
+        }
     }
 }
 
@@ -101,7 +105,11 @@ fn invert_in_dims(m: DMat3, dim: usize) -> DMat3 {
         full.col_mut(a)[a] = 1.0;
     }
     let det = full.determinant();
-    if det.abs() > 1e-12 { full.inverse() } else { DMat3::IDENTITY }
+    if det.abs() > 1e-12 {
+        full.inverse()
+    } else {
+        DMat3::IDENTITY
+    }
 }
 
 /// Time derivatives of one particle and its signal speed.
@@ -133,17 +141,26 @@ pub struct PairLoop {
 impl PairLoop {
     /// Whether the loop needs the gradient pass.
     pub fn needs_gradients(&self) -> bool {
-        self.reconstruction == Reconstruction::Muscl || self.correction == GradientCorrection::PairLine
+        self.reconstruction == Reconstruction::Muscl
+            || self.correction == GradientCorrection::PairLine
     }
 }
 
 /// SPH gradient estimates ∇f_i = L_i Σ_j (m_j/ρ_j)(f_j − f_i) ∇_i W_ij for P
 /// and v, with the correction matrix L_i (identity in `dim` > used axes).
-pub fn gradients(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
+pub fn gradients(
+    kernel: &Kernel,
+    dim: usize,
+    f: &PairFields,
+    nl: &NeighbourList,
+) -> Vec<Gradients> {
     (0..f.n_local)
         .into_par_iter()
         .map(|i| {
-            let mut g = Gradients { correction: DMat3::ZERO, ..Default::default() };
+            let mut g = Gradients {
+                correction: DMat3::ZERO,
+                ..Default::default()
+            };
             let (xi, hi) = (f.position[i], f.smoothing_length[i]);
             for &j in nl.of(i) {
                 let j = j as usize;
@@ -184,14 +201,36 @@ fn minmod(a: f64, b: f64) -> f64 {
 impl PairLoop {
     /// Rates of every local particle. `grad` holds the gradients of locals and
     /// ghosts (only read with `Reconstruction::Muscl`).
-    pub fn rates(&self, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> Vec<ParticleRates> {
-        (0..f.n_local).into_par_iter().map(|i| self.particle_rates(i, f, nl, grad)).collect()
+    pub fn rates(
+        &self,
+        f: &PairFields,
+        nl: &NeighbourList,
+        grad: &[Gradients],
+    ) -> Vec<ParticleRates> {
+        (0..f.n_local)
+            .into_par_iter()
+            .map(|i| self.particle_rates(i, f, nl, grad))
+            .collect()
     }
 
     #[inline]
-    fn particle_rates(&self, i: usize, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> ParticleRates {
-        let (xi, vi, rho_i, hi) = (f.position[i], f.velocity[i], f.density[i], f.smoothing_length[i]);
-        let mut out = ParticleRates { signal_speed: 2.0 * f.sound_speed[i], ..Default::default() };
+    fn particle_rates(
+        &self,
+        i: usize,
+        f: &PairFields,
+        nl: &NeighbourList,
+        grad: &[Gradients],
+    ) -> ParticleRates {
+        let (xi, vi, rho_i, hi) = (
+            f.position[i],
+            f.velocity[i],
+            f.density[i],
+            f.smoothing_length[i],
+        );
+        let mut out = ParticleRates {
+            signal_speed: 2.0 * f.sound_speed[i],
+            ..Default::default()
+        };
         let muscl = self.reconstruction == Reconstruction::Muscl;
         for &j in nl.of(i) {
             let j = j as usize;
@@ -201,7 +240,9 @@ impl PairLoop {
                 continue; // coincident pair: no direction, no force
             }
             let e = rij / r;
-            let mut dw = -self.kernel.derivative(r, 0.5 * (hi + f.smoothing_length[j]));
+            let mut dw = -self
+                .kernel
+                .derivative(r, 0.5 * (hi + f.smoothing_length[j]));
             if self.correction == GradientCorrection::PairLine {
                 let kappa = 0.5 * (e.dot(grad[i].correction * e) + e.dot(grad[j].correction * e));
                 dw *= kappa.clamp(CORRECTION_CLAMP.0, CORRECTION_CLAMP.1);
@@ -231,7 +272,9 @@ impl PairLoop {
             out.energy_rate += f.mass[j] * pair * rel;
             out.density_rate += 2.0 * rho_i * (f.mass[j] / f.density[j]) * rel * dw;
             let w = uj - ui;
-            out.signal_speed = out.signal_speed.max(f.sound_speed[i] + f.sound_speed[j] - 3.0 * w.min(0.0));
+            out.signal_speed = out
+                .signal_speed
+                .max(f.sound_speed[i] + f.sound_speed[j] - 3.0 * w.min(0.0));
         }
         out
     }
@@ -257,7 +300,10 @@ fn reconstruct(l: &mut Side, r: &mut Side, gi: &Gradients, gj: &Gradients, rij: 
     let (si, sj) = (e.dot(gi.velocity * rij), e.dot(gj.velocity * rij));
     if si * sj > 0.0 {
         let du = r.velocity - l.velocity;
-        let (ul, ur) = (l.velocity + 0.5 * minmod(si, du), r.velocity - 0.5 * minmod(sj, du));
+        let (ul, ur) = (
+            l.velocity + 0.5 * minmod(si, du),
+            r.velocity - 0.5 * minmod(sj, du),
+        );
         l.velocity = ul;
         r.velocity = ur;
     }

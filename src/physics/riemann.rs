@@ -88,12 +88,21 @@ mod tests {
     use super::*;
 
     fn side(p: f64, u: f64, rho: f64, c: f64) -> Side {
-        Side { pressure: p, velocity: u, density: rho, sound_speed: c, shock_slope: 1.45 }
+        Side {
+            pressure: p,
+            velocity: u,
+            density: rho,
+            sound_speed: c,
+            shock_slope: 1.45,
+        }
     }
 
     #[test]
     fn solution_satisfies_both_wave_relations() {
-        let (l, r) = (side(3e9, 120.0, 7000.0, 2600.0), side(-1e8, -40.0, 6800.0, 2400.0));
+        let (l, r) = (
+            side(3e9, 120.0, 7000.0, 2600.0),
+            side(-1e8, -40.0, 6800.0, 2400.0),
+        );
         let c = solve(&l, &r, Impedance::Acoustic);
         let (zl, zr) = (l.density * l.sound_speed, r.density * r.sound_speed);
         assert!((c.pressure - l.pressure - zl * (l.velocity - c.velocity)).abs() < 1e-3);
@@ -103,9 +112,15 @@ mod tests {
     #[test]
     fn mirrored_problem_gives_bitwise_symmetric_contact() {
         for imp in [Impedance::Acoustic, Impedance::Shock] {
-            let (l, r) = (side(3.3e9, 417.1, 7100.0, 2900.0), side(1.7e8, -93.3, 6850.0, 2460.0));
+            let (l, r) = (
+                side(3.3e9, 417.1, 7100.0, 2900.0),
+                side(1.7e8, -93.3, 6850.0, 2460.0),
+            );
             let a = solve(&l, &r, imp);
-            let flip = |s: &Side| Side { velocity: -s.velocity, ..*s };
+            let flip = |s: &Side| Side {
+                velocity: -s.velocity,
+                ..*s
+            };
             let b = solve(&flip(&r), &flip(&l), imp);
             assert_eq!(a.pressure, b.pressure);
             assert_eq!(a.velocity, -b.velocity);
@@ -115,7 +130,10 @@ mod tests {
     #[test]
     fn symmetric_impact_is_at_rest_with_impact_pressure() {
         // Two equal states colliding at ±up: U* = 0, P* = Z up (acoustic).
-        let (l, r) = (side(0.0, 500.0, 6824.0, 2450.0), side(0.0, -500.0, 6824.0, 2450.0));
+        let (l, r) = (
+            side(0.0, 500.0, 6824.0, 2450.0),
+            side(0.0, -500.0, 6824.0, 2450.0),
+        );
         let a = solve(&l, &r, Impedance::Acoustic);
         assert_eq!(a.velocity, 0.0);
         assert!((a.pressure - 6824.0 * 2450.0 * 500.0).abs() < 1.0);

@@ -20,7 +20,9 @@ use super::eos::{EquationOfState, Material};
 use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
 use super::neighbors::{NeighbourList, build_neighbour_list};
 use super::particles::Particles;
-use super::rates::{GradientCorrection, Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients};
+use super::rates::{
+    GradientCorrection, Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients,
+};
 use super::riemann::Impedance;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -90,7 +92,9 @@ pub enum SolverError {
         value: f64,
     },
     /// dt below the floor.
-    #[error("step {step}: time step {dt_s:e} s fell below the floor {floor_s:e} s (limited by particle {particle})")]
+    #[error(
+        "step {step}: time step {dt_s:e} s fell below the floor {floor_s:e} s (limited by particle {particle})"
+    )]
     TimeStepCollapse {
         /// Step number.
         step: u64,
@@ -196,7 +200,13 @@ impl Simulation {
             smoothing_length: &p.smoothing_length,
             material: &p.material,
         };
-        let (rates, hits) = evaluate(&sim.config, &sim.pair_loop, &sim.slopes, &view, &mut sim.scratch);
+        let (rates, hits) = evaluate(
+            &sim.config,
+            &sim.pair_loop,
+            &sim.slopes,
+            &view,
+            &mut sim.scratch,
+        );
         sim.scratch.rates = rates;
         sim.eos_guard_hits += hits;
         Ok(sim)
@@ -222,14 +232,23 @@ impl Simulation {
         let p = &self.particles;
         (0..p.len())
             .into_par_iter()
-            .map(|i| self.config.materials[p.material[i] as usize].state(p.density[i], p.specific_energy[i]).pressure)
+            .map(|i| {
+                self.config.materials[p.material[i] as usize]
+                    .state(p.density[i], p.specific_energy[i])
+                    .pressure
+            })
             .collect()
     }
 
     /// Conserved totals of the current state.
     pub fn totals(&self) -> ConservedTotals {
         let p = &self.particles;
-        let mut t = ConservedTotals { mass: 0.0, momentum: DVec3::ZERO, momentum_scale: 0.0, energy: 0.0 };
+        let mut t = ConservedTotals {
+            mass: 0.0,
+            momentum: DVec3::ZERO,
+            momentum_scale: 0.0,
+            energy: 0.0,
+        };
         for i in 0..p.len() {
             let (m, v) = (p.mass[i], p.velocity[i]);
             t.mass += m;
@@ -262,7 +281,10 @@ impl Simulation {
                 }
                 (dt, i)
             })
-            .reduce(|| (f64::INFINITY, usize::MAX), |a, b| if b.0 < a.0 { b } else { a })
+            .reduce(
+                || (f64::INFINITY, usize::MAX),
+                |a, b| if b.0 < a.0 { b } else { a },
+            )
     }
 
     /// Take one step of at most `dt_max_s`. Returns the step taken (s).
@@ -281,15 +303,42 @@ impl Simulation {
         let old = std::mem::take(&mut self.scratch.rates);
         let p = &mut self.particles;
         // Kick and drift.
-        p.velocity.par_iter_mut().zip(&old).for_each(|(v, r)| *v += r.acceleration * half);
-        p.density.par_iter_mut().zip(&old).for_each(|(d, r)| *d += r.density_rate * half);
-        p.specific_energy.par_iter_mut().zip(&old).for_each(|(e, r)| *e += r.energy_rate * half);
-        p.position.par_iter_mut().zip(&p.velocity).for_each(|(x, v)| *x += *v * dt);
+        p.velocity
+            .par_iter_mut()
+            .zip(&old)
+            .for_each(|(v, r)| *v += r.acceleration * half);
+        p.density
+            .par_iter_mut()
+            .zip(&old)
+            .for_each(|(d, r)| *d += r.density_rate * half);
+        p.specific_energy
+            .par_iter_mut()
+            .zip(&old)
+            .for_each(|(e, r)| *e += r.energy_rate * half);
+        p.position
+            .par_iter_mut()
+            .zip(&p.velocity)
+            .for_each(|(x, v)| *x += *v * dt);
         wrap_periodic(&mut p.position, &self.config.boundaries);
         // Predicted state for the evaluation at the new positions.
-        let pv: Vec<DVec3> = p.velocity.par_iter().zip(&old).map(|(v, r)| *v + r.acceleration * half).collect();
-        let pd: Vec<f64> = p.density.par_iter().zip(&old).map(|(d, r)| d + r.density_rate * half).collect();
-        let pe: Vec<f64> = p.specific_energy.par_iter().zip(&old).map(|(e, r)| e + r.energy_rate * half).collect();
+        let pv: Vec<DVec3> = p
+            .velocity
+            .par_iter()
+            .zip(&old)
+            .map(|(v, r)| *v + r.acceleration * half)
+            .collect();
+        let pd: Vec<f64> = p
+            .density
+            .par_iter()
+            .zip(&old)
+            .map(|(d, r)| d + r.density_rate * half)
+            .collect();
+        let pe: Vec<f64> = p
+            .specific_energy
+            .par_iter()
+            .zip(&old)
+            .map(|(e, r)| e + r.energy_rate * half)
+            .collect();
         update_smoothing_lengths(p, &pd, &self.config);
         let view = StateView {
             position: &p.position,
@@ -300,12 +349,27 @@ impl Simulation {
             smoothing_length: &p.smoothing_length,
             material: &p.material,
         };
-        let (new, hits) = evaluate(&self.config, &self.pair_loop, &self.slopes, &view, &mut self.scratch);
+        let (new, hits) = evaluate(
+            &self.config,
+            &self.pair_loop,
+            &self.slopes,
+            &view,
+            &mut self.scratch,
+        );
         self.eos_guard_hits += hits;
         // Final kick.
-        p.velocity.par_iter_mut().zip(&new).for_each(|(v, r)| *v += r.acceleration * half);
-        p.density.par_iter_mut().zip(&new).for_each(|(d, r)| *d += r.density_rate * half);
-        p.specific_energy.par_iter_mut().zip(&new).for_each(|(e, r)| *e += r.energy_rate * half);
+        p.velocity
+            .par_iter_mut()
+            .zip(&new)
+            .for_each(|(v, r)| *v += r.acceleration * half);
+        p.density
+            .par_iter_mut()
+            .zip(&new)
+            .for_each(|(d, r)| *d += r.density_rate * half);
+        p.specific_energy
+            .par_iter_mut()
+            .zip(&new)
+            .for_each(|(e, r)| *e += r.energy_rate * half);
         let pd = p.density.clone();
         update_smoothing_lengths(p, &pd, &self.config);
         self.scratch.rates = new;
@@ -333,7 +397,9 @@ impl Simulation {
     fn check_state(&self) -> Result<(), SolverError> {
         let p = &self.particles;
         let step = self.steps;
-        let bad = (0..p.len()).into_par_iter().find_first(|&i| self.particle_error(i).is_some());
+        let bad = (0..p.len())
+            .into_par_iter()
+            .find_first(|&i| self.particle_error(i).is_some());
         match bad {
             None => Ok(()),
             Some(i) => Err(self.particle_error(i).unwrap_or(SolverError::NonFinite {
@@ -348,9 +414,26 @@ impl Simulation {
     fn particle_error(&self, i: usize) -> Option<SolverError> {
         let p = &self.particles;
         let step = self.steps;
-        let (x, v, rho, e) = (p.position[i], p.velocity[i], p.density[i], p.specific_energy[i]);
-        let nonfinite = |quantity: &'static str, value: f64| SolverError::NonFinite { step, particle: i, quantity, value };
-        for (name, val) in [("x", x.x), ("y", x.y), ("z", x.z), ("vx", v.x), ("vy", v.y), ("vz", v.z)] {
+        let (x, v, rho, e) = (
+            p.position[i],
+            p.velocity[i],
+            p.density[i],
+            p.specific_energy[i],
+        );
+        let nonfinite = |quantity: &'static str, value: f64| SolverError::NonFinite {
+            step,
+            particle: i,
+            quantity,
+            value,
+        };
+        for (name, val) in [
+            ("x", x.x),
+            ("y", x.y),
+            ("z", x.z),
+            ("vx", v.x),
+            ("vy", v.y),
+            ("vz", v.z),
+        ] {
             if !val.is_finite() {
                 return Some(nonfinite(name, val));
             }
@@ -362,16 +445,30 @@ impl Simulation {
             return Some(nonfinite("specific internal energy", e));
         }
         if rho <= 0.0 {
-            return Some(SolverError::NegativeDensity { step, particle: i, value: rho });
+            return Some(SolverError::NegativeDensity {
+                step,
+                particle: i,
+                value: rho,
+            });
         }
         let material = &self.config.materials[p.material[i] as usize];
         if e < -negative_energy_tolerance(material) {
-            return Some(SolverError::NegativeEnergy { step, particle: i, value: e });
+            return Some(SolverError::NegativeEnergy {
+                step,
+                particle: i,
+                value: e,
+            });
         }
-        if let Some((lo, hi)) = self.config.domain {
-            if x.cmplt(lo).any() || x.cmpgt(hi).any() {
-                return Some(SolverError::LeftDomain { step, particle: i, x: x.x, y: x.y, z: x.z });
-            }
+        if let Some((lo, hi)) = self.config.domain
+            && (x.cmplt(lo).any() || x.cmpgt(hi).any())
+        {
+            return Some(SolverError::LeftDomain {
+                step,
+                particle: i,
+                x: x.x,
+                y: x.y,
+                z: x.z,
+            });
         }
         None
     }
@@ -389,7 +486,11 @@ fn negative_energy_tolerance(m: &Material) -> f64 {
 /// h_i = η_h (m_i/ρ_i)^(1/d), capped at `smoothing_length_cap` · h_i(0)
 /// (PHYSICS.md §1.5).
 fn update_smoothing_lengths(p: &mut Particles, density: &[f64], cfg: &SolverConfig) {
-    let (eta, cap, dim) = (cfg.smoothing_length_factor, cfg.smoothing_length_cap, cfg.dimension);
+    let (eta, cap, dim) = (
+        cfg.smoothing_length_factor,
+        cfg.smoothing_length_cap,
+        cfg.dimension,
+    );
     p.smoothing_length
         .par_iter_mut()
         .zip(&p.initial_smoothing_length)
@@ -436,7 +537,12 @@ fn evaluate(
     let density = extend(s.density);
     let mass = extend(s.mass);
     let smoothing_length = extend(s.smoothing_length);
-    let shock_slope = extend(&s.material.iter().map(|&m| slopes[m as usize]).collect::<Vec<_>>());
+    let shock_slope = extend(
+        &s.material
+            .iter()
+            .map(|&m| slopes[m as usize])
+            .collect::<Vec<_>>(),
+    );
     // Stage 3: neighbour search over locals + ghosts.
     scratch.neighbours = build_neighbour_list(&position, &smoothing_length, n, cfg.dimension);
     let fields = PairFields {
@@ -452,11 +558,20 @@ fn evaluate(
     };
     // Stages 4–5: gradients and their halo exchange.
     let grads = if pair_loop.needs_gradients() {
-        let mut gr = gradients(&pair_loop.kernel, cfg.dimension.count(), &fields, &scratch.neighbours);
+        let mut gr = gradients(
+            &pair_loop.kernel,
+            cfg.dimension.count(),
+            &fields,
+            &scratch.neighbours,
+        );
         let images: Vec<Gradients> = (0..g.len())
             .map(|k| {
                 let (t, s) = (g.transform[k], gr[src(k)]);
-                Gradients { pressure: t.vector(s.pressure), velocity: t.tensor(s.velocity), correction: t.tensor(s.correction) }
+                Gradients {
+                    pressure: t.vector(s.pressure),
+                    velocity: t.tensor(s.velocity),
+                    correction: t.tensor(s.correction),
+                }
             })
             .collect();
         gr.extend(images);
@@ -465,5 +580,8 @@ fn evaluate(
         Vec::new()
     };
     // Stage 6: pair rates.
-    (pair_loop.rates(&fields, &scratch.neighbours, &grads), guard_hits)
+    (
+        pair_loop.rates(&fields, &scratch.neighbours, &grads),
+        guard_hits,
+    )
 }

@@ -26,7 +26,10 @@ pub struct SceneError {
 }
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> SceneError {
-    SceneError { field: field.into(), message: message.into() }
+    SceneError {
+        field: field.into(),
+        message: message.into(),
+    }
 }
 
 impl Scene {
@@ -36,10 +39,18 @@ impl Scene {
         let de = serde_norway::Deserializer::from_str(text);
         let mut track = serde_path_to_error::Track::new();
         let tracked = serde_path_to_error::Deserializer::new(de, &mut track);
-        let parsed: Result<Scene, _> = serde_norway::with::singleton_map_recursive::deserialize(tracked);
+        let parsed: Result<Scene, _> =
+            serde_norway::with::singleton_map_recursive::deserialize(tracked);
         let scene = parsed.map_err(|e| {
             let path = track.path().to_string();
-            err(if path == "." { "(root)".to_string() } else { path }, e.to_string())
+            err(
+                if path == "." {
+                    "(root)".to_string()
+                } else {
+                    path
+                },
+                e.to_string(),
+            )
         })?;
         scene.validate()?;
         Ok(scene)
@@ -48,22 +59,47 @@ impl Scene {
     /// Check every range the schema cannot express.
     pub fn validate(&self) -> Result<(), SceneError> {
         let n = &self.numerics;
-        in_range("numerics.smoothing_length_factor", n.smoothing_length_factor, 0.8, 3.0)?;
+        in_range(
+            "numerics.smoothing_length_factor",
+            n.smoothing_length_factor,
+            0.8,
+            3.0,
+        )?;
         in_range("numerics.cfl", n.cfl, 1e-6, 1.0)?;
-        in_range("numerics.smoothing_length_cap", n.smoothing_length_cap, 1.0, 100.0)?;
+        in_range(
+            "numerics.smoothing_length_cap",
+            n.smoothing_length_cap,
+            1.0,
+            100.0,
+        )?;
         if !(n.dt_floor_s >= 0.0) {
-            return Err(err("numerics.dt_floor_s", format!("must be >= 0 s (got {})", n.dt_floor_s)));
+            return Err(err(
+                "numerics.dt_floor_s",
+                format!("must be >= 0 s (got {})", n.dt_floor_s),
+            ));
         }
         positive("end_time_s", self.end_time_s)?;
         for (k, t) in self.output_times_s.iter().enumerate() {
             if !(*t > 0.0 && *t <= self.end_time_s) {
-                return Err(err(format!("output_times_s[{k}]"), format!("must be in (0, end_time_s = {}] s (got {t})", self.end_time_s)));
+                return Err(err(
+                    format!("output_times_s[{k}]"),
+                    format!(
+                        "must be in (0, end_time_s = {}] s (got {t})",
+                        self.end_time_s
+                    ),
+                ));
             }
         }
         if let Some(d) = &self.domain {
             for a in 0..3 {
                 if !(d.min[a] <= d.max[a]) {
-                    return Err(err(format!("domain.max[{a}]"), format!("must be >= domain.min[{a}] = {} (got {})", d.min[a], d.max[a])));
+                    return Err(err(
+                        format!("domain.max[{a}]"),
+                        format!(
+                            "must be >= domain.min[{a}] = {} (got {})",
+                            d.min[a], d.max[a]
+                        ),
+                    ));
                 }
             }
         }
@@ -93,13 +129,22 @@ impl Scene {
                 }
                 BoundarySpec::Periodic { axis, min_m, max_m } => {
                     if !(max_m > min_m) {
-                        return Err(err(format!("{f}.periodic.max_m"), format!("must be > min_m = {min_m} (got {max_m})")));
+                        return Err(err(
+                            format!("{f}.periodic.max_m"),
+                            format!("must be > min_m = {min_m} (got {max_m})"),
+                        ));
                     }
                     *axis
                 }
             };
             if axis.index() >= self.dimension.count() {
-                return Err(err(format!("{f}.axis"), format!("must be one of the scene's {} axes (got {axis:?})", self.dimension.count())));
+                return Err(err(
+                    format!("{f}.axis"),
+                    format!(
+                        "must be one of the scene's {} axes (got {axis:?})",
+                        self.dimension.count()
+                    ),
+                ));
             }
         }
         Ok(())
@@ -108,7 +153,14 @@ impl Scene {
     fn validate_region(&self, f: &str, r: &Region) -> Result<(), SceneError> {
         let Some(material) = self.materials.get(&r.material) else {
             let names: Vec<_> = self.materials.keys().cloned().collect();
-            return Err(err(format!("{f}.material"), format!("must name a material in `materials` ({}); got `{}`", names.join(", "), r.material)));
+            return Err(err(
+                format!("{f}.material"),
+                format!(
+                    "must name a material in `materials` ({}); got `{}`",
+                    names.join(", "),
+                    r.material
+                ),
+            ));
         };
         positive(&format!("{f}.spacing_m"), r.spacing_m)?;
         positive(&format!("{f}.density_kg_m3"), r.density_kg_m3)?;
@@ -116,41 +168,73 @@ impl Scene {
             ShapeSpec::Box { min_m, max_m } => {
                 for a in 0..self.dimension.count() {
                     if !(max_m[a] > min_m[a]) {
-                        return Err(err(format!("{f}.shape.box.max_m[{a}]"), format!("must be > min_m[{a}] = {} (got {})", min_m[a], max_m[a])));
+                        return Err(err(
+                            format!("{f}.shape.box.max_m[{a}]"),
+                            format!("must be > min_m[{a}] = {} (got {})", min_m[a], max_m[a]),
+                        ));
                     }
                 }
             }
-            ShapeSpec::Sphere { radius_m, .. } => positive(&format!("{f}.shape.sphere.radius_m"), radius_m)?,
+            ShapeSpec::Sphere { radius_m, .. } => {
+                positive(&format!("{f}.shape.sphere.radius_m"), radius_m)?
+            }
         }
         match (r.pressure_pa, &r.specific_energy) {
             (Some(_), Some(_)) | (None, None) => {
-                return Err(err(format!("{f}.pressure_pa"), "give exactly one of `pressure_pa` or `specific_energy`"));
+                return Err(err(
+                    format!("{f}.pressure_pa"),
+                    "give exactly one of `pressure_pa` or `specific_energy`",
+                ));
             }
             (Some(p), None) => {
                 finite(&format!("{f}.pressure_pa"), p)?;
                 let e = build_material(material).specific_energy(r.density_kg_m3, p);
                 if !(e >= 0.0) {
-                    return Err(err(format!("{f}.pressure_pa"), format!("gives a negative specific internal energy ({e:e} J/kg) at density {} kg/m^3", r.density_kg_m3)));
+                    return Err(err(
+                        format!("{f}.pressure_pa"),
+                        format!(
+                            "gives a negative specific internal energy ({e:e} J/kg) at density {} kg/m^3",
+                            r.density_kg_m3
+                        ),
+                    ));
                 }
             }
             (None, Some(EnergyField::Uniform(e))) => {
                 if !(*e >= 0.0) {
-                    return Err(err(format!("{f}.specific_energy.uniform"), format!("must be >= 0 J/kg (got {e})")));
+                    return Err(err(
+                        format!("{f}.specific_energy.uniform"),
+                        format!("must be >= 0 J/kg (got {e})"),
+                    ));
                 }
             }
-            (None, Some(EnergyField::GaussianSkin { amplitude_j_kg, radius_m, depth_m, base_j_kg, .. })) => {
+            (
+                None,
+                Some(EnergyField::GaussianSkin {
+                    amplitude_j_kg,
+                    radius_m,
+                    depth_m,
+                    base_j_kg,
+                    ..
+                }),
+            ) => {
                 let g = format!("{f}.specific_energy.gaussian_skin");
                 positive(&format!("{g}.radius_m"), *radius_m)?;
                 positive(&format!("{g}.depth_m"), *depth_m)?;
                 if !(*amplitude_j_kg >= 0.0) || !(*base_j_kg >= 0.0) {
-                    return Err(err(format!("{g}.amplitude_j_kg"), "amplitude_j_kg and base_j_kg must be >= 0 J/kg"));
+                    return Err(err(
+                        format!("{g}.amplitude_j_kg"),
+                        "amplitude_j_kg and base_j_kg must be >= 0 J/kg",
+                    ));
                 }
             }
         }
-        if let VelocityField::Stretch { axis, .. } = r.velocity {
-            if axis.index() >= self.dimension.count() {
-                return Err(err(format!("{f}.velocity.stretch.axis"), format!("must be one of the scene's {} axes", self.dimension.count())));
-            }
+        if let VelocityField::Stretch { axis, .. } = r.velocity
+            && axis.index() >= self.dimension.count()
+        {
+            return Err(err(
+                format!("{f}.velocity.stretch.axis"),
+                format!("must be one of the scene's {} axes", self.dimension.count()),
+            ));
         }
         Ok(())
     }
@@ -159,13 +243,20 @@ impl Scene {
     pub fn build(&self) -> Result<(SolverConfig, Particles), SceneError> {
         let names: Vec<&String> = self.materials.keys().collect();
         let materials: Vec<Material> = self.materials.values().map(build_material).collect();
-        let index: BTreeMap<&String, u16> = names.iter().enumerate().map(|(i, n)| (*n, i as u16)).collect();
+        let index: BTreeMap<&String, u16> = names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (*n, i as u16))
+            .collect();
         let mut particles = Particles::default();
         for (k, r) in self.regions.iter().enumerate() {
             let mat = index[&r.material];
             let region = self.build_region(r, mat, &materials[mat as usize]);
             if region.is_empty() {
-                return Err(err(format!("regions[{k}].shape"), "contains no lattice point at this spacing"));
+                return Err(err(
+                    format!("regions[{k}].shape"),
+                    "contains no lattice point at this spacing",
+                ));
             }
             particles.extend(&region);
         }
@@ -179,7 +270,9 @@ impl Scene {
             gradient_correction: n.gradient_correction,
             cfl: n.cfl,
             boundaries: self.boundaries.iter().map(build_boundary).collect(),
-            domain: self.domain.map(|d| (DVec3::from(d.min), DVec3::from(d.max))),
+            domain: self
+                .domain
+                .map(|d| (DVec3::from(d.min), DVec3::from(d.max))),
             dt_floor_s: n.dt_floor_s,
             smoothing_length_cap: n.smoothing_length_cap,
             materials,
@@ -190,12 +283,21 @@ impl Scene {
     fn build_region(&self, r: &Region, mat: u16, material: &Material) -> Particles {
         let d = self.dimension;
         let shape = match r.shape {
-            ShapeSpec::Box { min_m, max_m } => Shape::Box { min: min_m.into(), max: max_m.into() },
-            ShapeSpec::Sphere { centre_m, radius_m } => Shape::Sphere { centre: centre_m.into(), radius: radius_m },
+            ShapeSpec::Box { min_m, max_m } => Shape::Box {
+                min: min_m.into(),
+                max: max_m.into(),
+            },
+            ShapeSpec::Sphere { centre_m, radius_m } => Shape::Sphere {
+                centre: centre_m.into(),
+                radius: radius_m,
+            },
         };
         let clip = r.clip.unwrap_or_default();
         let keep = |p: DVec3| {
-            (0..d.count()).all(|a| clip.min_m[a].is_none_or(|lo| p[a] >= lo) && clip.max_m[a].is_none_or(|hi| p[a] <= hi))
+            (0..d.count()).all(|a| {
+                clip.min_m[a].is_none_or(|lo| p[a] >= lo)
+                    && clip.max_m[a].is_none_or(|hi| p[a] <= hi)
+            })
         };
         let points = lattice::fill(shape, r.spacing_m, d, keep);
         let mass = r.density_kg_m3 * d.power(r.spacing_m);
@@ -207,7 +309,15 @@ impl Scene {
                 (None, Some(field)) => energy_at(&field, x),
                 (None, None) => 0.0,
             };
-            out.push(x, velocity_at(&r.velocity, x, d), r.density_kg_m3, e, mass, h, mat);
+            out.push(
+                x,
+                velocity_at(&r.velocity, x, d),
+                r.density_kg_m3,
+                e,
+                mass,
+                h,
+                mat,
+            );
         }
         out
     }
@@ -217,12 +327,24 @@ impl Scene {
 pub fn energy_at(field: &EnergyField, x: DVec3) -> f64 {
     match *field {
         EnergyField::Uniform(e) => e,
-        EnergyField::GaussianSkin { base_j_kg, amplitude_j_kg, centre_m, radius_m, depth_m, towards_laser, one_sided } => {
+        EnergyField::GaussianSkin {
+            base_j_kg,
+            amplitude_j_kg,
+            centre_m,
+            radius_m,
+            depth_m,
+            towards_laser,
+            one_sided,
+        } => {
             let rel = x - DVec3::from(centre_m);
             let r = rel.length();
             let radial = (-((r - radius_m) / depth_m).powi(2)).exp();
             let angular = if one_sided {
-                let cos_theta = if r > 0.0 { rel.dot(DVec3::from(towards_laser).normalize()) / r } else { 0.0 };
+                let cos_theta = if r > 0.0 {
+                    rel.dot(DVec3::from(towards_laser).normalize()) / r
+                } else {
+                    0.0
+                };
                 cos_theta.max(0.0)
             } else {
                 1.0
@@ -235,14 +357,25 @@ pub fn energy_at(field: &EnergyField, x: DVec3) -> f64 {
 fn velocity_at(field: &VelocityField, x: DVec3, d: Dimension) -> DVec3 {
     let mut v = match *field {
         VelocityField::Uniform(v) => DVec3::from(v),
-        VelocityField::Stretch { axis, rate_s, centre_m } => {
+        VelocityField::Stretch {
+            axis,
+            rate_s,
+            centre_m,
+        } => {
             let mut v = DVec3::ZERO;
             v[axis.index()] = rate_s * (x[axis.index()] - centre_m);
             v
         }
-        VelocityField::Radial { speed_m_s, centre_m } => {
+        VelocityField::Radial {
+            speed_m_s,
+            centre_m,
+        } => {
             let rel = x - DVec3::from(centre_m);
-            if rel.length() > 0.0 { rel.normalize() * speed_m_s } else { DVec3::ZERO }
+            if rel.length() > 0.0 {
+                rel.normalize() * speed_m_s
+            } else {
+                DVec3::ZERO
+            }
         }
     };
     for a in d.count()..3 {
@@ -272,7 +405,9 @@ fn build_material(m: &MaterialSpec) -> Material {
 
 fn validate_material(f: &str, m: &MaterialSpec) -> Result<(), SceneError> {
     match m {
-        MaterialSpec::IdealGas { gamma } => in_range(&format!("{f}.ideal_gas.gamma"), *gamma, 1.0 + 1e-9, 10.0),
+        MaterialSpec::IdealGas { gamma } => {
+            in_range(&format!("{f}.ideal_gas.gamma"), *gamma, 1.0 + 1e-9, 10.0)
+        }
         MaterialSpec::MieGruneisen(s) => {
             let g = format!("{f}.mie_gruneisen");
             if let Some(v) = s.density_kg_m3 {
@@ -297,8 +432,15 @@ fn validate_material(f: &str, m: &MaterialSpec) -> Result<(), SceneError> {
 
 fn build_boundary(b: &BoundarySpec) -> Boundary {
     match *b {
-        BoundarySpec::Mirror { axis, position_m } => Boundary::Mirror { axis, position: position_m },
-        BoundarySpec::Periodic { axis, min_m, max_m } => Boundary::Periodic { axis, min: min_m, max: max_m },
+        BoundarySpec::Mirror { axis, position_m } => Boundary::Mirror {
+            axis,
+            position: position_m,
+        },
+        BoundarySpec::Periodic { axis, min_m, max_m } => Boundary::Periodic {
+            axis,
+            min: min_m,
+            max: max_m,
+        },
     }
 }
 
@@ -311,9 +453,17 @@ fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), SceneError> {
 }
 
 fn positive(field: &str, v: f64) -> Result<(), SceneError> {
-    if v > 0.0 && v.is_finite() { Ok(()) } else { Err(err(field, format!("must be a finite number > 0 (got {v})"))) }
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(err(field, format!("must be a finite number > 0 (got {v})")))
+    }
 }
 
 fn finite(field: &str, v: f64) -> Result<(), SceneError> {
-    if v.is_finite() { Ok(()) } else { Err(err(field, format!("must be a finite number (got {v})"))) }
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(err(field, format!("must be a finite number (got {v})")))
+    }
 }

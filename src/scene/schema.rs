@@ -1,11 +1,11 @@
 //! The YAML scene schema (serde). Field names carry their SI unit.
 //! See README "Scene files" for the documented schema and examples.
 
+use crate::physics::boundary::Axis;
 use crate::physics::eos::{GruneisenModel, TensionBranch};
 use crate::physics::kernel::{Dimension, KernelKind};
 use crate::physics::rates::{GradientCorrection, Reconstruction};
 use crate::physics::riemann::Impedance;
-use crate::physics::boundary::Axis;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 

@@ -2,13 +2,13 @@
 //! runs the solver and scores the result against `physics::exact`.
 
 use super::{Row, Size, Tolerance, observed_order};
+use crate::output::drifts;
 use crate::physics::eos::MieGruneisen;
 use crate::physics::exact::hugoniot::shock_state;
 use crate::physics::exact::ideal_gas_riemann::{IdealGasRiemann, Primitive};
 use crate::physics::exact::noh::{noh_shock_radius, noh_solution};
 use crate::physics::exact::rarefaction::two_rarefaction as exact_two_rarefaction;
 use crate::physics::{Simulation, SolverConfig};
-use crate::output::drifts;
 use crate::scene::Scene;
 use anyhow::{Context, Result};
 
@@ -42,8 +42,16 @@ pub fn sod(size: Size) -> Result<Vec<Row>> {
     };
     let exact = IdealGasRiemann::solve(
         1.4,
-        Primitive { rho: 1.0, u: 0.0, p: 1.0 },
-        Primitive { rho: 0.125, u: 0.0, p: 0.1 },
+        Primitive {
+            rho: 1.0,
+            u: 0.0,
+            p: 1.0,
+        },
+        Primitive {
+            rho: 0.125,
+            u: 0.0,
+            p: 0.1,
+        },
     )
     .map_err(anyhow::Error::msg)?;
     let mut rows = Vec::new();
@@ -83,10 +91,13 @@ pub fn sod(size: Size) -> Result<Vec<Row>> {
 fn shock_position(x: &[f64], p: &[f64], half: f64) -> Option<f64> {
     let mut idx: Vec<usize> = (0..x.len()).filter(|&i| x[i] > 0.0).collect();
     idx.sort_by(|&a, &b| x[a].total_cmp(&x[b]));
-    idx.windows(2).rev().find(|w| p[w[0]] >= half && p[w[1]] < half).map(|w| {
-        let (a, b) = (w[0], w[1]);
-        x[a] + (half - p[a]) * (x[b] - x[a]) / (p[b] - p[a])
-    })
+    idx.windows(2)
+        .rev()
+        .find(|w| p[w[0]] >= half && p[w[1]] < half)
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            x[a] + (half - p[a]) * (x[b] - x[a]) / (p[b] - p[a])
+        })
 }
 
 /// Tin planar impact at ±500 m/s (PHYSICS.md §4.2): plateau P and ρ and the
@@ -98,17 +109,26 @@ pub fn tin_impact(size: Size) -> Result<Vec<Row>> {
     let mut sim = simulation(&s)?;
     let start = sim.totals();
     let (mut ts, mut xs) = (Vec::new(), Vec::new());
-    for &t in s.output_times_s.iter().chain(std::iter::once(&s.end_time_s)) {
+    for &t in s
+        .output_times_s
+        .iter()
+        .chain(std::iter::once(&s.end_time_s))
+    {
         sim.advance_to(t)?;
         let x: Vec<f64> = sim.particles.position.iter().map(|p| p.x).collect();
-        let xs_t = shock_position(&x, &sim.pressures(), 0.5 * hug.pressure).context("no shock found")?;
+        let xs_t =
+            shock_position(&x, &sim.pressures(), 0.5 * hug.pressure).context("no shock found")?;
         ts.push(t);
         xs.push(xs_t);
     }
     // Lab-frame shock speed from a least-squares line; material frame adds up.
     let k = ts.len() as f64;
     let (mt, mx) = (ts.iter().sum::<f64>() / k, xs.iter().sum::<f64>() / k);
-    let slope = ts.iter().zip(&xs).map(|(t, x)| (t - mt) * (x - mx)).sum::<f64>()
+    let slope = ts
+        .iter()
+        .zip(&xs)
+        .map(|(t, x)| (t - mt) * (x - mx))
+        .sum::<f64>()
         / ts.iter().map(|t| (t - mt) * (t - mt)).sum::<f64>();
     let us = slope + hug.particle_velocity;
     let x_shock = *xs.last().unwrap();
@@ -120,16 +140,33 @@ pub fn tin_impact(size: Size) -> Result<Vec<Row>> {
             ax > 0.25 * x_shock && ax < 0.75 * x_shock
         })
         .collect();
-    let mean = |f: &dyn Fn(usize) -> f64| plateau.iter().map(|&i| f(i)).sum::<f64>() / plateau.len() as f64;
+    let mean = |f: &dyn Fn(usize) -> f64| {
+        plateau.iter().map(|&i| f(i)).sum::<f64>() / plateau.len() as f64
+    };
     let p_mean = mean(&|i| p[i]);
     let rho_mean = mean(&|i| parts.density[i]);
     let n = parts.len();
     let (_, dp, de) = drifts(&start, &sim.totals());
     let acoustic = MieGruneisen::tin().rho0 * MieGruneisen::tin().c0 * hug.particle_velocity;
     Ok(vec![
-        Row::error_at_most("tin_impact plateau P (10.833 GPa)", n, (p_mean - hug.pressure).abs() / hug.pressure, 0.01),
-        Row::error_at_most("tin_impact plateau rho (8099.5 kg/m3)", n, (rho_mean - hug.density).abs() / hug.density, 0.01),
-        Row::error_at_most("tin_impact shock speed (3175 m/s)", n, (us - hug.shock_velocity).abs() / hug.shock_velocity, 0.01),
+        Row::error_at_most(
+            "tin_impact plateau P (10.833 GPa)",
+            n,
+            (p_mean - hug.pressure).abs() / hug.pressure,
+            0.01,
+        ),
+        Row::error_at_most(
+            "tin_impact plateau rho (8099.5 kg/m3)",
+            n,
+            (rho_mean - hug.density).abs() / hug.density,
+            0.01,
+        ),
+        Row::error_at_most(
+            "tin_impact shock speed (3175 m/s)",
+            n,
+            (us - hug.shock_velocity).abs() / hug.shock_velocity,
+            0.01,
+        ),
         Row::error_at_most(
             "tin_impact plateau vs acoustic 8.36 GPa (must differ)",
             n,
@@ -147,7 +184,11 @@ pub fn tin_impact(size: Size) -> Result<Vec<Row>> {
 /// heating) within 5 % of 16 (2D) or 10 % of 64 (3D); L1(ρ) on r < 0.5 with
 /// and without r < 3h reported.
 pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
-    let (text, tol) = if dim == 2 { (NOH_2D, 0.05) } else { (NOH_3D, 0.10) };
+    let (text, tol) = if dim == 2 {
+        (NOH_2D, 0.05)
+    } else {
+        (NOH_3D, 0.10)
+    };
     let scale = match (dim, size) {
         (2, Size::Quick) => 2.0,
         (_, Size::Quick) => 1.6,
@@ -162,22 +203,47 @@ pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
     let p = &sim.particles;
     let post = noh_solution(dim, gamma, t, 0.5 * rs).rho;
     let r: Vec<f64> = p.position.iter().map(|x| x.length()).collect();
-    let shell: Vec<usize> = (0..p.len()).filter(|&i| r[i] > 0.25 * rs && r[i] < 0.75 * rs).collect();
+    let shell: Vec<usize> = (0..p.len())
+        .filter(|&i| r[i] > 0.25 * rs && r[i] < 0.75 * rs)
+        .collect();
     anyhow::ensure!(!shell.is_empty(), "no particles in the post-shock shell");
     let mean = shell.iter().map(|&i| p.density[i]).sum::<f64>() / shell.len() as f64;
-    let h_post = p.smoothing_length.iter().zip(&r).filter(|(_, r)| **r < rs).map(|(h, _)| *h).fold(0.0, f64::max);
+    let h_post = p
+        .smoothing_length
+        .iter()
+        .zip(&r)
+        .filter(|(_, r)| **r < rs)
+        .map(|(h, _)| *h)
+        .fold(0.0, f64::max);
     let l1 = |r_min: f64| {
-        let sel: Vec<usize> = (0..p.len()).filter(|&i| r[i] < 0.5 && r[i] >= r_min).collect();
-        let max_exact = sel.iter().map(|&i| noh_solution(dim, gamma, t, r[i]).rho).fold(0.0, f64::max);
-        sel.iter().map(|&i| (p.density[i] - noh_solution(dim, gamma, t, r[i]).rho).abs()).sum::<f64>()
+        let sel: Vec<usize> = (0..p.len())
+            .filter(|&i| r[i] < 0.5 && r[i] >= r_min)
+            .collect();
+        let max_exact = sel
+            .iter()
+            .map(|&i| noh_solution(dim, gamma, t, r[i]).rho)
+            .fold(0.0, f64::max);
+        sel.iter()
+            .map(|&i| (p.density[i] - noh_solution(dim, gamma, t, r[i]).rho).abs())
+            .sum::<f64>()
             / (sel.len() as f64 * max_exact)
     };
     let name = format!("noh_{dim}d");
     let n = p.len();
     Ok(vec![
-        Row::error_at_most(format!("{name} post-shock rho ({post:.0})"), n, (mean - post).abs() / post, tol),
+        Row::error_at_most(
+            format!("{name} post-shock rho ({post:.0})"),
+            n,
+            (mean - post).abs() / post,
+            tol,
+        ),
         Row::info(format!("{name} L1(rho), r < 0.5"), n, l1(0.0), None),
-        Row::info(format!("{name} L1(rho), 3h < r < 0.5"), n, l1(3.0 * h_post), None),
+        Row::info(
+            format!("{name} L1(rho), 3h < r < 0.5"),
+            n,
+            l1(3.0 * h_post),
+            None,
+        ),
     ])
 }
 
@@ -196,7 +262,10 @@ pub fn two_rarefaction(size: Size) -> Result<Vec<Row>> {
     let mean = sel.iter().map(|&i| p[i]).sum::<f64>() / sel.len() as f64;
     let n = x.len();
     Ok(vec![Row::error_at_most(
-        format!("two_rarefaction centre P ({:.3} GPa)", exact.centre_pressure / 1e9),
+        format!(
+            "two_rarefaction centre P ({:.3} GPa)",
+            exact.centre_pressure / 1e9
+        ),
         n,
         (mean - exact.centre_pressure).abs() / exact.centre_pressure.abs(),
         0.05,

@@ -42,11 +42,25 @@ pub enum Tolerance {
 impl Row {
     /// A row checked against `error ≤ tol`.
     pub fn error_at_most(case: impl Into<String>, particles: usize, error: f64, tol: f64) -> Row {
-        Row { case: case.into(), particles, error, order: None, tolerance: Some(Tolerance::ErrorAtMost(tol)), pass: error <= tol }
+        Row {
+            case: case.into(),
+            particles,
+            error,
+            order: None,
+            tolerance: Some(Tolerance::ErrorAtMost(tol)),
+            pass: error <= tol,
+        }
     }
     /// A row for information only.
     pub fn info(case: impl Into<String>, particles: usize, error: f64, order: Option<f64>) -> Row {
-        Row { case: case.into(), particles, error, order, tolerance: None, pass: true }
+        Row {
+            case: case.into(),
+            particles,
+            error,
+            order,
+            tolerance: None,
+            pass: true,
+        }
     }
 }
 
@@ -70,7 +84,10 @@ pub fn run_case(name: &str, size: Size) -> anyhow::Result<Vec<Row>> {
         "noh_2d" => noh(2, size),
         "noh_3d" => noh(3, size),
         "two_rarefaction" => two_rarefaction(size),
-        _ => anyhow::bail!("unknown verification case `{name}` (known: {})", CASES.join(", ")),
+        _ => anyhow::bail!(
+            "unknown verification case `{name}` (known: {})",
+            CASES.join(", ")
+        ),
     }
 }
 
@@ -87,16 +104,31 @@ pub fn observed_order(n: &[f64], error: &[f64]) -> f64 {
 
 /// Format rows as the table printed by `droplet-rig verify`.
 pub fn format_table(rows: &[Row]) -> String {
-    let mut s = format!("{:<44} {:>9} {:>12} {:>7} {:>14} {:>5}\n", "case", "N", "error", "order", "tolerance", "pass");
+    let mut s = format!(
+        "{:<44} {:>9} {:>12} {:>7} {:>14} {:>5}\n",
+        "case", "N", "error", "order", "tolerance", "pass"
+    );
     for r in rows {
-        let order = r.order.map(|o| format!("{o:.2}")).unwrap_or_else(|| "-".into());
+        let order = r
+            .order
+            .map(|o| format!("{o:.2}"))
+            .unwrap_or_else(|| "-".into());
         let tol = match r.tolerance {
             Some(Tolerance::ErrorAtMost(t)) => format!("<= {t:.1e}"),
             Some(Tolerance::OrderAtLeast(o)) => format!("order >= {o:.2}"),
             None => "info".into(),
         };
-        let pass = if r.tolerance.is_none() { "-" } else if r.pass { "yes" } else { "NO" };
-        s += &format!("{:<44} {:>9} {:>12.4e} {:>7} {:>14} {:>5}\n", r.case, r.particles, r.error, order, tol, pass);
+        let pass = if r.tolerance.is_none() {
+            "-"
+        } else if r.pass {
+            "yes"
+        } else {
+            "NO"
+        };
+        s += &format!(
+            "{:<44} {:>9} {:>12.4e} {:>7} {:>14} {:>5}\n",
+            r.case, r.particles, r.error, order, tol, pass
+        );
     }
     s
 }

@@ -180,16 +180,28 @@ mod tests {
     #[test]
     fn sound_speed_equals_isentropic_finite_difference() {
         for branch in [TensionBranch::SameFormula, TensionBranch::Linear] {
-            for model in [GruneisenModel::RhoGammaConstant, GruneisenModel::GammaConstant] {
+            for model in [
+                GruneisenModel::RhoGammaConstant,
+                GruneisenModel::GammaConstant,
+            ] {
                 let eos = MieGruneisen {
                     tension_branch: branch,
                     gruneisen_model: model,
                     ..MieGruneisen::tin()
                 };
-                for (rho, e) in [(6000.0, 1e4), (6500.0, 3e5), (7500.0, 2e4), (9000.0, 5e5), (12000.0, 1e6)] {
+                for (rho, e) in [
+                    (6000.0, 1e4),
+                    (6500.0, 3e5),
+                    (7500.0, 2e4),
+                    (9000.0, 5e5),
+                    (12000.0, 1e6),
+                ] {
                     let a = eos.state(rho, e).sound_speed;
                     let fd = sound_speed_finite_difference(&eos, rho, e);
-                    assert!((a - fd).abs() / fd < 1e-6, "{branch:?} {model:?} rho={rho}: {a} vs {fd}");
+                    assert!(
+                        (a - fd).abs() / fd < 1e-6,
+                        "{branch:?} {model:?} rho={rho}: {a} vs {fd}"
+                    );
                 }
             }
         }
@@ -205,7 +217,11 @@ mod tests {
         let p_h = eos.rho0 * us * up;
         let rho_h = eos.rho0 * us / (us - up);
         let st = eos.state(rho_h, 0.5 * up * up);
-        assert!((st.pressure - p_h).abs() / p_h < 1e-12, "{} vs {p_h}", st.pressure);
+        assert!(
+            (st.pressure - p_h).abs() / p_h < 1e-12,
+            "{} vs {p_h}",
+            st.pressure
+        );
         assert!((p_h - 10.833e9).abs() < 1e6);
         assert!((st.sound_speed - 3300.8).abs() < 0.5, "{}", st.sound_speed);
     }
@@ -213,7 +229,10 @@ mod tests {
     #[test]
     fn tension_branches_differ_as_documented() {
         let a = MieGruneisen::tin();
-        let b = MieGruneisen { tension_branch: TensionBranch::Linear, ..a };
+        let b = MieGruneisen {
+            tension_branch: TensionBranch::Linear,
+            ..a
+        };
         let rho = a.rho0 / 1.05; // eta = -0.05
         // On the reference curve (e = e_r) P = P_r: -1.780 vs -2.048 GPa.
         assert!((a.state(rho, a.reference_curve(rho).1).pressure + 1.780e9).abs() < 5e6);
@@ -222,7 +241,10 @@ mod tests {
         let rho_sp = a.rho0 / (1.0 + 1.0 / a.s);
         let p_min = a.reference_curve(rho_sp).0;
         assert!((p_min + a.rho0 * a.c0 * a.c0 / (4.0 * a.s)).abs() < 1e3);
-        assert!(a.state(rho_sp, 0.0).guarded, "c floor must be active at the spinodal");
+        assert!(
+            a.state(rho_sp, 0.0).guarded,
+            "c floor must be active at the spinodal"
+        );
     }
 
     #[test]
