@@ -48,20 +48,7 @@ pub fn tin_lattice(n: usize, seed: u64) -> (SolverConfig, Particles) {
             0,
         );
     }
-    let config = SolverConfig {
-        dimension: Dimension::Three,
-        kernel: KernelKind::CubicSpline,
-        smoothing_length_factor: 1.2,
-        reconstruction: Reconstruction::Muscl,
-        impedance: Impedance::Acoustic,
-        gradient_correction: GradientCorrection::PairLine,
-        cfl: 0.3,
-        boundaries: vec![],
-        domain: None,
-        dt_floor_s: 0.0,
-        smoothing_length_cap: 2.0,
-        materials: vec![Material::MieGruneisen(MieGruneisen::tin())],
-    };
+    let config = SolverConfig::new(Dimension::Three, vec![Material::MieGruneisen(MieGruneisen::tin())]);
     (config, p)
 }
 
@@ -147,6 +134,7 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         reconstruction: Reconstruction::FirstOrder,
         impedance: Impedance::Acoustic,
         correction: GradientCorrection::None,
+        strong_compression_fallback: false,
     };
     let muscl = PairLoop {
         reconstruction: Reconstruction::Muscl,

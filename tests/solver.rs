@@ -3,29 +3,14 @@
 
 use droplet_rig::physics::boundary::{Axis, Boundary};
 use droplet_rig::physics::eos::{IdealGas, Material, MieGruneisen};
-use droplet_rig::physics::kernel::{Dimension, KernelKind};
+use droplet_rig::physics::kernel::Dimension;
 use droplet_rig::physics::lattice::{Shape, fill};
 use droplet_rig::physics::particles::Particles;
-use droplet_rig::physics::rates::{GradientCorrection, Reconstruction};
-use droplet_rig::physics::riemann::Impedance;
 use droplet_rig::physics::{Simulation, SolverConfig, SolverError};
 use glam::DVec3;
 
 fn config(dim: Dimension, boundaries: Vec<Boundary>, material: Material) -> SolverConfig {
-    SolverConfig {
-        dimension: dim,
-        kernel: KernelKind::CubicSpline,
-        smoothing_length_factor: 1.2,
-        reconstruction: Reconstruction::Muscl,
-        impedance: Impedance::Acoustic,
-        gradient_correction: GradientCorrection::PairLine,
-        cfl: 0.3,
-        boundaries,
-        domain: None,
-        dt_floor_s: 0.0,
-        smoothing_length_cap: 2.0,
-        materials: vec![material],
-    }
+    SolverConfig { boundaries, dt_floor_s: 0.0, ..SolverConfig::new(dim, vec![material]) }
 }
 
 /// A pseudo-random but deterministic smooth field on [0, 1].
@@ -316,4 +301,37 @@ fn leaving_the_domain_stops_the_run() {
         SolverError::LeftDomain { x, .. } => assert!(x > 0.2),
         other => panic!("unexpected {other}"),
     }
+}
+
+/// Planar Noh (two cold slabs at ±1, γ = 5/3): exact post-shock ρ = 4 with
+/// e = 0.5. Summation density reproduces it; the continuity form
+/// under-compresses across so strong a shock (3.25 measured), which is why
+/// the Noh verification scenes use `density: summation`.
+#[test]
+fn planar_noh_post_shock_state_with_summation_density() {
+    use droplet_rig::physics::solver::DensityModel;
+    let gas = Material::IdealGas(IdealGas { gamma: 5.0 / 3.0 });
+    let dx = 0.01;
+    let run = |density: DensityModel| {
+        let mut p = Particles::default();
+        for x in fill(Shape::Box { min: DVec3::splat(-1.0), max: DVec3::splat(1.0) }, dx, Dimension::One, |_| true) {
+            let v = if x.x < 0.0 { 1.0 } else { -1.0 };
+            p.push(x, DVec3::new(v, 0.0, 0.0), 1.0, 1.5e-12, dx, 1.2 * dx, 0);
+        }
+        let mut cfg = config(Dimension::One, vec![], gas.clone());
+        cfg.impedance = droplet_rig::physics::riemann::Impedance::Shock;
+        cfg.density = density;
+        let mut sim = Simulation::new(cfg, p).unwrap();
+        sim.advance_to(0.6).unwrap();
+        let sel: Vec<usize> = (0..sim.particles.len())
+            .filter(|&i| (0.03..0.15).contains(&sim.particles.position[i].x))
+            .collect();
+        let mean = |f: &[f64]| sel.iter().map(|&i| f[i]).sum::<f64>() / sel.len() as f64;
+        (mean(&sim.particles.density), mean(&sim.particles.specific_energy))
+    };
+    let (rho, e) = run(DensityModel::Summation);
+    assert!((rho - 4.0).abs() < 0.08, "summation: rho = {rho}");
+    assert!((e - 0.5).abs() < 0.01, "summation: e = {e}");
+    let (rho_c, _) = run(DensityModel::Continuity);
+    assert!(rho_c < 3.6, "continuity density is known to under-compress here (got {rho_c})");
 }

@@ -26,12 +26,10 @@ fn two_rarefaction_tension_matches_the_isentrope() {
     assert_case_passes("two_rarefaction");
 }
 
-/// Known failure (issue 2 note): the post-shock Noh density is 12.3 instead
-/// of 16 in 2D (23 % low at N = 7857) and 38 instead of 64 in 3D (40 % low at N = 33512), while the
-/// shock radius, pre-shock density and post-shock energy are right.
+/// Noh post-shock density away from the origin (summation density, shock
+/// impedance; see the case NOTE.md for why).
 #[test]
-#[ignore = "known failure: Noh post-shock density low, see issue 2 note"]
-fn noh_post_shock_density() {
+fn noh_post_shock_density_in_2d_and_3d() {
     assert_case_passes("noh_2d");
     assert_case_passes("noh_3d");
 }

@@ -136,6 +136,9 @@ pub struct PairLoop {
     pub impedance: Impedance,
     /// Kernel-gradient correction.
     pub correction: GradientCorrection,
+    /// Fall back to first order in strong compression, min(c_i, c_j) <
+    /// 3(u_i − u_j) (PySPH I02 switch).
+    pub strong_compression_fallback: bool,
 }
 
 impl PairLoop {
@@ -182,6 +185,28 @@ pub fn gradients(
             g.pressure = g.correction * g.pressure;
             g.velocity *= g.correction;
             g
+        })
+        .collect()
+}
+
+/// Summation density ρ_i = m_i W(0, h_i) + Σ_j m_j W(r_ij, h_ij) of the
+/// locals (Monaghan 1992, Eq. 2.8, with the symmetrised h_ij).
+pub fn summation_density(
+    kernel: &Kernel,
+    position: &[DVec3],
+    mass: &[f64],
+    h: &[f64],
+    n_local: usize,
+    nl: &NeighbourList,
+) -> Vec<f64> {
+    (0..n_local)
+        .into_par_iter()
+        .map(|i| {
+            let own = mass[i] * kernel.value(0.0, h[i]);
+            nl.of(i).iter().fold(own, |acc, &j| {
+                let j = j as usize;
+                acc + mass[j] * kernel.value((position[j] - position[i]).length(), 0.5 * (h[i] + h[j]))
+            })
         })
         .collect()
 }
@@ -263,7 +288,7 @@ impl PairLoop {
                 shock_slope: f.shock_slope[j],
             };
             if muscl {
-                reconstruct(&mut left, &mut right, &grad[i], &grad[j], rij, e);
+                reconstruct(&mut left, &mut right, &grad[i], &grad[j], rij, e, self.strong_compression_fallback);
             }
             let c = riemann::solve(&left, &right, self.impedance);
             let rel = ui - c.velocity;
@@ -282,12 +307,15 @@ impl PairLoop {
 
 /// Limited extrapolation of P and u_n from both particles to the pair
 /// midpoint: f_i^R = f_i + minmod((∇f)_i·r_ij, Δ)/2, f_j^L = f_j −
-/// minmod((∇f)_j·r_ij, Δ)/2 with Δ = f_j − f_i. First order in strong
-/// compression, min(c_i, c_j) < 3(u_i − u_j) (PySPH I02 switch), and for
-/// u_n when the two slopes disagree in sign.
+/// minmod((∇f)_j·r_ij, Δ)/2 with Δ = f_j − f_i; u_n stays first order when
+/// the two slopes disagree in sign. With `fallback`, first order in strong
+/// compression, min(c_i, c_j) < 3(u_i − u_j) (PySPH I02 switch). The switch
+/// is off by default: in cold gas (c ≈ 0) it fires on every converging pair,
+/// and the first-order pre-shock flow heats spuriously (Noh 3D post-shock ρ
+/// 34 % low with it, 4.7 % without, quick size).
 #[inline]
-fn reconstruct(l: &mut Side, r: &mut Side, gi: &Gradients, gj: &Gradients, rij: DVec3, e: DVec3) {
-    if l.sound_speed.min(r.sound_speed) < 3.0 * (l.velocity - r.velocity) {
+fn reconstruct(l: &mut Side, r: &mut Side, gi: &Gradients, gj: &Gradients, rij: DVec3, e: DVec3, fallback: bool) {
+    if fallback && l.sound_speed.min(r.sound_speed) < 3.0 * (l.velocity - r.velocity) {
         return;
     }
     let dp = r.pressure - l.pressure;

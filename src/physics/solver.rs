@@ -20,7 +20,7 @@ use super::eos::{EquationOfState, Material};
 use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
 use super::neighbors::{NeighbourList, build_neighbour_list};
 use super::particles::Particles;
-use super::rates::{
+use super::rates::{summation_density, 
     GradientCorrection, Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients,
 };
 use super::riemann::Impedance;
@@ -42,6 +42,10 @@ pub struct SolverConfig {
     pub impedance: Impedance,
     /// Kernel-gradient correction.
     pub gradient_correction: GradientCorrection,
+    /// How density is obtained.
+    pub density: DensityModel,
+    /// MUSCL falls back to first order in strong compression (PySPH I02).
+    pub strong_compression_fallback: bool,
     /// Courant number C in dt = C h / v_sig.
     pub cfl: f64,
     /// Mirror and periodic boundaries (free surface elsewhere).
@@ -54,6 +58,44 @@ pub struct SolverConfig {
     pub smoothing_length_cap: f64,
     /// Material table indexed by `Particles::material`.
     pub materials: Vec<Material>,
+}
+
+impl SolverConfig {
+    /// The default numerics (also those of a scene without `numerics`):
+    /// cubic spline, h = 1.2 dx, MUSCL, acoustic impedance, pair-line
+    /// correction, continuity density, C = 0.3, h cap 2 h0, no boundaries.
+    pub fn new(dimension: Dimension, materials: Vec<Material>) -> Self {
+        SolverConfig {
+            dimension,
+            kernel: KernelKind::CubicSpline,
+            smoothing_length_factor: 1.2,
+            reconstruction: Reconstruction::Muscl,
+            impedance: Impedance::Acoustic,
+            gradient_correction: GradientCorrection::PairLine,
+            density: DensityModel::Continuity,
+            strong_compression_fallback: false,
+            cfl: 0.3,
+            boundaries: Vec::new(),
+            domain: None,
+            dt_floor_s: 1e-30,
+            smoothing_length_cap: 2.0,
+            materials,
+        }
+    }
+}
+
+/// How particle densities are obtained.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DensityModel {
+    /// dρ_i/dt = 2ρ_i Σ_j (m_j/ρ_j)(u_i − U*)|W'| (PHYSICS.md §1.3). No mass
+    /// appears across free surfaces or cracks: the droplet's choice.
+    Continuity,
+    /// ρ_i = Σ_j m_j W(r_ij, h_ij) (self term included), from the particle
+    /// positions. Consistent with the particle volumes behind strong shocks,
+    /// where the continuity form under-compresses (Noh: 3.25 instead of 4 in
+    /// 1D), but it has a kernel deficit at free surfaces. For gases.
+    Summation,
 }
 
 /// Why a run stopped. Each names the particle, the step and the quantity.
@@ -169,6 +211,29 @@ struct StateView<'a> {
     material: &'a [u16],
 }
 
+impl<'a> StateView<'a> {
+    fn of(p: &'a Particles) -> Self {
+        StateView {
+            position: &p.position,
+            velocity: &p.velocity,
+            density: &p.density,
+            energy: &p.specific_energy,
+            mass: &p.mass,
+            smoothing_length: &p.smoothing_length,
+            material: &p.material,
+        }
+    }
+}
+
+/// Half kick: v += a·dt, e += ė·dt and (continuity model) ρ += ρ̇·dt.
+fn kick(p: &mut Particles, rates: &[ParticleRates], dt: f64, density: bool) {
+    p.velocity.par_iter_mut().zip(rates).for_each(|(v, r)| *v += r.acceleration * dt);
+    p.specific_energy.par_iter_mut().zip(rates).for_each(|(e, r)| *e += r.energy_rate * dt);
+    if density {
+        p.density.par_iter_mut().zip(rates).for_each(|(d, r)| *d += r.density_rate * dt);
+    }
+}
+
 impl Simulation {
     /// Set up a run and evaluate the initial rates.
     pub fn new(config: SolverConfig, particles: Particles) -> Result<Self, SolverError> {
@@ -177,6 +242,7 @@ impl Simulation {
             reconstruction: config.reconstruction,
             impedance: config.impedance,
             correction: config.gradient_correction,
+            strong_compression_fallback: config.strong_compression_fallback,
         };
         let slopes = config.materials.iter().map(|m| m.shock_slope()).collect();
         let mut sim = Simulation {
@@ -190,26 +256,18 @@ impl Simulation {
             scratch: Scratch::default(),
         };
         sim.check_state()?;
-        let p = &sim.particles;
-        let view = StateView {
-            position: &p.position,
-            velocity: &p.velocity,
-            density: &p.density,
-            energy: &p.specific_energy,
-            mass: &p.mass,
-            smoothing_length: &p.smoothing_length,
-            material: &p.material,
-        };
-        let (rates, hits) = evaluate(
-            &sim.config,
-            &sim.pair_loop,
-            &sim.slopes,
-            &view,
-            &mut sim.scratch,
-        );
-        sim.scratch.rates = rates;
-        sim.eos_guard_hits += hits;
+        let ev = evaluate(&sim.config, &sim.pair_loop, &sim.slopes, &StateView::of(&sim.particles), &mut sim.scratch);
+        sim.absorb(ev);
         Ok(sim)
+    }
+
+    /// Keep an evaluation's rates, guard count and (summation) densities.
+    fn absorb(&mut self, ev: Evaluation) {
+        self.scratch.rates = ev.rates;
+        self.eos_guard_hits += ev.guard_hits;
+        if let Some(d) = ev.density {
+            self.particles.density = d;
+        }
     }
 
     /// The configuration.
@@ -301,78 +359,24 @@ impl Simulation {
         }
         let half = 0.5 * dt;
         let old = std::mem::take(&mut self.scratch.rates);
+        let summation = self.config.density == DensityModel::Summation;
         let p = &mut self.particles;
-        // Kick and drift.
-        p.velocity
-            .par_iter_mut()
-            .zip(&old)
-            .for_each(|(v, r)| *v += r.acceleration * half);
-        p.density
-            .par_iter_mut()
-            .zip(&old)
-            .for_each(|(d, r)| *d += r.density_rate * half);
-        p.specific_energy
-            .par_iter_mut()
-            .zip(&old)
-            .for_each(|(e, r)| *e += r.energy_rate * half);
-        p.position
-            .par_iter_mut()
-            .zip(&p.velocity)
-            .for_each(|(x, v)| *x += *v * dt);
+        kick(p, &old, half, !summation);
+        p.position.par_iter_mut().zip(&p.velocity).for_each(|(x, v)| *x += *v * dt);
         wrap_periodic(&mut p.position, &self.config.boundaries);
         // Predicted state for the evaluation at the new positions.
-        let pv: Vec<DVec3> = p
-            .velocity
-            .par_iter()
-            .zip(&old)
-            .map(|(v, r)| *v + r.acceleration * half)
-            .collect();
-        let pd: Vec<f64> = p
-            .density
-            .par_iter()
-            .zip(&old)
-            .map(|(d, r)| d + r.density_rate * half)
-            .collect();
-        let pe: Vec<f64> = p
-            .specific_energy
-            .par_iter()
-            .zip(&old)
-            .map(|(e, r)| e + r.energy_rate * half)
-            .collect();
-        update_smoothing_lengths(p, &pd, &self.config);
-        let view = StateView {
-            position: &p.position,
-            velocity: &pv,
-            density: &pd,
-            energy: &pe,
-            mass: &p.mass,
-            smoothing_length: &p.smoothing_length,
-            material: &p.material,
-        };
-        let (new, hits) = evaluate(
-            &self.config,
-            &self.pair_loop,
-            &self.slopes,
-            &view,
-            &mut self.scratch,
-        );
-        self.eos_guard_hits += hits;
-        // Final kick.
-        p.velocity
-            .par_iter_mut()
-            .zip(&new)
-            .for_each(|(v, r)| *v += r.acceleration * half);
-        p.density
-            .par_iter_mut()
-            .zip(&new)
-            .for_each(|(d, r)| *d += r.density_rate * half);
-        p.specific_energy
-            .par_iter_mut()
-            .zip(&new)
-            .for_each(|(e, r)| *e += r.energy_rate * half);
-        let pd = p.density.clone();
-        update_smoothing_lengths(p, &pd, &self.config);
-        self.scratch.rates = new;
+        let mut predicted = p.clone();
+        kick(&mut predicted, &old, half, !summation);
+        update_smoothing_lengths(p, &predicted.density, &self.config);
+        predicted.smoothing_length.clone_from(&p.smoothing_length);
+        let ev = evaluate(&self.config, &self.pair_loop, &self.slopes, &StateView::of(&predicted), &mut self.scratch);
+        // Final kick with the new rates.
+        kick(&mut self.particles, &ev.rates, half, !summation);
+        self.absorb(ev);
+        let p = &mut self.particles;
+        let density = std::mem::take(&mut p.density);
+        update_smoothing_lengths(p, &density, &self.config);
+        p.density = density;
         self.steps += 1;
         self.time_s += dt;
         self.check_state()?;
@@ -499,26 +503,26 @@ fn update_smoothing_lengths(p: &mut Particles, density: &[f64], cfg: &SolverConf
         .for_each(|(((h, h0), m), rho)| *h = (eta * dim.root(m / rho)).min(cap * h0));
 }
 
-/// One rate evaluation: EOS, halo exchange, neighbours, gradients, pair loop.
-/// Returns the rates of the locals and the number of guarded EOS calls.
+/// What one evaluation produces.
+struct Evaluation {
+    rates: Vec<ParticleRates>,
+    guard_hits: u64,
+    /// Summation densities of the locals (with `DensityModel::Summation`).
+    density: Option<Vec<f64>>,
+}
+
+/// One rate evaluation, in fixed stages: halo exchange of positions →
+/// neighbour search over locals + ghosts → (summation density) → EOS →
+/// halo exchange of fields → gradients → gradient halo exchange → pair rates.
 fn evaluate(
     cfg: &SolverConfig,
     pair_loop: &PairLoop,
     slopes: &[f64],
     s: &StateView,
     scratch: &mut Scratch,
-) -> (Vec<ParticleRates>, u64) {
+) -> Evaluation {
     let n = s.position.len();
-    // Stage 1: EOS on locals.
-    let eos: Vec<(f64, f64, bool)> = (0..n)
-        .into_par_iter()
-        .map(|i| {
-            let st = cfg.materials[s.material[i] as usize].state(s.density[i], s.energy[i]);
-            (st.pressure, st.sound_speed, st.guarded)
-        })
-        .collect();
-    let guard_hits = eos.iter().filter(|t| t.2).count() as u64;
-    // Stage 2: halo exchange (ghost images of locals near mirror/periodic boundaries).
+    // Stage 1: halo exchange of positions (ghost images near mirror/periodic boundaries).
     let h_max = s.smoothing_length.iter().cloned().fold(0.0, f64::max);
     scratch.ghosts = build_ghosts(s.position, &cfg.boundaries, SUPPORT * h_max);
     let g = &scratch.ghosts;
@@ -530,21 +534,30 @@ fn evaluate(
     };
     let mut position = s.position.to_vec();
     position.extend_from_slice(&g.position);
+    let mass = extend(s.mass);
+    let smoothing_length = extend(s.smoothing_length);
+    // Stage 2: neighbour search over locals + ghosts.
+    scratch.neighbours = build_neighbour_list(&position, &smoothing_length, n, cfg.dimension);
+    // Stage 3: density (summation model only).
+    let summed = (cfg.density == DensityModel::Summation)
+        .then(|| summation_density(&pair_loop.kernel, &position, &mass, &smoothing_length, n, &scratch.neighbours));
+    let local_density = summed.as_deref().unwrap_or(s.density);
+    // Stage 4: EOS on locals.
+    let eos: Vec<(f64, f64, bool)> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let st = cfg.materials[s.material[i] as usize].state(local_density[i], s.energy[i]);
+            (st.pressure, st.sound_speed, st.guarded)
+        })
+        .collect();
+    let guard_hits = eos.iter().filter(|t| t.2).count() as u64;
+    // Stage 5: halo exchange of fields.
     let mut velocity = s.velocity.to_vec();
     velocity.extend((0..g.len()).map(|k| g.transform[k].vector(s.velocity[src(k)])));
     let pressure = extend(&eos.iter().map(|t| t.0).collect::<Vec<_>>());
     let sound_speed = extend(&eos.iter().map(|t| t.1).collect::<Vec<_>>());
-    let density = extend(s.density);
-    let mass = extend(s.mass);
-    let smoothing_length = extend(s.smoothing_length);
-    let shock_slope = extend(
-        &s.material
-            .iter()
-            .map(|&m| slopes[m as usize])
-            .collect::<Vec<_>>(),
-    );
-    // Stage 3: neighbour search over locals + ghosts.
-    scratch.neighbours = build_neighbour_list(&position, &smoothing_length, n, cfg.dimension);
+    let density = extend(local_density);
+    let shock_slope = extend(&s.material.iter().map(|&m| slopes[m as usize]).collect::<Vec<_>>());
     let fields = PairFields {
         n_local: n,
         position: &position,
@@ -556,14 +569,9 @@ fn evaluate(
         smoothing_length: &smoothing_length,
         shock_slope: &shock_slope,
     };
-    // Stages 4–5: gradients and their halo exchange.
+    // Stages 6–7: gradients and their halo exchange.
     let grads = if pair_loop.needs_gradients() {
-        let mut gr = gradients(
-            &pair_loop.kernel,
-            cfg.dimension.count(),
-            &fields,
-            &scratch.neighbours,
-        );
+        let mut gr = gradients(&pair_loop.kernel, cfg.dimension.count(), &fields, &scratch.neighbours);
         let images: Vec<Gradients> = (0..g.len())
             .map(|k| {
                 let (t, s) = (g.transform[k], gr[src(k)]);
@@ -579,9 +587,6 @@ fn evaluate(
     } else {
         Vec::new()
     };
-    // Stage 6: pair rates.
-    (
-        pair_loop.rates(&fields, &scratch.neighbours, &grads),
-        guard_hits,
-    )
+    // Stage 8: pair rates.
+    Evaluation { rates: pair_loop.rates(&fields, &scratch.neighbours, &grads), guard_hits, density: summed }
 }

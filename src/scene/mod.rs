@@ -268,6 +268,8 @@ impl Scene {
             reconstruction: n.reconstruction,
             impedance: n.impedance,
             gradient_correction: n.gradient_correction,
+            density: n.density,
+            strong_compression_fallback: n.strong_compression_fallback,
             cfl: n.cfl,
             boundaries: self.boundaries.iter().map(build_boundary).collect(),
             domain: self

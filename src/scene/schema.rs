@@ -6,6 +6,7 @@ use crate::physics::eos::{GruneisenModel, TensionBranch};
 use crate::physics::kernel::{Dimension, KernelKind};
 use crate::physics::rates::{GradientCorrection, Reconstruction};
 use crate::physics::riemann::Impedance;
+use crate::physics::solver::{DensityModel, SolverConfig};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -54,6 +55,10 @@ pub struct Numerics {
     pub impedance: Impedance,
     /// none or pair_line.
     pub gradient_correction: GradientCorrection,
+    /// continuity or summation.
+    pub density: DensityModel,
+    /// MUSCL falls back to first order in strong compression (PySPH I02 switch).
+    pub strong_compression_fallback: bool,
     /// Courant number (0 < C ≤ 1).
     pub cfl: f64,
     /// Minimum time step before the run is stopped (s).
@@ -63,16 +68,20 @@ pub struct Numerics {
 }
 
 impl Default for Numerics {
+    /// The solver's own defaults (`SolverConfig::new`).
     fn default() -> Self {
+        let c = SolverConfig::new(Dimension::One, Vec::new());
         Numerics {
-            kernel: KernelKind::CubicSpline,
-            smoothing_length_factor: 1.2,
-            reconstruction: Reconstruction::Muscl,
-            impedance: Impedance::Acoustic,
-            gradient_correction: GradientCorrection::PairLine,
-            cfl: 0.3,
-            dt_floor_s: 1e-30,
-            smoothing_length_cap: 2.0,
+            kernel: c.kernel,
+            smoothing_length_factor: c.smoothing_length_factor,
+            reconstruction: c.reconstruction,
+            impedance: c.impedance,
+            gradient_correction: c.gradient_correction,
+            density: c.density,
+            strong_compression_fallback: c.strong_compression_fallback,
+            cfl: c.cfl,
+            dt_floor_s: c.dt_floor_s,
+            smoothing_length_cap: c.smoothing_length_cap,
         }
     }
 }

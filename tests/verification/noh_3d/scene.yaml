@@ -9,6 +9,7 @@ numerics:
   smoothing_length_factor: 1.2
   reconstruction: muscl
   impedance: shock
+  density: summation
   cfl: 0.3
 boundaries:
   - mirror: {axis: x, position_m: 0.0}
