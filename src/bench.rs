@@ -11,7 +11,7 @@ use crate::physics::kernel::{Dimension, Kernel, KernelKind};
 use crate::physics::lattice::{Shape, fill};
 use crate::physics::neighbors::build_neighbour_list;
 use crate::physics::particles::Particles;
-use crate::physics::rates::{GradientCorrection, PairFields, PairLoop, Reconstruction, gradients};
+use crate::physics::rates::{PairParticle, GradientCorrection, PairFields, PairLoop, Reconstruction, gradients};
 use crate::physics::riemann::Impedance;
 use crate::physics::{Simulation, SolverConfig};
 use glam::DVec3;
@@ -65,6 +65,8 @@ pub struct BenchResult {
     pub neighbour_search_s: f64,
     /// Pair loop, first order without correction: one rates pass (s).
     pub pair_loop_first_order_s: f64,
+    /// The gradient pass alone (∇P, ∇v, correction matrix) (s).
+    pub gradient_pass_s: f64,
     /// Pair loop with MUSCL reconstruction and pair-line gradient
     /// correction, the solver default (gradient pass + rates) (s).
     pub pair_loop_muscl_s: f64,
@@ -94,16 +96,6 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
     let np = particles.len();
     let kernel = Kernel::new(KernelKind::CubicSpline, Dimension::Three);
     let eos = MieGruneisen::tin();
-    let (pressure, sound_speed): (Vec<f64>, Vec<f64>) = particles
-        .density
-        .iter()
-        .zip(&particles.specific_energy)
-        .map(|(r, e)| {
-            let s = eos.state(*r, *e);
-            (s.pressure, s.sound_speed)
-        })
-        .unzip();
-    let slopes = vec![eos.s; np];
     let mut nl = build_neighbour_list(
         &particles.position,
         &particles.smoothing_length,
@@ -118,17 +110,22 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
             Dimension::Three,
         );
     });
-    let fields = PairFields {
-        n_local: np,
-        position: &particles.position,
-        velocity: &particles.velocity,
-        density: &particles.density,
-        pressure: &pressure,
-        sound_speed: &sound_speed,
-        mass: &particles.mass,
-        smoothing_length: &particles.smoothing_length,
-        shock_slope: &slopes,
-    };
+    let records: Vec<PairParticle> = (0..np)
+        .map(|i| {
+            let st = eos.state(particles.density[i], particles.specific_energy[i]);
+            PairParticle {
+                position: particles.position[i],
+                velocity: particles.velocity[i],
+                density: particles.density[i],
+                pressure: st.pressure,
+                sound_speed: st.sound_speed,
+                mass: particles.mass[i],
+                smoothing_length: particles.smoothing_length[i],
+                shock_slope: eos.s,
+            }
+        })
+        .collect();
+    let fields = PairFields { n_local: np, particles: &records };
     let first = PairLoop {
         kernel,
         reconstruction: Reconstruction::FirstOrder,
@@ -144,6 +141,9 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
     let pair_loop_first_order_s = best(repeats, clock, || {
         std::hint::black_box(first.rates(&fields, &nl, &[]));
     });
+    let gradient_pass_s = best(repeats, clock, || {
+        std::hint::black_box(gradients(&kernel, 3, &fields, &nl));
+    });
     let pair_loop_muscl_s = best(repeats, clock, || {
         let g = gradients(&kernel, 3, &fields, &nl);
         std::hint::black_box(muscl.rates(&fields, &nl, &g));
@@ -158,6 +158,7 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         neighbours_per_particle: nl.pair_count() as f64 / np as f64,
         neighbour_search_s,
         pair_loop_first_order_s,
+        gradient_pass_s,
         pair_loop_muscl_s,
         step_s,
         particle_updates_per_s: np as f64 / step_s,

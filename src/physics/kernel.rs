@@ -145,11 +145,11 @@ impl Kernel {
         }
         let df = match (self.kind, self.dim) {
             (KernelKind::CubicSpline, _) => {
-                if q < 1.0 {
-                    -3.0 * q + 2.25 * q * q
-                } else {
-                    -0.75 * (2.0 - q) * (2.0 - q)
-                }
+                // Both branches evaluated and selected: q < 1 is unpredictable
+                // across a neighbour list.
+                let inner = -3.0 * q + 2.25 * q * q;
+                let outer = -0.75 * (2.0 - q) * (2.0 - q);
+                if q < 1.0 { inner } else { outer }
             }
             (KernelKind::WendlandC2, Dimension::One) => -3.0 * q * (1.0 - 0.5 * q).powi(2),
             (KernelKind::WendlandC2, _) => -5.0 * q * (1.0 - 0.5 * q).powi(3),

@@ -13,5 +13,6 @@ pub mod particles;
 pub mod rates;
 pub mod riemann;
 pub mod solver;
+pub mod sym_tensor;
 
 pub use solver::{ConservedTotals, Simulation, SolverConfig, SolverError};

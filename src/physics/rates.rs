@@ -18,6 +18,8 @@
 use super::kernel::Kernel;
 use super::neighbors::NeighbourList;
 use super::riemann::{self, Impedance, Side};
+use super::boundary::GhostTransform;
+use super::sym_tensor::{SymTensor, monomials};
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -34,47 +36,64 @@ pub enum Reconstruction {
     Muscl,
 }
 
-/// Fields of local particles followed by ghosts, as the pair loop reads them.
-pub struct PairFields<'a> {
-    /// Number of local particles (the first entries of every slice).
-    pub n_local: usize,
-    /// Positions (m).
-    pub position: &'a [DVec3],
-    /// Velocities (m/s).
-    pub velocity: &'a [DVec3],
-    /// Densities (kg/m³).
-    pub density: &'a [f64],
-    /// Pressures (Pa).
-    pub pressure: &'a [f64],
-    /// Sound speeds (m/s).
-    pub sound_speed: &'a [f64],
-    /// Masses (kg).
-    pub mass: &'a [f64],
-    /// Smoothing lengths (m).
-    pub smoothing_length: &'a [f64],
-    /// Us–up slope of each particle's material.
-    pub shock_slope: &'a [f64],
+/// What the pair loop reads of one particle (local or ghost), packed in one
+/// record so that a neighbour costs one or two cache lines, not eight.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PairParticle {
+    /// Position (m).
+    pub position: DVec3,
+    /// Velocity (m/s).
+    pub velocity: DVec3,
+    /// Density (kg/m³).
+    pub density: f64,
+    /// Pressure (Pa).
+    pub pressure: f64,
+    /// Sound speed (m/s).
+    pub sound_speed: f64,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Smoothing length (m).
+    pub smoothing_length: f64,
+    /// Us–up slope of the particle's material.
+    pub shock_slope: f64,
 }
 
-/// Pressure gradient, velocity gradient G_ab = ∂v_a/∂x_b, and the
-/// kernel-gradient correction matrix of one particle.
+/// Local particles followed by ghosts, as the pair loop reads them.
+pub struct PairFields<'a> {
+    /// Number of local particles (the first records).
+    pub n_local: usize,
+    /// Locals, then ghosts.
+    pub particles: &'a [PairParticle],
+}
+
+/// Pressure gradient, strain rate (symmetric part of G_ab = ∂v_a/∂x_b) and
+/// kernel-gradient correction matrix of one particle. The pair loop reads
+/// only quadratic forms of the two tensors (e·G·e = e·S·e), so only their
+/// symmetric parts are kept.
 #[derive(Clone, Copy, Debug)]
 pub struct Gradients {
     /// ∇P (Pa/m).
     pub pressure: DVec3,
-    /// ∇v (1/s).
-    pub velocity: DMat3,
-    /// L_i = [Σ_j (m_j/ρ_j) ∇_i W_ij ⊗ (x_j − x_i)]⁻¹ (identity where not
-    /// invertible or not used).
-    pub correction: DMat3,
+    /// S = sym(∇v) (1/s).
+    pub strain_rate: SymTensor,
+    /// L_i = [Σ_j (m_j/ρ_j) ∇_i W_ij ⊗ (x_j − x_i)]⁻¹ (symmetric because
+    /// ∇_i W_ij ∥ x_j − x_i; identity where not invertible).
+    pub correction: SymTensor,
 }
 
 impl Default for Gradients {
     fn default() -> Self {
+        Gradients { pressure: DVec3::ZERO, strain_rate: SymTensor::ZERO, correction: SymTensor::IDENTITY }
+    }
+}
+
+impl Gradients {
+    /// Image under a ghost transform.
+    pub fn image(&self, t: &GhostTransform) -> Gradients {
         Gradients {
-            pressure: DVec3::ZERO,
-            velocity: DMat3::ZERO,
-            correction: DMat3::IDENTITY,
+            pressure: t.vector(self.pressure),
+            strain_rate: self.strain_rate.reflect(t.sign),
+            correction: self.correction.reflect(t.sign),
         }
     }
 }
@@ -151,76 +170,63 @@ impl PairLoop {
 
 /// SPH gradient estimates ∇f_i = L_i Σ_j (m_j/ρ_j)(f_j − f_i) ∇_i W_ij for P
 /// and v, with the correction matrix L_i (identity in `dim` > used axes).
-pub fn gradients(
-    kernel: &Kernel,
-    dim: usize,
-    f: &PairFields,
-    nl: &NeighbourList,
-) -> Vec<Gradients> {
+pub fn gradients(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
+    let ps = f.particles;
     (0..f.n_local)
         .into_par_iter()
         .map(|i| {
-            let mut g = Gradients {
-                correction: DMat3::ZERO,
-                ..Default::default()
-            };
-            let (xi, hi) = (f.position[i], f.smoothing_length[i]);
+            let pi = &ps[i];
+            let (mut gp, mut gv, mut m) = (DVec3::ZERO, DMat3::ZERO, DMat3::ZERO);
             for &j in nl.of(i) {
-                let j = j as usize;
-                let rij = f.position[j] - xi;
+                let pj = &ps[j as usize];
+                let rij = pj.position - pi.position;
                 let r = rij.length();
                 if r == 0.0 {
                     continue;
                 }
-                let dw = -kernel.derivative(r, 0.5 * (hi + f.smoothing_length[j]));
-                let grad_w = rij * (dw / r);
-                let vol = f.mass[j] / f.density[j];
-                g.pressure += grad_w * (vol * (f.pressure[j] - f.pressure[i]));
-                let dv = (f.velocity[j] - f.velocity[i]) * vol;
-                g.velocity += DMat3::from_cols(dv * grad_w.x, dv * grad_w.y, dv * grad_w.z);
-                let dx = rij * vol;
-                g.correction += DMat3::from_cols(dx * grad_w.x, dx * grad_w.y, dx * grad_w.z);
+                let dw = -kernel.derivative(r, 0.5 * (pi.smoothing_length + pj.smoothing_length));
+                let vol = pj.mass / pj.density;
+                let grad_w = rij * (vol * dw / r);
+                gp += grad_w * (pj.pressure - pi.pressure);
+                let dv = pj.velocity - pi.velocity;
+                gv += DMat3::from_cols(dv * grad_w.x, dv * grad_w.y, dv * grad_w.z);
+                m += DMat3::from_cols(rij * grad_w.x, rij * grad_w.y, rij * grad_w.z);
             }
-            g.correction = invert_in_dims(g.correction, dim);
-            g.pressure = g.correction * g.pressure;
-            g.velocity *= g.correction;
-            g
+            let l = invert_in_dims(m, dim);
+            Gradients {
+                pressure: l * gp,
+                strain_rate: SymTensor::symmetric_part(gv * l),
+                correction: SymTensor::symmetric_part(l),
+            }
         })
         .collect()
 }
 
 /// Summation density ρ_i = m_i W(0, h_i) + Σ_j m_j W(r_ij, h_ij) of the
-/// locals (Monaghan 1992, Eq. 2.8, with the symmetrised h_ij).
-pub fn summation_density(
-    kernel: &Kernel,
-    position: &[DVec3],
-    mass: &[f64],
-    h: &[f64],
-    n_local: usize,
-    nl: &NeighbourList,
-) -> Vec<f64> {
-    (0..n_local)
+/// locals (Monaghan 1992, Eq. 2.8, with the symmetrised h_ij). Reads only
+/// position, mass and smoothing length of the records.
+pub fn summation_density(kernel: &Kernel, f: &PairFields, nl: &NeighbourList) -> Vec<f64> {
+    let ps = f.particles;
+    (0..f.n_local)
         .into_par_iter()
         .map(|i| {
-            let own = mass[i] * kernel.value(0.0, h[i]);
+            let pi = &ps[i];
+            let own = pi.mass * kernel.value(0.0, pi.smoothing_length);
             nl.of(i).iter().fold(own, |acc, &j| {
-                let j = j as usize;
-                acc + mass[j] * kernel.value((position[j] - position[i]).length(), 0.5 * (h[i] + h[j]))
+                let pj = &ps[j as usize];
+                let h = 0.5 * (pi.smoothing_length + pj.smoothing_length);
+                acc + pj.mass * kernel.value((pj.position - pi.position).length(), h)
             })
         })
         .collect()
 }
 
 /// minmod(a, b): the smaller in magnitude when signs agree, else 0.
+/// Written without data-dependent branches (the signs are unpredictable).
 #[inline]
 fn minmod(a: f64, b: f64) -> f64 {
-    if a * b <= 0.0 {
-        0.0
-    } else if a.abs() < b.abs() {
-        a
-    } else {
-        b
-    }
+    let m = a.abs().min(b.abs()).copysign(a);
+    if a * b > 0.0 { m } else { 0.0 }
 }
 
 impl PairLoop {
@@ -239,67 +245,48 @@ impl PairLoop {
     }
 
     #[inline]
-    fn particle_rates(
-        &self,
-        i: usize,
-        f: &PairFields,
-        nl: &NeighbourList,
-        grad: &[Gradients],
-    ) -> ParticleRates {
-        let (xi, vi, rho_i, hi) = (
-            f.position[i],
-            f.velocity[i],
-            f.density[i],
-            f.smoothing_length[i],
-        );
-        let mut out = ParticleRates {
-            signal_speed: 2.0 * f.sound_speed[i],
-            ..Default::default()
-        };
+    fn particle_rates(&self, i: usize, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> ParticleRates {
+        let ps = f.particles;
+        let pi = &ps[i];
+        let (xi, vi, rho_i, hi, ci) = (pi.position, pi.velocity, pi.density, pi.smoothing_length, pi.sound_speed);
+        let mut out = ParticleRates { signal_speed: 2.0 * ci, ..Default::default() };
         let muscl = self.reconstruction == Reconstruction::Muscl;
+        let corrected = self.correction == GradientCorrection::PairLine;
+        let li = if corrected { grad[i].correction } else { SymTensor::IDENTITY };
         for &j in nl.of(i) {
             let j = j as usize;
-            let rij = f.position[j] - xi;
+            let pj = &ps[j];
+            let rij = pj.position - xi;
             let r = rij.length();
             if r == 0.0 {
                 continue; // coincident pair: no direction, no force
             }
-            let e = rij / r;
-            let mut dw = -self
-                .kernel
-                .derivative(r, 0.5 * (hi + f.smoothing_length[j]));
-            if self.correction == GradientCorrection::PairLine {
-                let kappa = 0.5 * (e.dot(grad[i].correction * e) + e.dot(grad[j].correction * e));
+            let e = rij * (1.0 / r);
+            let mut dw = -self.kernel.derivative(r, 0.5 * (hi + pj.smoothing_length));
+            let em = if corrected || muscl { monomials(e) } else { [0.0; 6] };
+            if corrected {
+                let kappa = 0.5 * (li.quadratic(&em) + grad[j].correction.quadratic(&em));
                 dw *= kappa.clamp(CORRECTION_CLAMP.0, CORRECTION_CLAMP.1);
             }
-            let (ui, uj) = (vi.dot(e), f.velocity[j].dot(e));
-            let mut left = Side {
-                pressure: f.pressure[i],
-                velocity: ui,
-                density: rho_i,
-                sound_speed: f.sound_speed[i],
-                shock_slope: f.shock_slope[i],
-            };
+            let (ui, uj) = (vi.dot(e), pj.velocity.dot(e));
+            let mut left = Side { pressure: pi.pressure, velocity: ui, density: rho_i, sound_speed: ci, shock_slope: pi.shock_slope };
             let mut right = Side {
-                pressure: f.pressure[j],
+                pressure: pj.pressure,
                 velocity: uj,
-                density: f.density[j],
-                sound_speed: f.sound_speed[j],
-                shock_slope: f.shock_slope[j],
+                density: pj.density,
+                sound_speed: pj.sound_speed,
+                shock_slope: pj.shock_slope,
             };
             if muscl {
-                reconstruct(&mut left, &mut right, &grad[i], &grad[j], rij, e, self.strong_compression_fallback);
+                reconstruct(&mut left, &mut right, &grad[i], &grad[j], rij, r, &em, self.strong_compression_fallback);
             }
             let c = riemann::solve(&left, &right, self.impedance);
             let rel = ui - c.velocity;
-            let pair = 2.0 * c.pressure * dw / (rho_i * f.density[j]);
-            out.acceleration -= e * (f.mass[j] * pair);
-            out.energy_rate += f.mass[j] * pair * rel;
-            out.density_rate += 2.0 * rho_i * (f.mass[j] / f.density[j]) * rel * dw;
-            let w = uj - ui;
-            out.signal_speed = out
-                .signal_speed
-                .max(f.sound_speed[i] + f.sound_speed[j] - 3.0 * w.min(0.0));
+            let pair = 2.0 * c.pressure * dw / (rho_i * pj.density);
+            out.acceleration -= e * (pj.mass * pair);
+            out.energy_rate += pj.mass * pair * rel;
+            out.density_rate += 2.0 * rho_i * (pj.mass / pj.density) * rel * dw;
+            out.signal_speed = out.signal_speed.max(ci + pj.sound_speed - 3.0 * (uj - ui).min(0.0));
         }
         out
     }
@@ -314,7 +301,17 @@ impl PairLoop {
 /// and the first-order pre-shock flow heats spuriously (Noh 3D post-shock ρ
 /// 34 % low with it, 4.7 % without, quick size).
 #[inline]
-fn reconstruct(l: &mut Side, r: &mut Side, gi: &Gradients, gj: &Gradients, rij: DVec3, e: DVec3, fallback: bool) {
+#[allow(clippy::too_many_arguments)]
+fn reconstruct(
+    l: &mut Side,
+    r: &mut Side,
+    gi: &Gradients,
+    gj: &Gradients,
+    rij: DVec3,
+    dist: f64,
+    em: &[f64; 6],
+    fallback: bool,
+) {
     if fallback && l.sound_speed.min(r.sound_speed) < 3.0 * (l.velocity - r.velocity) {
         return;
     }
@@ -325,7 +322,8 @@ fn reconstruct(l: &mut Side, r: &mut Side, gi: &Gradients, gj: &Gradients, rij: 
     );
     l.pressure = pl;
     r.pressure = pr;
-    let (si, sj) = (e.dot(gi.velocity * rij), e.dot(gj.velocity * rij));
+    // e·G·r_ij = |r_ij| e·S·e.
+    let (si, sj) = (dist * gi.strain_rate.quadratic(em), dist * gj.strain_rate.quadratic(em));
     if si * sj > 0.0 {
         let du = r.velocity - l.velocity;
         let (ul, ur) = (

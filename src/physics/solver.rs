@@ -20,7 +20,7 @@ use super::eos::{EquationOfState, Material};
 use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
 use super::neighbors::{NeighbourList, build_neighbour_list};
 use super::particles::Particles;
-use super::rates::{summation_density, 
+use super::rates::{PairParticle, summation_density, 
     GradientCorrection, Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients,
 };
 use super::riemann::Impedance;
@@ -526,62 +526,55 @@ fn evaluate(
     let h_max = s.smoothing_length.iter().cloned().fold(0.0, f64::max);
     scratch.ghosts = build_ghosts(s.position, &cfg.boundaries, SUPPORT * h_max);
     let g = &scratch.ghosts;
-    let src = |k: usize| g.source[k] as usize;
-    let extend = |local: &[f64]| -> Vec<f64> {
-        let mut v = local.to_vec();
-        v.extend((0..g.len()).map(|k| local[src(k)]));
-        v
-    };
-    let mut position = s.position.to_vec();
-    position.extend_from_slice(&g.position);
-    let mass = extend(s.mass);
-    let smoothing_length = extend(s.smoothing_length);
-    // Stage 2: neighbour search over locals + ghosts.
-    scratch.neighbours = build_neighbour_list(&position, &smoothing_length, n, cfg.dimension);
-    // Stage 3: density (summation model only).
-    let summed = (cfg.density == DensityModel::Summation)
-        .then(|| summation_density(&pair_loop.kernel, &position, &mass, &smoothing_length, n, &scratch.neighbours));
-    let local_density = summed.as_deref().unwrap_or(s.density);
-    // Stage 4: EOS on locals.
-    let eos: Vec<(f64, f64, bool)> = (0..n)
+    let mut records: Vec<PairParticle> = (0..n)
         .into_par_iter()
-        .map(|i| {
-            let st = cfg.materials[s.material[i] as usize].state(local_density[i], s.energy[i]);
-            (st.pressure, st.sound_speed, st.guarded)
+        .map(|i| PairParticle {
+            position: s.position[i],
+            velocity: s.velocity[i],
+            density: s.density[i],
+            mass: s.mass[i],
+            smoothing_length: s.smoothing_length[i],
+            shock_slope: slopes[s.material[i] as usize],
+            ..Default::default()
         })
         .collect();
-    let guard_hits = eos.iter().filter(|t| t.2).count() as u64;
-    // Stage 5: halo exchange of fields.
-    let mut velocity = s.velocity.to_vec();
-    velocity.extend((0..g.len()).map(|k| g.transform[k].vector(s.velocity[src(k)])));
-    let pressure = extend(&eos.iter().map(|t| t.0).collect::<Vec<_>>());
-    let sound_speed = extend(&eos.iter().map(|t| t.1).collect::<Vec<_>>());
-    let density = extend(local_density);
-    let shock_slope = extend(&s.material.iter().map(|&m| slopes[m as usize]).collect::<Vec<_>>());
-    let fields = PairFields {
-        n_local: n,
-        position: &position,
-        velocity: &velocity,
-        density: &density,
-        pressure: &pressure,
-        sound_speed: &sound_speed,
-        mass: &mass,
-        smoothing_length: &smoothing_length,
-        shock_slope: &shock_slope,
+    let ghost_image = |records: &[PairParticle], k: usize| {
+        let (t, src) = (g.transform[k], records[g.source[k] as usize]);
+        PairParticle { position: g.position[k], velocity: t.vector(src.velocity), ..src }
     };
+    let images: Vec<PairParticle> = (0..g.len()).map(|k| ghost_image(&records, k)).collect();
+    records.extend(images);
+    // Stage 2: neighbour search over locals + ghosts.
+    let all_positions: Vec<DVec3> = records.iter().map(|r| r.position).collect();
+    let all_h: Vec<f64> = records.iter().map(|r| r.smoothing_length).collect();
+    scratch.neighbours = build_neighbour_list(&all_positions, &all_h, n, cfg.dimension);
+    // Stage 3: density (summation model only).
+    let summed = (cfg.density == DensityModel::Summation).then(|| {
+        summation_density(&pair_loop.kernel, &PairFields { n_local: n, particles: &records }, &scratch.neighbours)
+    });
+    // Stage 4: EOS on locals.
+    let guard_hits: u64 = records[..n]
+        .par_iter_mut()
+        .enumerate()
+        .map(|(i, r)| {
+            if let Some(d) = &summed {
+                r.density = d[i];
+            }
+            let st = cfg.materials[s.material[i] as usize].state(r.density, s.energy[i]);
+            r.pressure = st.pressure;
+            r.sound_speed = st.sound_speed;
+            st.guarded as u64
+        })
+        .sum();
+    // Stage 5: halo exchange of the fields.
+    for k in 0..g.len() {
+        records[n + k] = ghost_image(&records, k);
+    }
+    let fields = PairFields { n_local: n, particles: &records };
     // Stages 6–7: gradients and their halo exchange.
     let grads = if pair_loop.needs_gradients() {
         let mut gr = gradients(&pair_loop.kernel, cfg.dimension.count(), &fields, &scratch.neighbours);
-        let images: Vec<Gradients> = (0..g.len())
-            .map(|k| {
-                let (t, s) = (g.transform[k], gr[src(k)]);
-                Gradients {
-                    pressure: t.vector(s.pressure),
-                    velocity: t.tensor(s.velocity),
-                    correction: t.tensor(s.correction),
-                }
-            })
-            .collect();
+        let images: Vec<Gradients> = (0..g.len()).map(|k| gr[g.source[k] as usize].image(&g.transform[k])).collect();
         gr.extend(images);
         gr
     } else {
