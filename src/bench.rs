@@ -9,7 +9,7 @@ use crate::physics::eos::EquationOfState;
 use crate::physics::eos::{Material, MieGruneisen};
 use crate::physics::kernel::{Dimension, Kernel, KernelKind};
 use crate::physics::lattice::{Shape, fill};
-use crate::physics::neighbors::build_neighbour_list;
+use crate::physics::neighbors::{ListKind, build_neighbour_list};
 use crate::physics::particles::Particles;
 use crate::physics::rates::{PairParticle, GradientCorrection, PairFields, PairLoop, Reconstruction, gradients};
 use crate::physics::riemann::Impedance;
@@ -72,10 +72,15 @@ pub struct BenchResult {
     pub pair_loop_muscl_s: f64,
     /// One full step of the default (MUSCL) solver (s).
     pub step_s: f64,
-    /// Particles / step time.
+    /// One full step with first-order states and no correction (s).
+    pub step_first_order_s: f64,
+    /// Particles / step time (default numerics).
     pub particle_updates_per_s: f64,
-    /// Directed pair evaluations per second in the MUSCL pair loop
-    /// (gradient and rate passes each count once per pair).
+    /// Particles / step time (first order, no correction).
+    pub particle_updates_first_order_per_s: f64,
+    /// Particle–neighbour interactions per second in the default pair loop:
+    /// each directed neighbour relation counts once per pass (gradient and
+    /// rates), although the half-pair loops evaluate each pair once.
     pub pair_interactions_per_s: f64,
 }
 
@@ -96,20 +101,11 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
     let np = particles.len();
     let kernel = Kernel::new(KernelKind::CubicSpline, Dimension::Three);
     let eos = MieGruneisen::tin();
-    let mut nl = build_neighbour_list(
-        &particles.position,
-        &particles.smoothing_length,
-        np,
-        Dimension::Three,
-    );
-    let neighbour_search_s = best(repeats, clock, || {
-        nl = build_neighbour_list(
-            &particles.position,
-            &particles.smoothing_length,
-            np,
-            Dimension::Three,
-        );
-    });
+    let search = || {
+        build_neighbour_list(&particles.position, &particles.smoothing_length, np, Dimension::Three, 0.0, ListKind::Half)
+    };
+    let mut nl = search();
+    let neighbour_search_s = best(repeats, clock, || nl = search());
     let records: Vec<PairParticle> = (0..np)
         .map(|i| {
             let st = eos.state(particles.density[i], particles.specific_energy[i]);
@@ -148,20 +144,32 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         let g = gradients(&kernel, 3, &fields, &nl);
         std::hint::black_box(muscl.rates(&fields, &nl, &g));
     });
-    let mut sim = Simulation::new(config, particles).expect("benchmark lattice is valid");
-    let step_s = best(repeats, clock, || {
-        sim.step(f64::INFINITY).expect("benchmark step");
+    let time_steps = |config: SolverConfig| {
+        let mut sim = Simulation::new(config, particles.clone()).expect("benchmark lattice is valid");
+        best(repeats, clock, || {
+            sim.step(f64::INFINITY).expect("benchmark step");
+        })
+    };
+    let step_first_order_s = time_steps(SolverConfig {
+        reconstruction: Reconstruction::FirstOrder,
+        gradient_correction: GradientCorrection::None,
+        ..config.clone()
     });
+    let step_s = time_steps(config);
+    // Directed neighbour relations (each unordered pair twice).
+    let directed = 2.0 * nl.pair_count() as f64;
     BenchResult {
         particles: np,
         threads: rayon::current_num_threads(),
-        neighbours_per_particle: nl.pair_count() as f64 / np as f64,
+        neighbours_per_particle: directed / np as f64,
         neighbour_search_s,
         pair_loop_first_order_s,
         gradient_pass_s,
         pair_loop_muscl_s,
         step_s,
+        step_first_order_s,
         particle_updates_per_s: np as f64 / step_s,
-        pair_interactions_per_s: 2.0 * nl.pair_count() as f64 / pair_loop_muscl_s,
+        particle_updates_first_order_per_s: np as f64 / step_first_order_s,
+        pair_interactions_per_s: 2.0 * directed / pair_loop_muscl_s,
     }
 }

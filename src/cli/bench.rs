@@ -18,8 +18,8 @@ pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
     }
     let mut results: Vec<BenchResult> = Vec::new();
     println!(
-        "{:>9} {:>7} {:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>14} {:>14}",
-        "N", "threads", "nbrs", "search_s", "pair1_s", "grad_s", "pairM_s", "step_s", "updates/s", "pairs/s"
+        "{:>9} {:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>11} {:>11}",
+        "N", "threads", "nbrs", "search_s", "pair1_s", "grad_s", "pairM_s", "step1_s", "step_s", "upd1/s", "updates/s", "pairs/s"
     );
     for &n in sizes {
         for &t in &thread_counts {
@@ -29,7 +29,7 @@ pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
                 .context("thread pool")?;
             let r = pool.install(|| measure(n, repeats, &clock));
             println!(
-                "{:>9} {:>7} {:>6.1} {:>10.4} {:>10.4} {:>10.4} {:>10.4} {:>10.4} {:>14.3e} {:>14.3e}",
+                "{:>9} {:>7} {:>6.1} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>11.3e} {:>11.3e} {:>11.3e}",
                 r.particles,
                 r.threads,
                 r.neighbours_per_particle,
@@ -37,7 +37,9 @@ pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
                 r.pair_loop_first_order_s,
                 r.gradient_pass_s,
                 r.pair_loop_muscl_s,
+                r.step_first_order_s,
                 r.step_s,
+                r.particle_updates_first_order_per_s,
                 r.particle_updates_per_s,
                 r.pair_interactions_per_s
             );

@@ -30,6 +30,16 @@ impl NeighbourList {
     }
 }
 
+/// Which pairs a list holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ListKind {
+    /// Every neighbour j of each local i (gather loops).
+    Full,
+    /// Each local–local pair once (j > i), plus every ghost: pair loops
+    /// that update both ends.
+    Half,
+}
+
 /// A uniform grid of cubic cells holding point indices, sorted by cell.
 pub struct CellGrid {
     origin: DVec3,
@@ -143,15 +153,19 @@ impl CellGrid {
 }
 
 /// Neighbour lists of the first `n_local` points among `points` (locals then
-/// ghosts), with smoothing lengths `h`. Parallel over locals.
+/// ghosts), with smoothing lengths `h`: every j with r_ij < 2 h_ij + `skin`.
+/// A positive skin keeps the list valid for several steps (Verlet list).
+/// Parallel over locals.
 pub fn build_neighbour_list(
     points: &[DVec3],
     h: &[f64],
     n_local: usize,
     dim: Dimension,
+    skin: f64,
+    kind: ListKind,
 ) -> NeighbourList {
     let h_max = h.iter().cloned().fold(0.0, f64::max);
-    let grid = CellGrid::build(points, SUPPORT * h_max, dim);
+    let grid = CellGrid::build(points, SUPPORT * h_max + skin, dim);
     const CHUNK: usize = 512;
     let chunks: Vec<(Vec<usize>, Vec<u32>)> = (0..n_local.div_ceil(CHUNK))
         .into_par_iter()
@@ -164,9 +178,9 @@ pub fn build_neighbour_list(
                 let (xi, hi) = (points[i], h[i]);
                 grid.for_each_candidate(xi, |j| {
                     let j_us = j as usize;
-                    if j_us != i {
-                        let support = SUPPORT * 0.5 * (hi + h[j_us]);
-                        if (points[j_us] - xi).length_squared() < support * support {
+                    if j_us != i && (kind == ListKind::Full || j_us > i || j_us >= n_local) {
+                        let reach = SUPPORT * 0.5 * (hi + h[j_us]) + skin;
+                        if (points[j_us] - xi).length_squared() < reach * reach {
                             list.push(j);
                         }
                     }
@@ -246,7 +260,15 @@ mod tests {
                 // Variable smoothing lengths, spanning a factor of 4.
                 let h: Vec<f64> = (0..n).map(|_| 0.02 + 0.06 * rng.random::<f64>()).collect();
                 let n_local = n * 3 / 4; // the rest act as ghosts
-                let fast = build_neighbour_list(&pts, &h, n_local, dim);
+                let fast = build_neighbour_list(&pts, &h, n_local, dim, 0.0, ListKind::Full);
+                // The half list holds each local pair once and every ghost pair.
+                let half = build_neighbour_list(&pts, &h, n_local, dim, 0.0, ListKind::Half);
+                let expect: Vec<Vec<u32>> = sorted_lists(&slow, n_local)
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, l)| l.into_iter().filter(|&j| j as usize > i || j as usize >= n_local).collect())
+                    .collect();
+                assert_eq!(sorted_lists(&half, n_local), expect);
                 let slow = brute_force_neighbour_list(&pts, &h, n_local);
                 assert_eq!(
                     sorted_lists(&fast, n_local),

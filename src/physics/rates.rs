@@ -142,6 +142,8 @@ pub struct ParticleRates {
     pub energy_rate: f64,
     /// max_j (c_i + c_j − 3 min(0, w_ij)), w_ij = (v_j − v_i)·e_ij (m/s).
     pub signal_speed: f64,
+    /// Neighbours within the kernel support.
+    pub neighbours: u32,
 }
 
 /// Options of the pair loop.
@@ -168,57 +170,142 @@ impl PairLoop {
     }
 }
 
+/// Sums of one particle in the gradient pass (before the correction).
+#[derive(Clone, Copy, Debug, Default)]
+struct GradientSums {
+    pressure: DVec3,
+    velocity: DMat3,
+    moment: DMat3,
+}
+
+impl GradientSums {
+    fn add(&mut self, o: &Self) {
+        self.pressure += o.pressure;
+        self.velocity += o.velocity;
+        self.moment += o.moment;
+    }
+    /// ∇f = L Σ…, G = G_raw L, L = M⁻¹.
+    fn finish(&self, dim: usize) -> Gradients {
+        let l = invert_in_dims(self.moment, dim);
+        Gradients {
+            pressure: l * self.pressure,
+            strain_rate: SymTensor::symmetric_part(self.velocity * l),
+            correction: SymTensor::symmetric_part(l),
+        }
+    }
+}
+
+/// Per-pair gradient terms with ∇_i W_ij = |W'| e_ij, unweighted by volume:
+/// (∇_i W_ij, (P_j − P_i) ∇_i W_ij, (v_j − v_i) ⊗ ∇_i W_ij, r_ij ⊗ ∇_i W_ij).
+#[inline]
+fn gradient_terms(kernel: &Kernel, pi: &PairParticle, pj: &PairParticle) -> Option<(DVec3, DMat3, DMat3)> {
+    let rij = pj.position - pi.position;
+    let r = rij.length();
+    if r == 0.0 {
+        return None;
+    }
+    let dw = -kernel.derivative(r, 0.5 * (pi.smoothing_length + pj.smoothing_length));
+    if dw == 0.0 {
+        return None;
+    }
+    let gw = rij * (dw / r);
+    let dv = pj.velocity - pi.velocity;
+    Some((
+        gw * (pj.pressure - pi.pressure),
+        DMat3::from_cols(dv * gw.x, dv * gw.y, dv * gw.z),
+        DMat3::from_cols(rij * gw.x, rij * gw.y, rij * gw.z),
+    ))
+}
+
+/// Run `visit(i, sums)` for every local i, in one contiguous block of i per
+/// worker thread, each block adding into its own array of per-particle sums
+/// (pairs are visited once and write to both ends); then add the arrays.
+fn accumulate<A, F>(n: usize, add: fn(&mut A, &A), visit: F) -> Vec<A>
+where
+    A: Copy + Default + Send + Sync,
+    F: Fn(usize, &mut [A]) + Sync,
+{
+    let blocks = rayon::current_num_threads().clamp(1, n.max(1));
+    let mut parts: Vec<Vec<A>> = (0..blocks)
+        .into_par_iter()
+        .map(|b| {
+            let mut sums = vec![A::default(); n];
+            for i in b * n / blocks..(b + 1) * n / blocks {
+                visit(i, &mut sums);
+            }
+            sums
+        })
+        .collect();
+    let mut total = parts.swap_remove(0);
+    total.par_iter_mut().enumerate().for_each(|(k, t)| {
+        for p in &parts {
+            add(t, &p[k]);
+        }
+    });
+    total
+}
+
 /// SPH gradient estimates ∇f_i = L_i Σ_j (m_j/ρ_j)(f_j − f_i) ∇_i W_ij for P
 /// and v, with the correction matrix L_i (identity in `dim` > used axes).
+/// `nl` is a half list (each local pair once, see `ListKind::Half`).
 pub fn gradients(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
+    let (ps, n) = (f.particles, f.n_local);
+    let sums = accumulate(n, GradientSums::add, |i, out| {
+        let pi = &ps[i];
+        let vol_i = pi.mass / pi.density;
+        for &j in nl.of(i) {
+            let j = j as usize;
+            let pj = &ps[j];
+            let Some((gp, gv, gm)) = gradient_terms(kernel, pi, pj) else { continue };
+            let vol_j = pj.mass / pj.density;
+            out[i].add(&GradientSums { pressure: gp * vol_j, velocity: gv * vol_j, moment: gm * vol_j });
+            if j < n {
+                // j's terms: Δf and ∇W both flip sign, r ⊗ ∇W is unchanged.
+                out[j].add(&GradientSums { pressure: gp * vol_i, velocity: gv * vol_i, moment: gm * vol_i });
+            }
+        }
+    });
+    sums.par_iter().map(|s| s.finish(dim)).collect()
+}
+
+/// Reference for [`gradients`]: each local gathers over a full list.
+pub fn gradients_gather(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
     let ps = f.particles;
     (0..f.n_local)
         .into_par_iter()
         .map(|i| {
-            let pi = &ps[i];
-            let (mut gp, mut gv, mut m) = (DVec3::ZERO, DMat3::ZERO, DMat3::ZERO);
+            let mut s = GradientSums::default();
             for &j in nl.of(i) {
                 let pj = &ps[j as usize];
-                let rij = pj.position - pi.position;
-                let r = rij.length();
-                if r == 0.0 {
-                    continue;
+                if let Some((gp, gv, gm)) = gradient_terms(kernel, &ps[i], pj) {
+                    let vol = pj.mass / pj.density;
+                    s.add(&GradientSums { pressure: gp * vol, velocity: gv * vol, moment: gm * vol });
                 }
-                let dw = -kernel.derivative(r, 0.5 * (pi.smoothing_length + pj.smoothing_length));
-                let vol = pj.mass / pj.density;
-                let grad_w = rij * (vol * dw / r);
-                gp += grad_w * (pj.pressure - pi.pressure);
-                let dv = pj.velocity - pi.velocity;
-                gv += DMat3::from_cols(dv * grad_w.x, dv * grad_w.y, dv * grad_w.z);
-                m += DMat3::from_cols(rij * grad_w.x, rij * grad_w.y, rij * grad_w.z);
             }
-            let l = invert_in_dims(m, dim);
-            Gradients {
-                pressure: l * gp,
-                strain_rate: SymTensor::symmetric_part(gv * l),
-                correction: SymTensor::symmetric_part(l),
-            }
+            s.finish(dim)
         })
         .collect()
 }
 
 /// Summation density ρ_i = m_i W(0, h_i) + Σ_j m_j W(r_ij, h_ij) of the
-/// locals (Monaghan 1992, Eq. 2.8, with the symmetrised h_ij). Reads only
-/// position, mass and smoothing length of the records.
+/// locals (Monaghan 1992, Eq. 2.8, with the symmetrised h_ij), over a half
+/// list. Reads only position, mass and smoothing length of the records.
 pub fn summation_density(kernel: &Kernel, f: &PairFields, nl: &NeighbourList) -> Vec<f64> {
-    let ps = f.particles;
-    (0..f.n_local)
-        .into_par_iter()
-        .map(|i| {
-            let pi = &ps[i];
-            let own = pi.mass * kernel.value(0.0, pi.smoothing_length);
-            nl.of(i).iter().fold(own, |acc, &j| {
-                let pj = &ps[j as usize];
-                let h = 0.5 * (pi.smoothing_length + pj.smoothing_length);
-                acc + pj.mass * kernel.value((pj.position - pi.position).length(), h)
-            })
-        })
-        .collect()
+    let (ps, n) = (f.particles, f.n_local);
+    let sums = accumulate(n, |a: &mut f64, b: &f64| *a += b, |i, out| {
+        let pi = &ps[i];
+        out[i] += pi.mass * kernel.value(0.0, pi.smoothing_length);
+        for &j in nl.of(i) {
+            let j = j as usize;
+            let pj = &ps[j];
+            let w = kernel.value((pj.position - pi.position).length(), 0.5 * (pi.smoothing_length + pj.smoothing_length));
+            out[i] += pj.mass * w;
+            if j < n {
+                out[j] += pi.mass * w;
+            }
+        }
+    });
+    sums
 }
 
 /// minmod(a, b): the smaller in magnitude when signs agree, else 0.
@@ -229,66 +316,119 @@ fn minmod(a: f64, b: f64) -> f64 {
     if a * b > 0.0 { m } else { 0.0 }
 }
 
-impl PairLoop {
-    /// Rates of every local particle. `grad` holds the gradients of locals and
-    /// ghosts (only read with `Reconstruction::Muscl`).
-    pub fn rates(
-        &self,
-        f: &PairFields,
-        nl: &NeighbourList,
-        grad: &[Gradients],
-    ) -> Vec<ParticleRates> {
-        (0..f.n_local)
-            .into_par_iter()
-            .map(|i| self.particle_rates(i, f, nl, grad))
-            .collect()
+/// The contact solution of one pair, in e_ij = (x_j − x_i)/r orientation.
+#[derive(Clone, Copy, Debug)]
+struct PairFlux {
+    /// e_ij.
+    e: DVec3,
+    /// |W'| (after the pair correction).
+    dw: f64,
+    /// P* (Pa).
+    pressure: f64,
+    /// U* along e_ij (m/s).
+    velocity: f64,
+    /// v_i·e_ij and v_j·e_ij (m/s).
+    ui: f64,
+    uj: f64,
+}
+
+impl ParticleRates {
+    fn add(&mut self, o: &Self) {
+        self.acceleration += o.acceleration;
+        self.density_rate += o.density_rate;
+        self.energy_rate += o.energy_rate;
+        self.signal_speed = self.signal_speed.max(o.signal_speed);
+        self.neighbours += o.neighbours;
     }
 
+    /// Add pair (self = i, other = j) with the flux as seen from i, where
+    /// `rel` = u_i − U* in i's orientation and `e` points from i to j.
     #[inline]
-    fn particle_rates(&self, i: usize, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> ParticleRates {
-        let ps = f.particles;
-        let pi = &ps[i];
-        let (xi, vi, rho_i, hi, ci) = (pi.position, pi.velocity, pi.density, pi.smoothing_length, pi.sound_speed);
-        let mut out = ParticleRates { signal_speed: 2.0 * ci, ..Default::default() };
+    fn add_pair(&mut self, me: &PairParticle, other: &PairParticle, e: DVec3, dw: f64, p_star: f64, rel: f64, w: f64) {
+        let pair = 2.0 * p_star * dw / (me.density * other.density);
+        self.acceleration -= e * (other.mass * pair);
+        self.energy_rate += other.mass * pair * rel;
+        self.density_rate += 2.0 * me.density * (other.mass / other.density) * rel * dw;
+        self.signal_speed = self.signal_speed.max(me.sound_speed + other.sound_speed - 3.0 * w.min(0.0));
+        self.neighbours += 1;
+    }
+}
+
+impl PairLoop {
+    /// The contact solution of pair (i, j), or None outside the support.
+    #[inline]
+    fn flux(&self, ps: &[PairParticle], grad: &[Gradients], i: usize, j: usize) -> Option<PairFlux> {
+        let (pi, pj) = (&ps[i], &ps[j]);
+        let rij = pj.position - pi.position;
+        let r = rij.length();
+        if r == 0.0 {
+            return None; // coincident pair: no direction, no force
+        }
+        let mut dw = -self.kernel.derivative(r, 0.5 * (pi.smoothing_length + pj.smoothing_length));
+        if dw == 0.0 {
+            return None; // in the list's skin, outside the kernel support
+        }
+        let e = rij * (1.0 / r);
         let muscl = self.reconstruction == Reconstruction::Muscl;
         let corrected = self.correction == GradientCorrection::PairLine;
-        let li = if corrected { grad[i].correction } else { SymTensor::IDENTITY };
-        for &j in nl.of(i) {
-            let j = j as usize;
-            let pj = &ps[j];
-            let rij = pj.position - xi;
-            let r = rij.length();
-            if r == 0.0 {
-                continue; // coincident pair: no direction, no force
-            }
-            let e = rij * (1.0 / r);
-            let mut dw = -self.kernel.derivative(r, 0.5 * (hi + pj.smoothing_length));
-            let em = if corrected || muscl { monomials(e) } else { [0.0; 6] };
-            if corrected {
-                let kappa = 0.5 * (li.quadratic(&em) + grad[j].correction.quadratic(&em));
-                dw *= kappa.clamp(CORRECTION_CLAMP.0, CORRECTION_CLAMP.1);
-            }
-            let (ui, uj) = (vi.dot(e), pj.velocity.dot(e));
-            let mut left = Side { pressure: pi.pressure, velocity: ui, density: rho_i, sound_speed: ci, shock_slope: pi.shock_slope };
-            let mut right = Side {
-                pressure: pj.pressure,
-                velocity: uj,
-                density: pj.density,
-                sound_speed: pj.sound_speed,
-                shock_slope: pj.shock_slope,
-            };
-            if muscl {
-                reconstruct(&mut left, &mut right, &grad[i], &grad[j], rij, r, &em, self.strong_compression_fallback);
-            }
-            let c = riemann::solve(&left, &right, self.impedance);
-            let rel = ui - c.velocity;
-            let pair = 2.0 * c.pressure * dw / (rho_i * pj.density);
-            out.acceleration -= e * (pj.mass * pair);
-            out.energy_rate += pj.mass * pair * rel;
-            out.density_rate += 2.0 * rho_i * (pj.mass / pj.density) * rel * dw;
-            out.signal_speed = out.signal_speed.max(ci + pj.sound_speed - 3.0 * (uj - ui).min(0.0));
+        let em = if corrected || muscl { monomials(e) } else { [0.0; 6] };
+        if corrected {
+            let kappa = 0.5 * (grad[i].correction.quadratic(&em) + grad[j].correction.quadratic(&em));
+            dw *= kappa.clamp(CORRECTION_CLAMP.0, CORRECTION_CLAMP.1);
         }
+        let (ui, uj) = (pi.velocity.dot(e), pj.velocity.dot(e));
+        let side = |p: &PairParticle, u: f64| Side {
+            pressure: p.pressure,
+            velocity: u,
+            density: p.density,
+            sound_speed: p.sound_speed,
+            shock_slope: p.shock_slope,
+        };
+        let (mut left, mut right) = (side(pi, ui), side(pj, uj));
+        if muscl {
+            reconstruct(&mut left, &mut right, &grad[i], &grad[j], rij, r, &em, self.strong_compression_fallback);
+        }
+        let c = riemann::solve(&left, &right, self.impedance);
+        Some(PairFlux { e, dw, pressure: c.pressure, velocity: c.velocity, ui, uj })
+    }
+
+    /// Rates of every local particle over a half list (each local pair
+    /// visited once, both ends updated). `grad` holds the gradients of locals
+    /// and ghosts (read when the loop `needs_gradients`).
+    pub fn rates(&self, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> Vec<ParticleRates> {
+        let (ps, n) = (f.particles, f.n_local);
+        let mut out = accumulate(n, ParticleRates::add, |i, out| {
+            for &j in nl.of(i) {
+                let j = j as usize;
+                let Some(c) = self.flux(ps, grad, i, j) else { continue };
+                let w = c.uj - c.ui;
+                out[i].add_pair(&ps[i], &ps[j], c.e, c.dw, c.pressure, c.ui - c.velocity, w);
+                if j < n {
+                    // Seen from j: e → −e, u → −u, U* → −U*.
+                    out[j].add_pair(&ps[j], &ps[i], -c.e, c.dw, c.pressure, c.velocity - c.uj, w);
+                }
+            }
+        });
+        out.par_iter_mut().zip(&ps[..n]).for_each(|(r, p)| r.signal_speed = r.signal_speed.max(2.0 * p.sound_speed));
         out
+    }
+
+    /// Reference for [`PairLoop::rates`]: each local gathers over a full list.
+    pub fn rates_gather(&self, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> Vec<ParticleRates> {
+        let ps = f.particles;
+        (0..f.n_local)
+            .into_par_iter()
+            .map(|i| {
+                let mut out = ParticleRates { signal_speed: 2.0 * ps[i].sound_speed, ..Default::default() };
+                for &j in nl.of(i) {
+                    let j = j as usize;
+                    if let Some(c) = self.flux(ps, grad, i, j) {
+                        out.add_pair(&ps[i], &ps[j], c.e, c.dw, c.pressure, c.ui - c.velocity, c.uj - c.ui);
+                    }
+                }
+                out
+            })
+            .collect()
     }
 }
 

@@ -18,7 +18,7 @@
 use super::boundary::{Boundary, Ghosts, build_ghosts, wrap_periodic};
 use super::eos::{EquationOfState, Material};
 use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
-use super::neighbors::{NeighbourList, build_neighbour_list};
+use super::neighbors::{ListKind, NeighbourList, build_neighbour_list};
 use super::particles::Particles;
 use super::rates::{PairParticle, summation_density, 
     GradientCorrection, Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients,
@@ -44,6 +44,10 @@ pub struct SolverConfig {
     pub gradient_correction: GradientCorrection,
     /// How density is obtained.
     pub density: DensityModel,
+    /// Verlet skin of the neighbour list, in units of h_max: the list is
+    /// rebuilt only when particles have moved (or h grown) by more than it
+    /// allows. 0 rebuilds every step.
+    pub neighbour_skin: f64,
     /// MUSCL falls back to first order in strong compression (PySPH I02).
     pub strong_compression_fallback: bool,
     /// Courant number C in dt = C h / v_sig.
@@ -73,6 +77,7 @@ impl SolverConfig {
             impedance: Impedance::Acoustic,
             gradient_correction: GradientCorrection::PairLine,
             density: DensityModel::Continuity,
+            neighbour_skin: 0.3,
             strong_compression_fallback: false,
             cfl: 0.3,
             boundaries: Vec::new(),
@@ -169,6 +174,48 @@ struct Scratch {
     ghosts: Ghosts,
     neighbours: NeighbourList,
     rates: Vec<ParticleRates>,
+    /// Local positions and smoothing lengths when the list was built.
+    list_position: Vec<DVec3>,
+    list_smoothing_length: Vec<f64>,
+    /// Skin of the current list (m).
+    skin: f64,
+    /// Number of neighbour-list builds so far.
+    list_builds: u64,
+}
+
+impl Scratch {
+    /// A Verlet list built with skin δ holds every pair with r < 2h_ij as
+    /// long as 2·max|Δx_i| + 2·max(Δh_i)₊ ≤ δ (ghosts are isometric images of
+    /// their sources, so the bound covers them too).
+    fn list_is_valid(&self, position: &[DVec3], h: &[f64]) -> bool {
+        if self.list_position.len() != position.len() {
+            return false;
+        }
+        let (dx, dh) = (0..position.len())
+            .into_par_iter()
+            .map(|i| {
+                ((position[i] - self.list_position[i]).length(), (h[i] - self.list_smoothing_length[i]).max(0.0))
+            })
+            .reduce(|| (0.0, 0.0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
+        2.0 * dx + 2.0 * dh <= self.skin
+    }
+
+    /// Rebuild ghosts and the neighbour list with a fresh skin.
+    fn rebuild(&mut self, cfg: &SolverConfig, position: &[DVec3], h: &[f64]) {
+        let h_max = h.iter().cloned().fold(0.0, f64::max);
+        self.skin = cfg.neighbour_skin * h_max;
+        self.ghosts = build_ghosts(position, &cfg.boundaries, SUPPORT * h_max + self.skin);
+        let g = &self.ghosts;
+        let mut all_position = position.to_vec();
+        all_position.extend_from_slice(&g.position);
+        let mut all_h = h.to_vec();
+        all_h.extend(g.source.iter().map(|&k| h[k as usize]));
+        self.neighbours =
+            build_neighbour_list(&all_position, &all_h, position.len(), cfg.dimension, self.skin, ListKind::Half);
+        self.list_position = position.to_vec();
+        self.list_smoothing_length = h.to_vec();
+        self.list_builds += 1;
+    }
 }
 
 /// A running simulation: the state, the clock and the solver scratch.
@@ -275,9 +322,14 @@ impl Simulation {
         &self.config
     }
 
-    /// Directed pair count of the last evaluation.
+    /// Directed pairs within the kernel support at the last evaluation.
     pub fn pair_count(&self) -> usize {
-        self.scratch.neighbours.pair_count()
+        self.scratch.rates.iter().map(|r| r.neighbours as usize).sum()
+    }
+
+    /// How many times the neighbour list has been built.
+    pub fn neighbour_list_builds(&self) -> u64 {
+        self.scratch.list_builds
     }
 
     /// Rates of the last evaluation (at the current state).
@@ -522,9 +574,11 @@ fn evaluate(
     scratch: &mut Scratch,
 ) -> Evaluation {
     let n = s.position.len();
-    // Stage 1: halo exchange of positions (ghost images near mirror/periodic boundaries).
-    let h_max = s.smoothing_length.iter().cloned().fold(0.0, f64::max);
-    scratch.ghosts = build_ghosts(s.position, &cfg.boundaries, SUPPORT * h_max);
+    // Stages 1–2: halo exchange of positions and neighbour search over
+    // locals + ghosts, reusing the Verlet list while it is valid.
+    if !scratch.list_is_valid(s.position, s.smoothing_length) {
+        scratch.rebuild(cfg, s.position, s.smoothing_length);
+    }
     let g = &scratch.ghosts;
     let mut records: Vec<PairParticle> = (0..n)
         .into_par_iter()
@@ -540,14 +594,10 @@ fn evaluate(
         .collect();
     let ghost_image = |records: &[PairParticle], k: usize| {
         let (t, src) = (g.transform[k], records[g.source[k] as usize]);
-        PairParticle { position: g.position[k], velocity: t.vector(src.velocity), ..src }
+        PairParticle { position: t.position(src.position), velocity: t.vector(src.velocity), ..src }
     };
     let images: Vec<PairParticle> = (0..g.len()).map(|k| ghost_image(&records, k)).collect();
     records.extend(images);
-    // Stage 2: neighbour search over locals + ghosts.
-    let all_positions: Vec<DVec3> = records.iter().map(|r| r.position).collect();
-    let all_h: Vec<f64> = records.iter().map(|r| r.smoothing_length).collect();
-    scratch.neighbours = build_neighbour_list(&all_positions, &all_h, n, cfg.dimension);
     // Stage 3: density (summation model only).
     let summed = (cfg.density == DensityModel::Summation).then(|| {
         summation_density(&pair_loop.kernel, &PairFields { n_local: n, particles: &records }, &scratch.neighbours)

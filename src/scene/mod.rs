@@ -66,6 +66,7 @@ impl Scene {
             3.0,
         )?;
         in_range("numerics.cfl", n.cfl, 1e-6, 1.0)?;
+        in_range("numerics.neighbour_skin", n.neighbour_skin, 0.0, 1.0)?;
         in_range(
             "numerics.smoothing_length_cap",
             n.smoothing_length_cap,
@@ -269,6 +270,7 @@ impl Scene {
             impedance: n.impedance,
             gradient_correction: n.gradient_correction,
             density: n.density,
+            neighbour_skin: n.neighbour_skin,
             strong_compression_fallback: n.strong_compression_fallback,
             cfl: n.cfl,
             boundaries: self.boundaries.iter().map(build_boundary).collect(),

@@ -57,6 +57,8 @@ pub struct Numerics {
     pub gradient_correction: GradientCorrection,
     /// continuity or summation.
     pub density: DensityModel,
+    /// Verlet skin of the neighbour list in units of h_max ([0, 1]).
+    pub neighbour_skin: f64,
     /// MUSCL falls back to first order in strong compression (PySPH I02 switch).
     pub strong_compression_fallback: bool,
     /// Courant number (0 < C ≤ 1).
@@ -78,6 +80,7 @@ impl Default for Numerics {
             impedance: c.impedance,
             gradient_correction: c.gradient_correction,
             density: c.density,
+            neighbour_skin: c.neighbour_skin,
             strong_compression_fallback: c.strong_compression_fallback,
             cfl: c.cfl,
             dt_floor_s: c.dt_floor_s,
