@@ -261,6 +261,7 @@ mod tests {
                 let h: Vec<f64> = (0..n).map(|_| 0.02 + 0.06 * rng.random::<f64>()).collect();
                 let n_local = n * 3 / 4; // the rest act as ghosts
                 let fast = build_neighbour_list(&pts, &h, n_local, dim, 0.0, ListKind::Full);
+                let slow = brute_force_neighbour_list(&pts, &h, n_local);
                 // The half list holds each local pair once and every ghost pair.
                 let half = build_neighbour_list(&pts, &h, n_local, dim, 0.0, ListKind::Half);
                 let expect: Vec<Vec<u32>> = sorted_lists(&slow, n_local)
@@ -269,7 +270,11 @@ mod tests {
                     .map(|(i, l)| l.into_iter().filter(|&j| j as usize > i || j as usize >= n_local).collect())
                     .collect();
                 assert_eq!(sorted_lists(&half, n_local), expect);
-                let slow = brute_force_neighbour_list(&pts, &h, n_local);
+                // With a skin, the list holds exactly the pairs within 2 h_ij + skin.
+                let skinned = build_neighbour_list(&pts, &h, n_local, dim, 0.01, ListKind::Full);
+                let wider: Vec<f64> = h.iter().map(|v| v + 0.005).collect();
+                let slow_wide = brute_force_neighbour_list(&pts, &wider, n_local);
+                assert_eq!(sorted_lists(&skinned, n_local), sorted_lists(&slow_wide, n_local));
                 assert_eq!(
                     sorted_lists(&fast, n_local),
                     sorted_lists(&slow, n_local),

@@ -171,11 +171,18 @@ impl PairLoop {
 }
 
 /// Sums of one particle in the gradient pass (before the correction).
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 struct GradientSums {
     pressure: DVec3,
     velocity: DMat3,
     moment: DMat3,
+}
+
+impl Default for GradientSums {
+    /// All zero (glam's matrix `Default` is the identity, not zero).
+    fn default() -> Self {
+        GradientSums { pressure: DVec3::ZERO, velocity: DMat3::ZERO, moment: DMat3::ZERO }
+    }
 }
 
 impl GradientSums {
@@ -472,5 +479,95 @@ fn reconstruct(
         );
         l.velocity = ul;
         r.velocity = ur;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::kernel::{Dimension, KernelKind};
+    use crate::physics::neighbors::{ListKind, build_neighbour_list};
+    use rand::{RngExt, SeedableRng};
+
+    /// A jittered 3D lattice with random states; the last quarter act as ghosts.
+    fn records(n_side: usize) -> (Vec<PairParticle>, usize) {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut ps = Vec::new();
+        for k in 0..n_side {
+            for j in 0..n_side {
+                for i in 0..n_side {
+                    let jitter = DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5;
+                    ps.push(PairParticle {
+                        position: DVec3::new(i as f64, j as f64, k as f64) + jitter * 0.2,
+                        velocity: (DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5) * 0.3,
+                        density: 1.0 + 0.2 * rng.random::<f64>(),
+                        pressure: 1.0 + rng.random::<f64>(),
+                        sound_speed: 1.0 + 0.5 * rng.random::<f64>(),
+                        mass: 1.0,
+                        smoothing_length: 1.2 + 0.2 * rng.random::<f64>(),
+                        shock_slope: 1.4,
+                    });
+                }
+            }
+        }
+        let n_local = ps.len() * 3 / 4;
+        (ps, n_local)
+    }
+
+    fn close(a: f64, b: f64, scale: f64) -> bool {
+        (a - b).abs() <= 1e-12 * scale
+    }
+
+    /// The half-pair loops (each pair once, both ends updated) equal the
+    /// gather references over full lists, for every option combination.
+    #[test]
+    fn half_pair_loops_equal_the_gather_references() {
+        let (ps, n) = records(8);
+        let pos: Vec<DVec3> = ps.iter().map(|p| p.position).collect();
+        let h: Vec<f64> = ps.iter().map(|p| p.smoothing_length).collect();
+        let full = build_neighbour_list(&pos, &h, n, Dimension::Three, 0.3, ListKind::Full);
+        let half = build_neighbour_list(&pos, &h, n, Dimension::Three, 0.3, ListKind::Half);
+        let f = PairFields { n_local: n, particles: &ps };
+        let kernel = Kernel::new(KernelKind::CubicSpline, Dimension::Three);
+        let (ga, gb) = (gradients(&kernel, 3, &f, &half), gradients_gather(&kernel, 3, &f, &full));
+        for (i, (a, b)) in ga.iter().zip(&gb).enumerate() {
+            assert!((a.pressure - b.pressure).length() < 1e-12 * (1.0 + b.pressure.length()), "{i}: {:?} vs {:?}", a.pressure, b.pressure);
+            for k in 0..6 {
+                assert!(close(a.strain_rate.0[k], b.strain_rate.0[k], 1.0));
+                assert!(close(a.correction.0[k], b.correction.0[k], 1.0));
+            }
+        }
+        let (da, db) = (summation_density(&kernel, &f, &half), {
+            (0..n)
+                .map(|i| {
+                    let own = ps[i].mass * kernel.value(0.0, ps[i].smoothing_length);
+                    full.of(i).iter().fold(own, |s, &j| {
+                        let pj = &ps[j as usize];
+                        let hij = 0.5 * (ps[i].smoothing_length + pj.smoothing_length);
+                        s + pj.mass * kernel.value((pj.position - ps[i].position).length(), hij)
+                    })
+                })
+                .collect::<Vec<f64>>()
+        });
+        assert!(da.iter().zip(&db).all(|(a, b)| close(*a, *b, *b)));
+        // Ghost gradients: use the locals' own values for the test's ghosts.
+        let mut grad = ga.clone();
+        grad.extend((n..ps.len()).map(|k| ga[k % n]));
+        for reconstruction in [Reconstruction::FirstOrder, Reconstruction::Muscl] {
+            for correction in [GradientCorrection::None, GradientCorrection::PairLine] {
+                for impedance in [Impedance::Acoustic, Impedance::Shock] {
+                    let pl = PairLoop { kernel, reconstruction, impedance, correction, strong_compression_fallback: true };
+                    let (a, b) = (pl.rates(&f, &half, &grad), pl.rates_gather(&f, &full, &grad));
+                    for (x, y) in a.iter().zip(&b) {
+                        assert!((x.acceleration - y.acceleration).length() < 1e-12 * (1.0 + y.acceleration.length()));
+                        assert!(close(x.density_rate, y.density_rate, 1.0 + y.density_rate.abs()));
+                        assert!(close(x.energy_rate, y.energy_rate, 1.0 + y.energy_rate.abs()));
+                        assert_eq!(x.signal_speed, y.signal_speed);
+                        assert_eq!(x.neighbours, y.neighbours);
+                    }
+                    assert!(b.iter().map(|r| r.neighbours).sum::<u32>() > 40 * n as u32);
+                }
+            }
+        }
     }
 }
