@@ -113,6 +113,7 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
                 position: particles.position[i],
                 velocity: particles.velocity[i],
                 density: particles.density[i],
+                inv_density: 1.0 / particles.density[i],
                 pressure: st.pressure,
                 sound_speed: st.sound_speed,
                 mass: particles.mass[i],

@@ -15,7 +15,7 @@
 //! both sides, bitwise antisymmetric, see `riemann`), so the loop is
 //! embarrassingly parallel and needs no atomics.
 
-use super::kernel::Kernel;
+use super::kernel::{Kernel, SUPPORT};
 use super::neighbors::NeighbourList;
 use super::riemann::{self, Impedance, Side};
 use super::boundary::GhostTransform;
@@ -46,6 +46,9 @@ pub struct PairParticle {
     pub velocity: DVec3,
     /// Density (kg/m³).
     pub density: f64,
+    /// 1/ρ (m³/kg), kept beside ρ so the pair loop multiplies instead of
+    /// dividing.
+    pub inv_density: f64,
     /// Pressure (Pa).
     pub pressure: f64,
     /// Sound speed (m/s).
@@ -207,14 +210,13 @@ impl GradientSums {
 #[inline]
 fn gradient_terms(kernel: &Kernel, pi: &PairParticle, pj: &PairParticle) -> Option<(DVec3, DMat3, DMat3)> {
     let rij = pj.position - pi.position;
-    let r = rij.length();
-    if r == 0.0 {
-        return None;
+    let h = 0.5 * (pi.smoothing_length + pj.smoothing_length);
+    let r2 = rij.length_squared();
+    if r2 == 0.0 || r2 >= (SUPPORT * h) * (SUPPORT * h) {
+        return None; // coincident, or in the list's skin outside the support
     }
-    let dw = -kernel.derivative(r, 0.5 * (pi.smoothing_length + pj.smoothing_length));
-    if dw == 0.0 {
-        return None;
-    }
+    let r = r2.sqrt();
+    let dw = -kernel.derivative(r, h);
     let gw = rij * (dw / r);
     let dv = pj.velocity - pi.velocity;
     Some((
@@ -352,10 +354,10 @@ impl ParticleRates {
     /// `rel` = u_i − U* in i's orientation and `e` points from i to j.
     #[inline]
     fn add_pair(&mut self, me: &PairParticle, other: &PairParticle, e: DVec3, dw: f64, p_star: f64, rel: f64, w: f64) {
-        let pair = 2.0 * p_star * dw / (me.density * other.density);
+        let pair = 2.0 * p_star * dw * (me.inv_density * other.inv_density);
         self.acceleration -= e * (other.mass * pair);
         self.energy_rate += other.mass * pair * rel;
-        self.density_rate += 2.0 * me.density * (other.mass / other.density) * rel * dw;
+        self.density_rate += 2.0 * me.density * (other.mass * other.inv_density) * rel * dw;
         self.signal_speed = self.signal_speed.max(me.sound_speed + other.sound_speed - 3.0 * w.min(0.0));
         self.neighbours += 1;
     }
@@ -367,14 +369,13 @@ impl PairLoop {
     fn flux(&self, ps: &[PairParticle], grad: &[Gradients], i: usize, j: usize) -> Option<PairFlux> {
         let (pi, pj) = (&ps[i], &ps[j]);
         let rij = pj.position - pi.position;
-        let r = rij.length();
-        if r == 0.0 {
-            return None; // coincident pair: no direction, no force
+        let h = 0.5 * (pi.smoothing_length + pj.smoothing_length);
+        let r2 = rij.length_squared();
+        if r2 == 0.0 || r2 >= (SUPPORT * h) * (SUPPORT * h) {
+            return None; // coincident (no direction), or in the list's skin outside the support
         }
-        let mut dw = -self.kernel.derivative(r, 0.5 * (pi.smoothing_length + pj.smoothing_length));
-        if dw == 0.0 {
-            return None; // in the list's skin, outside the kernel support
-        }
+        let r = r2.sqrt();
+        let mut dw = -self.kernel.derivative(r, h);
         let e = rij * (1.0 / r);
         let muscl = self.reconstruction == Reconstruction::Muscl;
         let corrected = self.correction == GradientCorrection::PairLine;
@@ -497,10 +498,12 @@ mod tests {
             for j in 0..n_side {
                 for i in 0..n_side {
                     let jitter = DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5;
+                    let density = 1.0 + 0.2 * rng.random::<f64>();
                     ps.push(PairParticle {
+                        inv_density: 1.0 / density,
                         position: DVec3::new(i as f64, j as f64, k as f64) + jitter * 0.2,
                         velocity: (DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5) * 0.3,
-                        density: 1.0 + 0.2 * rng.random::<f64>(),
+                        density,
                         pressure: 1.0 + rng.random::<f64>(),
                         sound_speed: 1.0 + 0.5 * rng.random::<f64>(),
                         mass: 1.0,

@@ -610,6 +610,7 @@ fn evaluate(
             if let Some(d) = &summed {
                 r.density = d[i];
             }
+            r.inv_density = 1.0 / r.density;
             let st = cfg.materials[s.material[i] as usize].state(r.density, s.energy[i]);
             r.pressure = st.pressure;
             r.sound_speed = st.sound_speed;
