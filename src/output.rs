@@ -72,8 +72,10 @@ pub struct Summary {
     pub momentum_drift_rel: f64,
     /// |E − E0| / |E0|, E = Σ m (e + v²/2).
     pub energy_drift_rel: f64,
-    /// Mean neighbours per particle at the end.
+    /// Mean neighbours per particle (within the kernel support) at the end.
     pub neighbours_per_particle: f64,
+    /// Neighbour-list (Verlet) builds over the run.
+    pub neighbour_list_builds: u64,
     /// EOS evaluations with an active guard (compression clamp or c floor).
     pub eos_guard_hits: u64,
     /// Snapshots written.

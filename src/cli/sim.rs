@@ -67,6 +67,7 @@ pub fn run_scene(scene: &Scene, out: &Path) -> Result<Summary> {
         momentum_drift_rel,
         energy_drift_rel,
         neighbours_per_particle: sim.pair_count() as f64 / sim.particles.len() as f64,
+        neighbour_list_builds: sim.neighbour_list_builds(),
         eos_guard_hits: sim.eos_guard_hits,
         outputs,
     };

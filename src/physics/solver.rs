@@ -419,16 +419,13 @@ impl Simulation {
         // Predicted state for the evaluation at the new positions.
         let mut predicted = p.clone();
         kick(&mut predicted, &old, half, !summation);
-        update_smoothing_lengths(p, &predicted.density, &self.config);
-        predicted.smoothing_length.clone_from(&p.smoothing_length);
+        set_smoothing_lengths(&mut predicted, &self.config);
+        p.smoothing_length.clone_from(&predicted.smoothing_length);
         let ev = evaluate(&self.config, &self.pair_loop, &self.slopes, &StateView::of(&predicted), &mut self.scratch);
         // Final kick with the new rates.
         kick(&mut self.particles, &ev.rates, half, !summation);
         self.absorb(ev);
-        let p = &mut self.particles;
-        let density = std::mem::take(&mut p.density);
-        update_smoothing_lengths(p, &density, &self.config);
-        p.density = density;
+        set_smoothing_lengths(&mut self.particles, &self.config);
         self.steps += 1;
         self.time_s += dt;
         self.check_state()?;
@@ -541,17 +538,13 @@ fn negative_energy_tolerance(m: &Material) -> f64 {
 
 /// h_i = η_h (m_i/ρ_i)^(1/d), capped at `smoothing_length_cap` · h_i(0)
 /// (PHYSICS.md §1.5).
-fn update_smoothing_lengths(p: &mut Particles, density: &[f64], cfg: &SolverConfig) {
-    let (eta, cap, dim) = (
-        cfg.smoothing_length_factor,
-        cfg.smoothing_length_cap,
-        cfg.dimension,
-    );
+fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig) {
+    let (eta, cap, dim) = (cfg.smoothing_length_factor, cfg.smoothing_length_cap, cfg.dimension);
     p.smoothing_length
         .par_iter_mut()
         .zip(&p.initial_smoothing_length)
         .zip(&p.mass)
-        .zip(density)
+        .zip(&p.density)
         .for_each(|(((h, h0), m), rho)| *h = (eta * dim.root(m / rho)).min(cap * h0));
 }
 
