@@ -11,7 +11,9 @@ use crate::physics::kernel::{Dimension, Kernel, KernelKind};
 use crate::physics::lattice::{Shape, fill};
 use crate::physics::neighbors::{ListKind, build_neighbour_list};
 use crate::physics::particles::Particles;
-use crate::physics::rates::{PairParticle, GradientCorrection, PairFields, PairLoop, Reconstruction, gradients};
+use crate::physics::rates::{
+    GradientCorrection, PairFields, PairLoop, PairParticle, Reconstruction, gradients,
+};
 use crate::physics::riemann::Impedance;
 use crate::physics::{Simulation, SolverConfig};
 use glam::DVec3;
@@ -48,7 +50,10 @@ pub fn tin_lattice(n: usize, seed: u64) -> (SolverConfig, Particles) {
             0,
         );
     }
-    let config = SolverConfig::new(Dimension::Three, vec![Material::MieGruneisen(MieGruneisen::tin())]);
+    let config = SolverConfig::new(
+        Dimension::Three,
+        vec![Material::MieGruneisen(MieGruneisen::tin())],
+    );
     (config, p)
 }
 
@@ -102,7 +107,14 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
     let kernel = Kernel::new(KernelKind::CubicSpline, Dimension::Three);
     let eos = MieGruneisen::tin();
     let search = || {
-        build_neighbour_list(&particles.position, &particles.smoothing_length, np, Dimension::Three, 0.0, ListKind::Half)
+        build_neighbour_list(
+            &particles.position,
+            &particles.smoothing_length,
+            np,
+            Dimension::Three,
+            0.0,
+            ListKind::Half,
+        )
     };
     let mut nl = search();
     let neighbour_search_s = best(repeats, clock, || nl = search());
@@ -122,7 +134,10 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
             }
         })
         .collect();
-    let fields = PairFields { n_local: np, particles: &records };
+    let fields = PairFields {
+        n_local: np,
+        particles: &records,
+    };
     let first = PairLoop {
         kernel,
         reconstruction: Reconstruction::FirstOrder,
@@ -146,7 +161,8 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         std::hint::black_box(muscl.rates(&fields, &nl, &g));
     });
     let time_steps = |config: SolverConfig| {
-        let mut sim = Simulation::new(config, particles.clone()).expect("benchmark lattice is valid");
+        let mut sim =
+            Simulation::new(config, particles.clone()).expect("benchmark lattice is valid");
         best(repeats, clock, || {
             sim.step(f64::INFINITY).expect("benchmark step");
         })

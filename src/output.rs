@@ -17,6 +17,7 @@ pub fn write_particles_csv(sim: &Simulation, path: &Path) -> Result<()> {
         std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
     let mut w = std::io::BufWriter::new(file);
     writeln!(w, "{CSV_HEADER}")?;
+    #[allow(clippy::needless_range_loop)] // one row reads many arrays
     for i in 0..p.len() {
         let (x, v) = (p.position[i], p.velocity[i]);
         writeln!(

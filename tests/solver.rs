@@ -10,7 +10,11 @@ use droplet_rig::physics::{Simulation, SolverConfig, SolverError};
 use glam::DVec3;
 
 fn config(dim: Dimension, boundaries: Vec<Boundary>, material: Material) -> SolverConfig {
-    SolverConfig { boundaries, dt_floor_s: 0.0, ..SolverConfig::new(dim, vec![material]) }
+    SolverConfig {
+        boundaries,
+        dt_floor_s: 0.0,
+        ..SolverConfig::new(dim, vec![material])
+    }
 }
 
 /// A pseudo-random but deterministic smooth field on [0, 1].
@@ -314,7 +318,15 @@ fn planar_noh_post_shock_state_with_summation_density() {
     let dx = 0.01;
     let run = |density: DensityModel| {
         let mut p = Particles::default();
-        for x in fill(Shape::Box { min: DVec3::splat(-1.0), max: DVec3::splat(1.0) }, dx, Dimension::One, |_| true) {
+        for x in fill(
+            Shape::Box {
+                min: DVec3::splat(-1.0),
+                max: DVec3::splat(1.0),
+            },
+            dx,
+            Dimension::One,
+            |_| true,
+        ) {
             let v = if x.x < 0.0 { 1.0 } else { -1.0 };
             p.push(x, DVec3::new(v, 0.0, 0.0), 1.0, 1.5e-12, dx, 1.2 * dx, 0);
         }
@@ -327,11 +339,17 @@ fn planar_noh_post_shock_state_with_summation_density() {
             .filter(|&i| (0.03..0.15).contains(&sim.particles.position[i].x))
             .collect();
         let mean = |f: &[f64]| sel.iter().map(|&i| f[i]).sum::<f64>() / sel.len() as f64;
-        (mean(&sim.particles.density), mean(&sim.particles.specific_energy))
+        (
+            mean(&sim.particles.density),
+            mean(&sim.particles.specific_energy),
+        )
     };
     let (rho, e) = run(DensityModel::Summation);
     assert!((rho - 4.0).abs() < 0.08, "summation: rho = {rho}");
     assert!((e - 0.5).abs() < 0.01, "summation: e = {e}");
     let (rho_c, _) = run(DensityModel::Continuity);
-    assert!(rho_c < 3.6, "continuity density is known to under-compress here (got {rho_c})");
+    assert!(
+        rho_c < 3.6,
+        "continuity density is known to under-compress here (got {rho_c})"
+    );
 }

@@ -19,7 +19,18 @@ pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
     let mut results: Vec<BenchResult> = Vec::new();
     println!(
         "{:>9} {:>7} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>11} {:>11}",
-        "N", "threads", "nbrs", "search_s", "pair1_s", "grad_s", "pairM_s", "step1_s", "step_s", "upd1/s", "updates/s", "pairs/s"
+        "N",
+        "threads",
+        "nbrs",
+        "search_s",
+        "pair1_s",
+        "grad_s",
+        "pairM_s",
+        "step1_s",
+        "step_s",
+        "upd1/s",
+        "updates/s",
+        "pairs/s"
     );
     for &n in sizes {
         for &t in &thread_counts {

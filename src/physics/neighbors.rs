@@ -267,14 +267,21 @@ mod tests {
                 let expect: Vec<Vec<u32>> = sorted_lists(&slow, n_local)
                     .into_iter()
                     .enumerate()
-                    .map(|(i, l)| l.into_iter().filter(|&j| j as usize > i || j as usize >= n_local).collect())
+                    .map(|(i, l)| {
+                        l.into_iter()
+                            .filter(|&j| j as usize > i || j as usize >= n_local)
+                            .collect()
+                    })
                     .collect();
                 assert_eq!(sorted_lists(&half, n_local), expect);
                 // With a skin, the list holds exactly the pairs within 2 h_ij + skin.
                 let skinned = build_neighbour_list(&pts, &h, n_local, dim, 0.01, ListKind::Full);
                 let wider: Vec<f64> = h.iter().map(|v| v + 0.005).collect();
                 let slow_wide = brute_force_neighbour_list(&pts, &wider, n_local);
-                assert_eq!(sorted_lists(&skinned, n_local), sorted_lists(&slow_wide, n_local));
+                assert_eq!(
+                    sorted_lists(&skinned, n_local),
+                    sorted_lists(&slow_wide, n_local)
+                );
                 assert_eq!(
                     sorted_lists(&fast, n_local),
                     sorted_lists(&slow, n_local),

@@ -15,10 +15,10 @@
 //! both sides, bitwise antisymmetric, see `riemann`), so the loop is
 //! embarrassingly parallel and needs no atomics.
 
+use super::boundary::GhostTransform;
 use super::kernel::{Kernel, SUPPORT};
 use super::neighbors::NeighbourList;
 use super::riemann::{self, Impedance, Side};
-use super::boundary::GhostTransform;
 use super::sym_tensor::{SymTensor, monomials};
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
@@ -86,7 +86,11 @@ pub struct Gradients {
 
 impl Default for Gradients {
     fn default() -> Self {
-        Gradients { pressure: DVec3::ZERO, strain_rate: SymTensor::ZERO, correction: SymTensor::IDENTITY }
+        Gradients {
+            pressure: DVec3::ZERO,
+            strain_rate: SymTensor::ZERO,
+            correction: SymTensor::IDENTITY,
+        }
     }
 }
 
@@ -184,7 +188,11 @@ struct GradientSums {
 impl Default for GradientSums {
     /// All zero (glam's matrix `Default` is the identity, not zero).
     fn default() -> Self {
-        GradientSums { pressure: DVec3::ZERO, velocity: DMat3::ZERO, moment: DMat3::ZERO }
+        GradientSums {
+            pressure: DVec3::ZERO,
+            velocity: DMat3::ZERO,
+            moment: DMat3::ZERO,
+        }
     }
 }
 
@@ -208,7 +216,11 @@ impl GradientSums {
 /// Per-pair gradient terms with ∇_i W_ij = |W'| e_ij, unweighted by volume:
 /// (∇_i W_ij, (P_j − P_i) ∇_i W_ij, (v_j − v_i) ⊗ ∇_i W_ij, r_ij ⊗ ∇_i W_ij).
 #[inline]
-fn gradient_terms(kernel: &Kernel, pi: &PairParticle, pj: &PairParticle) -> Option<(DVec3, DMat3, DMat3)> {
+fn gradient_terms(
+    kernel: &Kernel,
+    pi: &PairParticle,
+    pj: &PairParticle,
+) -> Option<(DVec3, DMat3, DMat3)> {
     let rij = pj.position - pi.position;
     let h = 0.5 * (pi.smoothing_length + pj.smoothing_length);
     let r2 = rij.length_squared();
@@ -257,7 +269,12 @@ where
 /// SPH gradient estimates ∇f_i = L_i Σ_j (m_j/ρ_j)(f_j − f_i) ∇_i W_ij for P
 /// and v, with the correction matrix L_i (identity in `dim` > used axes).
 /// `nl` is a half list (each local pair once, see `ListKind::Half`).
-pub fn gradients(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
+pub fn gradients(
+    kernel: &Kernel,
+    dim: usize,
+    f: &PairFields,
+    nl: &NeighbourList,
+) -> Vec<Gradients> {
     let (ps, n) = (f.particles, f.n_local);
     let sums = accumulate(n, GradientSums::add, |i, out| {
         let pi = &ps[i];
@@ -265,12 +282,22 @@ pub fn gradients(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList
         for &j in nl.of(i) {
             let j = j as usize;
             let pj = &ps[j];
-            let Some((gp, gv, gm)) = gradient_terms(kernel, pi, pj) else { continue };
+            let Some((gp, gv, gm)) = gradient_terms(kernel, pi, pj) else {
+                continue;
+            };
             let vol_j = pj.mass / pj.density;
-            out[i].add(&GradientSums { pressure: gp * vol_j, velocity: gv * vol_j, moment: gm * vol_j });
+            out[i].add(&GradientSums {
+                pressure: gp * vol_j,
+                velocity: gv * vol_j,
+                moment: gm * vol_j,
+            });
             if j < n {
                 // j's terms: Δf and ∇W both flip sign, r ⊗ ∇W is unchanged.
-                out[j].add(&GradientSums { pressure: gp * vol_i, velocity: gv * vol_i, moment: gm * vol_i });
+                out[j].add(&GradientSums {
+                    pressure: gp * vol_i,
+                    velocity: gv * vol_i,
+                    moment: gm * vol_i,
+                });
             }
         }
     });
@@ -278,7 +305,12 @@ pub fn gradients(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList
 }
 
 /// Reference for [`gradients`]: each local gathers over a full list.
-pub fn gradients_gather(kernel: &Kernel, dim: usize, f: &PairFields, nl: &NeighbourList) -> Vec<Gradients> {
+pub fn gradients_gather(
+    kernel: &Kernel,
+    dim: usize,
+    f: &PairFields,
+    nl: &NeighbourList,
+) -> Vec<Gradients> {
     let ps = f.particles;
     (0..f.n_local)
         .into_par_iter()
@@ -288,7 +320,11 @@ pub fn gradients_gather(kernel: &Kernel, dim: usize, f: &PairFields, nl: &Neighb
                 let pj = &ps[j as usize];
                 if let Some((gp, gv, gm)) = gradient_terms(kernel, &ps[i], pj) {
                     let vol = pj.mass / pj.density;
-                    s.add(&GradientSums { pressure: gp * vol, velocity: gv * vol, moment: gm * vol });
+                    s.add(&GradientSums {
+                        pressure: gp * vol,
+                        velocity: gv * vol,
+                        moment: gm * vol,
+                    });
                 }
             }
             s.finish(dim)
@@ -301,20 +337,26 @@ pub fn gradients_gather(kernel: &Kernel, dim: usize, f: &PairFields, nl: &Neighb
 /// list. Reads only position, mass and smoothing length of the records.
 pub fn summation_density(kernel: &Kernel, f: &PairFields, nl: &NeighbourList) -> Vec<f64> {
     let (ps, n) = (f.particles, f.n_local);
-    let sums = accumulate(n, |a: &mut f64, b: &f64| *a += b, |i, out| {
-        let pi = &ps[i];
-        out[i] += pi.mass * kernel.value(0.0, pi.smoothing_length);
-        for &j in nl.of(i) {
-            let j = j as usize;
-            let pj = &ps[j];
-            let w = kernel.value((pj.position - pi.position).length(), 0.5 * (pi.smoothing_length + pj.smoothing_length));
-            out[i] += pj.mass * w;
-            if j < n {
-                out[j] += pi.mass * w;
+    accumulate(
+        n,
+        |a: &mut f64, b: &f64| *a += b,
+        |i, out| {
+            let pi = &ps[i];
+            out[i] += pi.mass * kernel.value(0.0, pi.smoothing_length);
+            for &j in nl.of(i) {
+                let j = j as usize;
+                let pj = &ps[j];
+                let w = kernel.value(
+                    (pj.position - pi.position).length(),
+                    0.5 * (pi.smoothing_length + pj.smoothing_length),
+                );
+                out[i] += pj.mass * w;
+                if j < n {
+                    out[j] += pi.mass * w;
+                }
             }
-        }
-    });
-    sums
+        },
+    )
 }
 
 /// minmod(a, b): the smaller in magnitude when signs agree, else 0.
@@ -350,15 +392,23 @@ impl ParticleRates {
         self.neighbours += o.neighbours;
     }
 
-    /// Add pair (self = i, other = j) with the flux as seen from i, where
-    /// `rel` = u_i − U* in i's orientation and `e` points from i to j.
+    /// Add pair flux `c` of (i, j) to this particle: `me` is i, or j when
+    /// `as_j` (then e → −e, u → −u, U* → −U*).
     #[inline]
-    fn add_pair(&mut self, me: &PairParticle, other: &PairParticle, e: DVec3, dw: f64, p_star: f64, rel: f64, w: f64) {
-        let pair = 2.0 * p_star * dw * (me.inv_density * other.inv_density);
+    fn add_pair(&mut self, me: &PairParticle, other: &PairParticle, c: &PairFlux, as_j: bool) {
+        let (e, rel) = if as_j {
+            (-c.e, c.velocity - c.uj)
+        } else {
+            (c.e, c.ui - c.velocity)
+        };
+        let pair = 2.0 * c.pressure * c.dw * (me.inv_density * other.inv_density);
         self.acceleration -= e * (other.mass * pair);
         self.energy_rate += other.mass * pair * rel;
-        self.density_rate += 2.0 * me.density * (other.mass * other.inv_density) * rel * dw;
-        self.signal_speed = self.signal_speed.max(me.sound_speed + other.sound_speed - 3.0 * w.min(0.0));
+        self.density_rate += 2.0 * me.density * (other.mass * other.inv_density) * rel * c.dw;
+        let w = c.uj - c.ui;
+        self.signal_speed = self
+            .signal_speed
+            .max(me.sound_speed + other.sound_speed - 3.0 * w.min(0.0));
         self.neighbours += 1;
     }
 }
@@ -366,7 +416,13 @@ impl ParticleRates {
 impl PairLoop {
     /// The contact solution of pair (i, j), or None outside the support.
     #[inline]
-    fn flux(&self, ps: &[PairParticle], grad: &[Gradients], i: usize, j: usize) -> Option<PairFlux> {
+    fn flux(
+        &self,
+        ps: &[PairParticle],
+        grad: &[Gradients],
+        i: usize,
+        j: usize,
+    ) -> Option<PairFlux> {
         let (pi, pj) = (&ps[i], &ps[j]);
         let rij = pj.position - pi.position;
         let h = 0.5 * (pi.smoothing_length + pj.smoothing_length);
@@ -379,9 +435,14 @@ impl PairLoop {
         let e = rij * (1.0 / r);
         let muscl = self.reconstruction == Reconstruction::Muscl;
         let corrected = self.correction == GradientCorrection::PairLine;
-        let em = if corrected || muscl { monomials(e) } else { [0.0; 6] };
+        let em = if corrected || muscl {
+            monomials(e)
+        } else {
+            [0.0; 6]
+        };
         if corrected {
-            let kappa = 0.5 * (grad[i].correction.quadratic(&em) + grad[j].correction.quadratic(&em));
+            let kappa =
+                0.5 * (grad[i].correction.quadratic(&em) + grad[j].correction.quadratic(&em));
             dw *= kappa.clamp(CORRECTION_CLAMP.0, CORRECTION_CLAMP.1);
         }
         let (ui, uj) = (pi.velocity.dot(e), pj.velocity.dot(e));
@@ -394,44 +455,75 @@ impl PairLoop {
         };
         let (mut left, mut right) = (side(pi, ui), side(pj, uj));
         if muscl {
-            reconstruct(&mut left, &mut right, &grad[i], &grad[j], rij, r, &em, self.strong_compression_fallback);
+            reconstruct(
+                &mut left,
+                &mut right,
+                &grad[i],
+                &grad[j],
+                rij,
+                r,
+                &em,
+                self.strong_compression_fallback,
+            );
         }
         let c = riemann::solve(&left, &right, self.impedance);
-        Some(PairFlux { e, dw, pressure: c.pressure, velocity: c.velocity, ui, uj })
+        Some(PairFlux {
+            e,
+            dw,
+            pressure: c.pressure,
+            velocity: c.velocity,
+            ui,
+            uj,
+        })
     }
 
     /// Rates of every local particle over a half list (each local pair
     /// visited once, both ends updated). `grad` holds the gradients of locals
     /// and ghosts (read when the loop `needs_gradients`).
-    pub fn rates(&self, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> Vec<ParticleRates> {
+    pub fn rates(
+        &self,
+        f: &PairFields,
+        nl: &NeighbourList,
+        grad: &[Gradients],
+    ) -> Vec<ParticleRates> {
         let (ps, n) = (f.particles, f.n_local);
         let mut out = accumulate(n, ParticleRates::add, |i, out| {
             for &j in nl.of(i) {
                 let j = j as usize;
-                let Some(c) = self.flux(ps, grad, i, j) else { continue };
-                let w = c.uj - c.ui;
-                out[i].add_pair(&ps[i], &ps[j], c.e, c.dw, c.pressure, c.ui - c.velocity, w);
+                let Some(c) = self.flux(ps, grad, i, j) else {
+                    continue;
+                };
+                out[i].add_pair(&ps[i], &ps[j], &c, false);
                 if j < n {
-                    // Seen from j: e → −e, u → −u, U* → −U*.
-                    out[j].add_pair(&ps[j], &ps[i], -c.e, c.dw, c.pressure, c.velocity - c.uj, w);
+                    out[j].add_pair(&ps[j], &ps[i], &c, true);
                 }
             }
         });
-        out.par_iter_mut().zip(&ps[..n]).for_each(|(r, p)| r.signal_speed = r.signal_speed.max(2.0 * p.sound_speed));
+        out.par_iter_mut()
+            .zip(&ps[..n])
+            .for_each(|(r, p)| r.signal_speed = r.signal_speed.max(2.0 * p.sound_speed));
         out
     }
 
     /// Reference for [`PairLoop::rates`]: each local gathers over a full list.
-    pub fn rates_gather(&self, f: &PairFields, nl: &NeighbourList, grad: &[Gradients]) -> Vec<ParticleRates> {
+    pub fn rates_gather(
+        &self,
+        f: &PairFields,
+        nl: &NeighbourList,
+        grad: &[Gradients],
+    ) -> Vec<ParticleRates> {
         let ps = f.particles;
         (0..f.n_local)
             .into_par_iter()
             .map(|i| {
-                let mut out = ParticleRates { signal_speed: 2.0 * ps[i].sound_speed, ..Default::default() };
+                let mut out = ParticleRates {
+                    signal_speed: 2.0 * ps[i].sound_speed,
+                    ..Default::default()
+                };
                 for &j in nl.of(i) {
                     let j = j as usize;
                     if let Some(c) = self.flux(ps, grad, i, j) {
-                        out.add_pair(&ps[i], &ps[j], c.e, c.dw, c.pressure, c.ui - c.velocity, c.uj - c.ui);
+                        out.add_pair(&ps[i], &ps[j], &c, false);
                     }
                 }
                 out
@@ -471,7 +563,10 @@ fn reconstruct(
     l.pressure = pl;
     r.pressure = pr;
     // e·G·r_ij = |r_ij| e·S·e.
-    let (si, sj) = (dist * gi.strain_rate.quadratic(em), dist * gj.strain_rate.quadratic(em));
+    let (si, sj) = (
+        dist * gi.strain_rate.quadratic(em),
+        dist * gj.strain_rate.quadratic(em),
+    );
     if si * sj > 0.0 {
         let du = r.velocity - l.velocity;
         let (ul, ur) = (
@@ -502,7 +597,8 @@ mod tests {
                     ps.push(PairParticle {
                         inv_density: 1.0 / density,
                         position: DVec3::new(i as f64, j as f64, k as f64) + jitter * 0.2,
-                        velocity: (DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5) * 0.3,
+                        velocity: (DVec3::new(rng.random(), rng.random(), rng.random()) - 0.5)
+                            * 0.3,
                         density,
                         pressure: 1.0 + rng.random::<f64>(),
                         sound_speed: 1.0 + 0.5 * rng.random::<f64>(),
@@ -530,11 +626,22 @@ mod tests {
         let h: Vec<f64> = ps.iter().map(|p| p.smoothing_length).collect();
         let full = build_neighbour_list(&pos, &h, n, Dimension::Three, 0.3, ListKind::Full);
         let half = build_neighbour_list(&pos, &h, n, Dimension::Three, 0.3, ListKind::Half);
-        let f = PairFields { n_local: n, particles: &ps };
+        let f = PairFields {
+            n_local: n,
+            particles: &ps,
+        };
         let kernel = Kernel::new(KernelKind::CubicSpline, Dimension::Three);
-        let (ga, gb) = (gradients(&kernel, 3, &f, &half), gradients_gather(&kernel, 3, &f, &full));
+        let (ga, gb) = (
+            gradients(&kernel, 3, &f, &half),
+            gradients_gather(&kernel, 3, &f, &full),
+        );
         for (i, (a, b)) in ga.iter().zip(&gb).enumerate() {
-            assert!((a.pressure - b.pressure).length() < 1e-12 * (1.0 + b.pressure.length()), "{i}: {:?} vs {:?}", a.pressure, b.pressure);
+            assert!(
+                (a.pressure - b.pressure).length() < 1e-12 * (1.0 + b.pressure.length()),
+                "{i}: {:?} vs {:?}",
+                a.pressure,
+                b.pressure
+            );
             for k in 0..6 {
                 assert!(close(a.strain_rate.0[k], b.strain_rate.0[k], 1.0));
                 assert!(close(a.correction.0[k], b.correction.0[k], 1.0));
@@ -559,12 +666,32 @@ mod tests {
         for reconstruction in [Reconstruction::FirstOrder, Reconstruction::Muscl] {
             for correction in [GradientCorrection::None, GradientCorrection::PairLine] {
                 for impedance in [Impedance::Acoustic, Impedance::Shock] {
-                    let pl = PairLoop { kernel, reconstruction, impedance, correction, strong_compression_fallback: true };
-                    let (a, b) = (pl.rates(&f, &half, &grad), pl.rates_gather(&f, &full, &grad));
+                    let pl = PairLoop {
+                        kernel,
+                        reconstruction,
+                        impedance,
+                        correction,
+                        strong_compression_fallback: true,
+                    };
+                    let (a, b) = (
+                        pl.rates(&f, &half, &grad),
+                        pl.rates_gather(&f, &full, &grad),
+                    );
                     for (x, y) in a.iter().zip(&b) {
-                        assert!((x.acceleration - y.acceleration).length() < 1e-12 * (1.0 + y.acceleration.length()));
-                        assert!(close(x.density_rate, y.density_rate, 1.0 + y.density_rate.abs()));
-                        assert!(close(x.energy_rate, y.energy_rate, 1.0 + y.energy_rate.abs()));
+                        assert!(
+                            (x.acceleration - y.acceleration).length()
+                                < 1e-12 * (1.0 + y.acceleration.length())
+                        );
+                        assert!(close(
+                            x.density_rate,
+                            y.density_rate,
+                            1.0 + y.density_rate.abs()
+                        ));
+                        assert!(close(
+                            x.energy_rate,
+                            y.energy_rate,
+                            1.0 + y.energy_rate.abs()
+                        ));
                         assert_eq!(x.signal_speed, y.signal_speed);
                         assert_eq!(x.neighbours, y.neighbours);
                     }

@@ -62,7 +62,8 @@ pub fn contact_for_impedances(l: &Side, r: &Side, zl: f64, zr: f64) -> Contact {
         };
     }
     Contact {
-        pressure: (zr * l.pressure + zl * r.pressure + zl * zr * (l.velocity - r.velocity)) * (1.0 / zs),
+        pressure: (zr * l.pressure + zl * r.pressure + zl * zr * (l.velocity - r.velocity))
+            * (1.0 / zs),
         velocity: (zl * l.velocity + zr * r.velocity + (l.pressure - r.pressure)) * (1.0 / zs),
     }
 }

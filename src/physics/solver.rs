@@ -20,8 +20,9 @@ use super::eos::{EquationOfState, Material};
 use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
 use super::neighbors::{ListKind, NeighbourList, build_neighbour_list};
 use super::particles::Particles;
-use super::rates::{PairParticle, summation_density, 
-    GradientCorrection, Gradients, PairFields, PairLoop, ParticleRates, Reconstruction, gradients,
+use super::rates::{
+    GradientCorrection, Gradients, PairFields, PairLoop, PairParticle, ParticleRates,
+    Reconstruction, gradients, summation_density,
 };
 use super::riemann::Impedance;
 use glam::DVec3;
@@ -194,7 +195,10 @@ impl Scratch {
         let (dx, dh) = (0..position.len())
             .into_par_iter()
             .map(|i| {
-                ((position[i] - self.list_position[i]).length(), (h[i] - self.list_smoothing_length[i]).max(0.0))
+                (
+                    (position[i] - self.list_position[i]).length(),
+                    (h[i] - self.list_smoothing_length[i]).max(0.0),
+                )
             })
             .reduce(|| (0.0, 0.0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
         2.0 * dx + 2.0 * dh <= self.skin
@@ -210,8 +214,14 @@ impl Scratch {
         all_position.extend_from_slice(&g.position);
         let mut all_h = h.to_vec();
         all_h.extend(g.source.iter().map(|&k| h[k as usize]));
-        self.neighbours =
-            build_neighbour_list(&all_position, &all_h, position.len(), cfg.dimension, self.skin, ListKind::Half);
+        self.neighbours = build_neighbour_list(
+            &all_position,
+            &all_h,
+            position.len(),
+            cfg.dimension,
+            self.skin,
+            ListKind::Half,
+        );
         self.list_position = position.to_vec();
         self.list_smoothing_length = h.to_vec();
         self.list_builds += 1;
@@ -274,10 +284,19 @@ impl<'a> StateView<'a> {
 
 /// Half kick: v += a·dt, e += ė·dt and (continuity model) ρ += ρ̇·dt.
 fn kick(p: &mut Particles, rates: &[ParticleRates], dt: f64, density: bool) {
-    p.velocity.par_iter_mut().zip(rates).for_each(|(v, r)| *v += r.acceleration * dt);
-    p.specific_energy.par_iter_mut().zip(rates).for_each(|(e, r)| *e += r.energy_rate * dt);
+    p.velocity
+        .par_iter_mut()
+        .zip(rates)
+        .for_each(|(v, r)| *v += r.acceleration * dt);
+    p.specific_energy
+        .par_iter_mut()
+        .zip(rates)
+        .for_each(|(e, r)| *e += r.energy_rate * dt);
     if density {
-        p.density.par_iter_mut().zip(rates).for_each(|(d, r)| *d += r.density_rate * dt);
+        p.density
+            .par_iter_mut()
+            .zip(rates)
+            .for_each(|(d, r)| *d += r.density_rate * dt);
     }
 }
 
@@ -303,7 +322,13 @@ impl Simulation {
             scratch: Scratch::default(),
         };
         sim.check_state()?;
-        let ev = evaluate(&sim.config, &sim.pair_loop, &sim.slopes, &StateView::of(&sim.particles), &mut sim.scratch);
+        let ev = evaluate(
+            &sim.config,
+            &sim.pair_loop,
+            &sim.slopes,
+            &StateView::of(&sim.particles),
+            &mut sim.scratch,
+        );
         sim.absorb(ev);
         Ok(sim)
     }
@@ -324,7 +349,11 @@ impl Simulation {
 
     /// Directed pairs within the kernel support at the last evaluation.
     pub fn pair_count(&self) -> usize {
-        self.scratch.rates.iter().map(|r| r.neighbours as usize).sum()
+        self.scratch
+            .rates
+            .iter()
+            .map(|r| r.neighbours as usize)
+            .sum()
     }
 
     /// How many times the neighbour list has been built.
@@ -414,14 +443,23 @@ impl Simulation {
         let summation = self.config.density == DensityModel::Summation;
         let p = &mut self.particles;
         kick(p, &old, half, !summation);
-        p.position.par_iter_mut().zip(&p.velocity).for_each(|(x, v)| *x += *v * dt);
+        p.position
+            .par_iter_mut()
+            .zip(&p.velocity)
+            .for_each(|(x, v)| *x += *v * dt);
         wrap_periodic(&mut p.position, &self.config.boundaries);
         // Predicted state for the evaluation at the new positions.
         let mut predicted = p.clone();
         kick(&mut predicted, &old, half, !summation);
         set_smoothing_lengths(&mut predicted, &self.config);
         p.smoothing_length.clone_from(&predicted.smoothing_length);
-        let ev = evaluate(&self.config, &self.pair_loop, &self.slopes, &StateView::of(&predicted), &mut self.scratch);
+        let ev = evaluate(
+            &self.config,
+            &self.pair_loop,
+            &self.slopes,
+            &StateView::of(&predicted),
+            &mut self.scratch,
+        );
         // Final kick with the new rates.
         kick(&mut self.particles, &ev.rates, half, !summation);
         self.absorb(ev);
@@ -539,7 +577,11 @@ fn negative_energy_tolerance(m: &Material) -> f64 {
 /// h_i = η_h (m_i/ρ_i)^(1/d), capped at `smoothing_length_cap` · h_i(0)
 /// (PHYSICS.md §1.5).
 fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig) {
-    let (eta, cap, dim) = (cfg.smoothing_length_factor, cfg.smoothing_length_cap, cfg.dimension);
+    let (eta, cap, dim) = (
+        cfg.smoothing_length_factor,
+        cfg.smoothing_length_cap,
+        cfg.dimension,
+    );
     p.smoothing_length
         .par_iter_mut()
         .zip(&p.initial_smoothing_length)
@@ -587,13 +629,24 @@ fn evaluate(
         .collect();
     let ghost_image = |records: &[PairParticle], k: usize| {
         let (t, src) = (g.transform[k], records[g.source[k] as usize]);
-        PairParticle { position: t.position(src.position), velocity: t.vector(src.velocity), ..src }
+        PairParticle {
+            position: t.position(src.position),
+            velocity: t.vector(src.velocity),
+            ..src
+        }
     };
     let images: Vec<PairParticle> = (0..g.len()).map(|k| ghost_image(&records, k)).collect();
     records.extend(images);
     // Stage 3: density (summation model only).
     let summed = (cfg.density == DensityModel::Summation).then(|| {
-        summation_density(&pair_loop.kernel, &PairFields { n_local: n, particles: &records }, &scratch.neighbours)
+        summation_density(
+            &pair_loop.kernel,
+            &PairFields {
+                n_local: n,
+                particles: &records,
+            },
+            &scratch.neighbours,
+        )
     });
     // Stage 4: EOS on locals.
     let guard_hits: u64 = records[..n]
@@ -614,16 +667,30 @@ fn evaluate(
     for k in 0..g.len() {
         records[n + k] = ghost_image(&records, k);
     }
-    let fields = PairFields { n_local: n, particles: &records };
+    let fields = PairFields {
+        n_local: n,
+        particles: &records,
+    };
     // Stages 6–7: gradients and their halo exchange.
     let grads = if pair_loop.needs_gradients() {
-        let mut gr = gradients(&pair_loop.kernel, cfg.dimension.count(), &fields, &scratch.neighbours);
-        let images: Vec<Gradients> = (0..g.len()).map(|k| gr[g.source[k] as usize].image(&g.transform[k])).collect();
+        let mut gr = gradients(
+            &pair_loop.kernel,
+            cfg.dimension.count(),
+            &fields,
+            &scratch.neighbours,
+        );
+        let images: Vec<Gradients> = (0..g.len())
+            .map(|k| gr[g.source[k] as usize].image(&g.transform[k]))
+            .collect();
         gr.extend(images);
         gr
     } else {
         Vec::new()
     };
     // Stage 8: pair rates.
-    Evaluation { rates: pair_loop.rates(&fields, &scratch.neighbours, &grads), guard_hits, density: summed }
+    Evaluation {
+        rates: pair_loop.rates(&fields, &scratch.neighbours, &grads),
+        guard_hits,
+        density: summed,
+    }
 }

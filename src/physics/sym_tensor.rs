@@ -15,7 +15,14 @@ pub struct SymTensor(pub [f64; 6]);
 /// e·T·e = Σ_k T_k m_k.
 #[inline]
 pub fn monomials(e: DVec3) -> [f64; 6] {
-    [e.x * e.x, e.y * e.y, e.z * e.z, 2.0 * e.x * e.y, 2.0 * e.x * e.z, 2.0 * e.y * e.z]
+    [
+        e.x * e.x,
+        e.y * e.y,
+        e.z * e.z,
+        2.0 * e.x * e.y,
+        2.0 * e.x * e.z,
+        2.0 * e.y * e.z,
+    ]
 }
 
 impl SymTensor {
@@ -33,7 +40,11 @@ impl SymTensor {
     /// The full matrix.
     pub fn to_mat3(self) -> DMat3 {
         let [xx, yy, zz, xy, xz, yz] = self.0;
-        DMat3::from_cols(DVec3::new(xx, xy, xz), DVec3::new(xy, yy, yz), DVec3::new(xz, yz, zz))
+        DMat3::from_cols(
+            DVec3::new(xx, xy, xz),
+            DVec3::new(xy, yy, yz),
+            DVec3::new(xz, yz, zz),
+        )
     }
 
     /// e·T·e from the monomials of e.
@@ -46,7 +57,14 @@ impl SymTensor {
     /// Image under the reflection diag(sign): T'_ab = s_a s_b T_ab.
     pub fn reflect(self, sign: DVec3) -> Self {
         let [xx, yy, zz, xy, xz, yz] = self.0;
-        SymTensor([xx, yy, zz, xy * sign.x * sign.y, xz * sign.x * sign.z, yz * sign.y * sign.z])
+        SymTensor([
+            xx,
+            yy,
+            zz,
+            xy * sign.x * sign.y,
+            xz * sign.x * sign.z,
+            yz * sign.y * sign.z,
+        ])
     }
 }
 
@@ -68,6 +86,9 @@ mod tests {
         let s = SymTensor([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
         let sign = DVec3::new(-1.0, 1.0, -1.0);
         let r = DMat3::from_diagonal(sign);
-        assert_eq!(s.reflect(sign), SymTensor::symmetric_part(r * s.to_mat3() * r));
+        assert_eq!(
+            s.reflect(sign),
+            SymTensor::symmetric_part(r * s.to_mat3() * r)
+        );
     }
 }
