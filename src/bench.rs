@@ -131,6 +131,7 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
                 mass: particles.mass[i],
                 smoothing_length: particles.smoothing_length[i],
                 shock_slope: eos.s,
+                loading_rate: 0.0,
             }
         })
         .collect();
@@ -144,21 +145,22 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         impedance: Impedance::Acoustic,
         correction: GradientCorrection::None,
         strong_compression_fallback: false,
+        fracture: None,
     };
     let muscl = PairLoop {
         reconstruction: Reconstruction::Muscl,
         correction: GradientCorrection::PairLine,
-        ..first
+        ..first.clone()
     };
     let pair_loop_first_order_s = best(repeats, clock, || {
-        std::hint::black_box(first.rates(&fields, &nl, &[]));
+        std::hint::black_box(first.rates(&fields, &nl, &[], &[]));
     });
     let gradient_pass_s = best(repeats, clock, || {
-        std::hint::black_box(gradients(&kernel, 3, &fields, &nl));
+        std::hint::black_box(gradients(&kernel, 3, &fields, &nl, &[]));
     });
     let pair_loop_muscl_s = best(repeats, clock, || {
-        let g = gradients(&kernel, 3, &fields, &nl);
-        std::hint::black_box(muscl.rates(&fields, &nl, &g));
+        let g = gradients(&kernel, 3, &fields, &nl, &[]);
+        std::hint::black_box(muscl.rates(&fields, &nl, &g, &[]));
     });
     let time_steps = |config: SolverConfig| {
         let mut sim =

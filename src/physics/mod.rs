@@ -5,6 +5,7 @@
 pub mod boundary;
 pub mod eos;
 pub mod exact;
+pub mod fracture;
 pub mod kernel;
 pub mod lattice;
 pub mod materials;

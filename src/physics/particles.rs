@@ -21,6 +21,10 @@ pub struct Particles {
     pub initial_smoothing_length: Vec<f64>,
     /// Index into the scene's material table.
     pub material: Vec<u16>,
+    /// Loading rate of the current tensile episode (1/s): the peak
+    /// volumetric expansion rate max(0, −ρ̇/ρ) since the particle last had
+    /// P ≥ 0. The tensile strength is taken at this rate (`fracture`).
+    pub loading_rate: Vec<f64>,
 }
 
 impl Particles {
@@ -43,6 +47,7 @@ impl Particles {
         self.smoothing_length.push(h);
         self.initial_smoothing_length.push(h);
         self.material.push(material);
+        self.loading_rate.push(0.0);
     }
     /// Append all particles of `other`.
     pub fn extend(&mut self, other: &Particles) {
@@ -57,5 +62,6 @@ impl Particles {
         self.initial_smoothing_length
             .extend_from_slice(&other.initial_smoothing_length);
         self.material.extend_from_slice(&other.material);
+        self.loading_rate.extend_from_slice(&other.loading_rate);
     }
 }

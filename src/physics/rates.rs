@@ -16,7 +16,9 @@
 //! embarrassingly parallel and needs no atomics.
 
 use super::boundary::GhostTransform;
+use super::fracture::{TensileStrength, pair_strain_rate};
 use super::kernel::{Kernel, SUPPORT};
+use std::sync::atomic::{AtomicBool, Ordering};
 use super::neighbors::NeighbourList;
 use super::riemann::{self, Impedance, Side};
 use super::sym_tensor::{SymTensor, monomials};
@@ -59,6 +61,9 @@ pub struct PairParticle {
     pub smoothing_length: f64,
     /// Us–up slope of the particle's material.
     pub shock_slope: f64,
+    /// Loading rate of the current tensile episode (1/s), for the fracture
+    /// strength (see `fracture`).
+    pub loading_rate: f64,
 }
 
 /// Local particles followed by ghosts, as the pair loop reads them.
@@ -151,10 +156,12 @@ pub struct ParticleRates {
     pub signal_speed: f64,
     /// Neighbours within the kernel support.
     pub neighbours: u32,
+    /// Of those, pairs whose tensile connection is broken.
+    pub broken: u32,
 }
 
 /// Options of the pair loop.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct PairLoop {
     /// Smoothing kernel.
     pub kernel: Kernel,
@@ -167,6 +174,8 @@ pub struct PairLoop {
     /// Fall back to first order in strong compression, min(c_i, c_j) <
     /// 3(u_i − u_j) (PySPH I02 switch).
     pub strong_compression_fallback: bool,
+    /// Pair fracture at −σ(ε̇) (None: no fracture).
+    pub fracture: Option<TensileStrength>,
 }
 
 impl PairLoop {
@@ -269,17 +278,25 @@ where
 /// SPH gradient estimates ∇f_i = L_i Σ_j (m_j/ρ_j)(f_j − f_i) ∇_i W_ij for P
 /// and v, with the correction matrix L_i (identity in `dim` > used axes).
 /// `nl` is a half list (each local pair once, see `ListKind::Half`).
+///
+/// Broken pairs (`broken`, one flag per list entry, may be empty) are left
+/// out: no gradient is reconstructed across a crack.
 pub fn gradients(
     kernel: &Kernel,
     dim: usize,
     f: &PairFields,
     nl: &NeighbourList,
+    broken: &[AtomicBool],
 ) -> Vec<Gradients> {
     let (ps, n) = (f.particles, f.n_local);
     let sums = accumulate(n, GradientSums::add, |i, out| {
         let pi = &ps[i];
         let vol_i = pi.mass / pi.density;
-        for &j in nl.of(i) {
+        let start = nl.offsets[i];
+        for (k, &j) in nl.of(i).iter().enumerate() {
+            if broken.get(start + k).is_some_and(|b| b.load(Ordering::Relaxed)) {
+                continue;
+            }
             let j = j as usize;
             let pj = &ps[j];
             let Some((gp, gv, gm)) = gradient_terms(kernel, pi, pj) else {
@@ -376,11 +393,14 @@ struct PairFlux {
     dw: f64,
     /// P* (Pa).
     pressure: f64,
-    /// U* along e_ij (m/s).
-    velocity: f64,
-    /// v_i·e_ij and v_j·e_ij (m/s).
-    ui: f64,
-    uj: f64,
+    /// u_i − U*_i along e_ij (m/s): i's side of the contact.
+    rel_i: f64,
+    /// U*_j − u_j along e_ij (m/s): j's side (u_j' − U*' in j's orientation).
+    rel_j: f64,
+    /// w_ij = (v_j − v_i)·e_ij (m/s).
+    w: f64,
+    /// The pair's tensile connection is broken.
+    broken: bool,
 }
 
 impl ParticleRates {
@@ -390,26 +410,23 @@ impl ParticleRates {
         self.energy_rate += o.energy_rate;
         self.signal_speed = self.signal_speed.max(o.signal_speed);
         self.neighbours += o.neighbours;
+        self.broken += o.broken;
     }
 
     /// Add pair flux `c` of (i, j) to this particle: `me` is i, or j when
     /// `as_j` (then e → −e, u → −u, U* → −U*).
     #[inline]
     fn add_pair(&mut self, me: &PairParticle, other: &PairParticle, c: &PairFlux, as_j: bool) {
-        let (e, rel) = if as_j {
-            (-c.e, c.velocity - c.uj)
-        } else {
-            (c.e, c.ui - c.velocity)
-        };
+        let (e, rel) = if as_j { (-c.e, c.rel_j) } else { (c.e, c.rel_i) };
         let pair = 2.0 * c.pressure * c.dw * (me.inv_density * other.inv_density);
         self.acceleration -= e * (other.mass * pair);
         self.energy_rate += other.mass * pair * rel;
         self.density_rate += 2.0 * me.density * (other.mass * other.inv_density) * rel * c.dw;
-        let w = c.uj - c.ui;
         self.signal_speed = self
             .signal_speed
-            .max(me.sound_speed + other.sound_speed - 3.0 * w.min(0.0));
+            .max(me.sound_speed + other.sound_speed - 3.0 * c.w.min(0.0));
         self.neighbours += 1;
+        self.broken += c.broken as u32;
     }
 }
 
@@ -422,6 +439,7 @@ impl PairLoop {
         grad: &[Gradients],
         i: usize,
         j: usize,
+        broken: Option<&AtomicBool>,
     ) -> Option<PairFlux> {
         let (pi, pj) = (&ps[i], &ps[j]);
         let rij = pj.position - pi.position;
@@ -454,7 +472,8 @@ impl PairLoop {
             shock_slope: p.shock_slope,
         };
         let (mut left, mut right) = (side(pi, ui), side(pj, uj));
-        if muscl {
+        let was_broken = broken.is_some_and(|b| b.load(Ordering::Relaxed));
+        if muscl && !was_broken {
             reconstruct(
                 &mut left,
                 &mut right,
@@ -467,30 +486,61 @@ impl PairLoop {
             );
         }
         let c = riemann::solve(&left, &right, self.impedance);
+        let w = uj - ui;
+        let breaks_now = !was_broken
+            && self.fracture.as_ref().is_some_and(|s| {
+                c.pressure <= -s.at(pair_strain_rate(pi.loading_rate, pj.loading_rate))
+            });
+        if breaks_now {
+            if let Some(b) = broken {
+                b.store(true, Ordering::Relaxed);
+            }
+        }
+        let is_broken = was_broken || breaks_now;
+        if is_broken && c.pressure < 0.0 {
+            // No tension across a crack: each side sees a free surface,
+            // P* = 0, U*_i = u_i + P_i/Z_i, U*_j = u_j − P_j/Z_j (PHYSICS.md §1.8).
+            return Some(PairFlux {
+                e,
+                dw,
+                pressure: 0.0,
+                rel_i: -pi.pressure / (pi.density * pi.sound_speed),
+                rel_j: -pj.pressure / (pj.density * pj.sound_speed),
+                w,
+                broken: true,
+            });
+        }
         Some(PairFlux {
             e,
             dw,
             pressure: c.pressure,
-            velocity: c.velocity,
-            ui,
-            uj,
+            rel_i: ui - c.velocity,
+            rel_j: c.velocity - uj,
+            w,
+            broken: is_broken,
         })
     }
 
     /// Rates of every local particle over a half list (each local pair
     /// visited once, both ends updated). `grad` holds the gradients of locals
     /// and ghosts (read when the loop `needs_gradients`).
+    ///
+    /// `broken` holds one flag per list entry (empty when fracture is off
+    /// and nothing is broken); pairs that break in this evaluation are
+    /// flagged in it.
     pub fn rates(
         &self,
         f: &PairFields,
         nl: &NeighbourList,
         grad: &[Gradients],
+        broken: &[AtomicBool],
     ) -> Vec<ParticleRates> {
         let (ps, n) = (f.particles, f.n_local);
         let mut out = accumulate(n, ParticleRates::add, |i, out| {
-            for &j in nl.of(i) {
+            let start = nl.offsets[i];
+            for (k, &j) in nl.of(i).iter().enumerate() {
                 let j = j as usize;
-                let Some(c) = self.flux(ps, grad, i, j) else {
+                let Some(c) = self.flux(ps, grad, i, j, broken.get(start + k)) else {
                     continue;
                 };
                 out[i].add_pair(&ps[i], &ps[j], &c, false);
@@ -522,7 +572,7 @@ impl PairLoop {
                 };
                 for &j in nl.of(i) {
                     let j = j as usize;
-                    if let Some(c) = self.flux(ps, grad, i, j) {
+                    if let Some(c) = self.flux(ps, grad, i, j, None) {
                         out.add_pair(&ps[i], &ps[j], &c, false);
                     }
                 }
@@ -605,6 +655,7 @@ mod tests {
                         mass: 1.0,
                         smoothing_length: 1.2 + 0.2 * rng.random::<f64>(),
                         shock_slope: 1.4,
+                        loading_rate: 0.0,
                     });
                 }
             }
@@ -632,7 +683,7 @@ mod tests {
         };
         let kernel = Kernel::new(KernelKind::CubicSpline, Dimension::Three);
         let (ga, gb) = (
-            gradients(&kernel, 3, &f, &half),
+            gradients(&kernel, 3, &f, &half, &[]),
             gradients_gather(&kernel, 3, &f, &full),
         );
         for (i, (a, b)) in ga.iter().zip(&gb).enumerate() {
@@ -672,9 +723,10 @@ mod tests {
                         impedance,
                         correction,
                         strong_compression_fallback: true,
+                        fracture: None,
                     };
                     let (a, b) = (
-                        pl.rates(&f, &half, &grad),
+                        pl.rates(&f, &half, &grad, &[]),
                         pl.rates_gather(&f, &full, &grad),
                     );
                     for (x, y) in a.iter().zip(&b) {

@@ -26,6 +26,10 @@ use super::rates::{
 };
 use super::riemann::Impedance;
 use glam::DVec3;
+use std::collections::HashSet;
+use std::sync::atomic::{AtomicBool, Ordering};
+use super::fracture::{TensileStrength, updated_loading_rate};
+use super::boundary::GhostTransform;
 use rayon::prelude::*;
 
 /// Everything that defines the numerics of a run.
@@ -51,6 +55,8 @@ pub struct SolverConfig {
     pub neighbour_skin: f64,
     /// MUSCL falls back to first order in strong compression (PySPH I02).
     pub strong_compression_fallback: bool,
+    /// Pair fracture at −σ(ε̇) (None: the material carries any tension).
+    pub fracture: Option<TensileStrength>,
     /// Courant number C in dt = C h / v_sig.
     pub cfl: f64,
     /// Mirror and periodic boundaries (free surface elsewhere).
@@ -80,6 +86,7 @@ impl SolverConfig {
             density: DensityModel::Continuity,
             neighbour_skin: 0.3,
             strong_compression_fallback: false,
+            fracture: None,
             cfl: 0.3,
             boundaries: Vec::new(),
             domain: None,
@@ -182,7 +189,18 @@ struct Scratch {
     skin: f64,
     /// Number of neighbour-list builds so far.
     list_builds: u64,
+    /// One flag per list entry: the pair's tensile connection is broken.
+    broken_flags: Vec<AtomicBool>,
+    /// Every broken pair so far (survives list rebuilds; broken is for good).
+    broken_pairs: HashSet<PairKey>,
+    /// Distinct ghost transforms seen, so a ghost pair has a stable key.
+    transforms: Vec<GhostTransform>,
 }
+
+/// A pair's identity across list rebuilds: (local i, local j or the ghost's
+/// source, ghost transform id or `LOCAL`).
+type PairKey = (u32, u32, u16);
+const LOCAL: u16 = u16::MAX;
 
 impl Scratch {
     /// A Verlet list built with skin δ holds every pair with r < 2h_ij as
@@ -204,8 +222,37 @@ impl Scratch {
         2.0 * dx + 2.0 * dh <= self.skin
     }
 
+    /// The key of list entry j of local i.
+    fn key(&self, i: usize, j: usize, n: usize) -> PairKey {
+        if j < n {
+            (i.min(j) as u32, i.max(j) as u32, LOCAL)
+        } else {
+            let k = j - n;
+            let t = self.ghosts.transform[k];
+            let id = self.transforms.iter().position(|u| *u == t).expect("transform registered") as u16;
+            (i as u32, self.ghosts.source[k], id)
+        }
+    }
+
+    /// Move the flags of the current list into the persistent set.
+    fn harvest_broken(&mut self, n: usize) {
+        if !self.broken_flags.iter().any(|b| b.load(Ordering::Relaxed)) {
+            return;
+        }
+        for i in 0..self.neighbours.offsets.len().saturating_sub(1) {
+            for (k, &j) in self.neighbours.of(i).iter().enumerate() {
+                if self.broken_flags[self.neighbours.offsets[i] + k].load(Ordering::Relaxed) {
+                    let key = self.key(i, j as usize, n);
+                    self.broken_pairs.insert(key);
+                }
+            }
+        }
+    }
+
     /// Rebuild ghosts and the neighbour list with a fresh skin.
     fn rebuild(&mut self, cfg: &SolverConfig, position: &[DVec3], h: &[f64]) {
+        let n = position.len();
+        self.harvest_broken(self.list_position.len());
         let h_max = h.iter().cloned().fold(0.0, f64::max);
         self.skin = cfg.neighbour_skin * h_max;
         self.ghosts = build_ghosts(position, &cfg.boundaries, SUPPORT * h_max + self.skin);
@@ -225,6 +272,36 @@ impl Scratch {
         self.list_position = position.to_vec();
         self.list_smoothing_length = h.to_vec();
         self.list_builds += 1;
+        for t in &self.ghosts.transform {
+            if !self.transforms.contains(t) {
+                self.transforms.push(*t);
+            }
+        }
+        self.broken_flags = if cfg.fracture.is_none() && self.broken_pairs.is_empty() {
+            Vec::new()
+        } else {
+            let nl = &self.neighbours;
+            (0..n)
+                .flat_map(|i| nl.of(i).iter().map(move |&j| (i, j as usize)))
+                .map(|(i, j)| AtomicBool::new(self.broken_pairs.contains(&self.key(i, j, n))))
+                .collect()
+        };
+    }
+
+    /// Number of distinct pairs broken so far: the persistent set plus the
+    /// pairs flagged in the live list since its build.
+    fn broken_pair_count(&self) -> usize {
+        let n = self.list_position.len();
+        let mut fresh = 0;
+        for i in 0..n {
+            for (k, &j) in self.neighbours.of(i).iter().enumerate() {
+                let flagged = self.broken_flags.get(self.neighbours.offsets[i] + k);
+                if flagged.is_some_and(|b| b.load(Ordering::Relaxed)) && !self.broken_pairs.contains(&self.key(i, j as usize, n)) {
+                    fresh += 1;
+                }
+            }
+        }
+        self.broken_pairs.len() + fresh
     }
 }
 
@@ -266,6 +343,7 @@ struct StateView<'a> {
     mass: &'a [f64],
     smoothing_length: &'a [f64],
     material: &'a [u16],
+    loading_rate: &'a [f64],
 }
 
 impl<'a> StateView<'a> {
@@ -278,6 +356,7 @@ impl<'a> StateView<'a> {
             mass: &p.mass,
             smoothing_length: &p.smoothing_length,
             material: &p.material,
+            loading_rate: &p.loading_rate,
         }
     }
 }
@@ -309,6 +388,7 @@ impl Simulation {
             impedance: config.impedance,
             correction: config.gradient_correction,
             strong_compression_fallback: config.strong_compression_fallback,
+            fracture: config.fracture.clone(),
         };
         let slopes = config.materials.iter().map(|m| m.shock_slope()).collect();
         let mut sim = Simulation {
@@ -354,6 +434,11 @@ impl Simulation {
             .iter()
             .map(|r| r.neighbours as usize)
             .sum()
+    }
+
+    /// Number of distinct particle pairs whose tensile connection has broken.
+    pub fn broken_pairs(&self) -> usize {
+        self.scratch.broken_pair_count()
     }
 
     /// How many times the neighbour list has been built.
@@ -460,8 +545,12 @@ impl Simulation {
             &StateView::of(&predicted),
             &mut self.scratch,
         );
-        // Final kick with the new rates.
+        // Final kick with the new rates; loading rates for the fracture strength.
         kick(&mut self.particles, &ev.rates, half, !summation);
+        let p = &mut self.particles;
+        p.loading_rate.par_iter_mut().enumerate().for_each(|(i, lr)| {
+            *lr = updated_loading_rate(*lr, ev.rates[i].density_rate, p.density[i], ev.pressure[i])
+        });
         self.absorb(ev);
         set_smoothing_lengths(&mut self.particles, &self.config);
         self.steps += 1;
@@ -565,12 +654,14 @@ impl Simulation {
     }
 }
 
-/// How far below zero e may round before it counts as negative: 1e-9 c0²
-/// for Mie–Grüneisen (≈ 6 mJ/kg for tin, 3e-5 K), exactly 0 for an ideal gas.
+/// How far below zero e may go before it counts as negative (below 0 K):
+/// for Mie–Grüneisen e is measured from the reference state at T0, so the
+/// floor is −Cv·T0 (a released tension state recompresses slightly below
+/// e = 0 without leaving physics); for an ideal gas exactly 0.
 fn negative_energy_tolerance(m: &Material) -> f64 {
     match m {
         Material::IdealGas(_) => 0.0,
-        Material::MieGruneisen(mg) => 1e-9 * mg.c0 * mg.c0,
+        Material::MieGruneisen(mg) => -mg.minimum_specific_energy(),
     }
 }
 
@@ -596,6 +687,8 @@ struct Evaluation {
     guard_hits: u64,
     /// Summation densities of the locals (with `DensityModel::Summation`).
     density: Option<Vec<f64>>,
+    /// Pressures of the locals at the evaluated state (Pa).
+    pressure: Vec<f64>,
 }
 
 /// One rate evaluation, in fixed stages: halo exchange of positions →
@@ -624,6 +717,7 @@ fn evaluate(
             mass: s.mass[i],
             smoothing_length: s.smoothing_length[i],
             shock_slope: slopes[s.material[i] as usize],
+            loading_rate: s.loading_rate[i],
             ..Default::default()
         })
         .collect();
@@ -678,6 +772,7 @@ fn evaluate(
             cfg.dimension.count(),
             &fields,
             &scratch.neighbours,
+            &scratch.broken_flags,
         );
         let images: Vec<Gradients> = (0..g.len())
             .map(|k| gr[g.source[k] as usize].image(&g.transform[k]))
@@ -689,7 +784,8 @@ fn evaluate(
     };
     // Stage 8: pair rates.
     Evaluation {
-        rates: pair_loop.rates(&fields, &scratch.neighbours, &grads),
+        rates: pair_loop.rates(&fields, &scratch.neighbours, &grads, &scratch.broken_flags),
+        pressure: records[..n].iter().map(|r| r.pressure).collect(),
         guard_hits,
         density: summed,
     }

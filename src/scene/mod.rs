@@ -105,6 +105,9 @@ impl Scene {
             }
         }
         self.validate_boundaries()?;
+        if let Some(f) = &self.fracture {
+            f.tensile_strength.validate().map_err(|m| err("fracture.tensile_strength", m))?;
+        }
         if self.materials.is_empty() {
             return Err(err("materials", "at least one material is required"));
         }
@@ -272,6 +275,7 @@ impl Scene {
             density: n.density,
             neighbour_skin: n.neighbour_skin,
             strong_compression_fallback: n.strong_compression_fallback,
+            fracture: self.fracture.as_ref().map(|f| f.tensile_strength.clone()),
             cfl: n.cfl,
             boundaries: self.boundaries.iter().map(build_boundary).collect(),
             domain: self
@@ -402,6 +406,8 @@ fn build_material(m: &MaterialSpec) -> Material {
                 tension_branch: s.tension_branch.unwrap_or(t.tension_branch),
                 eta_max: s.eta_max.unwrap_or(t.eta_max),
                 c_floor_fraction: t.c_floor_fraction,
+                specific_heat: t.specific_heat,
+                reference_temperature_k: t.reference_temperature_k,
             })
         }
     }

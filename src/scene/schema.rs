@@ -3,6 +3,7 @@
 
 use crate::physics::boundary::Axis;
 use crate::physics::eos::{GruneisenModel, TensionBranch};
+use crate::physics::fracture::TensileStrength;
 use crate::physics::kernel::{Dimension, KernelKind};
 use crate::physics::rates::{GradientCorrection, Reconstruction};
 use crate::physics::riemann::Impedance;
@@ -30,6 +31,9 @@ pub struct Scene {
     /// Mirror and periodic boundaries; free surface elsewhere.
     #[serde(default)]
     pub boundaries: Vec<BoundarySpec>,
+    /// Pair fracture; absent means the material carries any tension.
+    #[serde(default)]
+    pub fracture: Option<FractureSpec>,
     /// Named materials.
     pub materials: BTreeMap<String, MaterialSpec>,
     /// Regions filled with particles.
@@ -87,6 +91,15 @@ impl Default for Numerics {
             smoothing_length_cap: c.smoothing_length_cap,
         }
     }
+}
+
+/// Pair fracture at the rate-dependent tensile strength.
+#[derive(Clone, Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FractureSpec {
+    /// σ(ε̇); omitted: liquid tin's default fit (0.12 GPa + 1.631e-3 GPa s^(1/3) ε̇^(1/3)).
+    #[serde(default)]
+    pub tensile_strength: TensileStrength,
 }
 
 /// Axis-aligned box.

@@ -69,11 +69,25 @@ pub struct MieGruneisen {
     pub eta_max: f64,
     /// Sound-speed floor as a fraction of c0.
     pub c_floor_fraction: f64,
+    /// Specific heat Cv (J/(kg·K)).
+    pub specific_heat: f64,
+    /// Temperature of the reference state ρ0, e = 0 (K).
+    pub reference_temperature_k: f64,
+}
+
+impl MieGruneisen {
+    /// Lowest physical specific energy relative to the reference state:
+    /// e_min = −Cv·T0, the energy removed in cooling the reference state to
+    /// 0 K at constant volume (J/kg; −1.15e5 J/kg for tin at 505 K).
+    pub fn minimum_specific_energy(&self) -> f64 {
+        -self.specific_heat * self.reference_temperature_k
+    }
 }
 
 impl MieGruneisen {
     /// Liquid tin with the seed's Table I values and the recommended options:
-    /// same-formula tension branch, Γρ constant, η_max = 0.6, c floor 0.05 c0.
+    /// same-formula tension branch, Γρ constant, η_max = 0.6, c floor 0.05 c0,
+    /// reference state at the melting point (505 K).
     pub fn tin() -> Self {
         MieGruneisen {
             rho0: tin::DENSITY_KG_M3,
@@ -84,6 +98,8 @@ impl MieGruneisen {
             tension_branch: TensionBranch::SameFormula,
             eta_max: 0.6,
             c_floor_fraction: 0.05,
+            specific_heat: tin::SPECIFIC_HEAT_J_KG_K,
+            reference_temperature_k: tin::MELTING_TEMPERATURE_K,
         }
     }
 

@@ -1,0 +1,78 @@
+//! Pair fracture at the rate-dependent tensile strength (PHYSICS.md §4.5b).
+
+use droplet_rig::physics::eos::{EquationOfState, Material, MieGruneisen, TensionBranch};
+use droplet_rig::physics::fracture::TensileStrength;
+use droplet_rig::physics::kernel::Dimension;
+use droplet_rig::physics::lattice::{Shape, fill};
+use droplet_rig::physics::particles::Particles;
+use droplet_rig::physics::{Simulation, SolverConfig};
+use glam::DVec3;
+
+/// A tin slab at ρ0, P = 0, with v = ε̇ x, linear tension branch (so that
+/// P = −ρ0 c0² ε̇ t exactly in uniform stretch), fracture on.
+fn stretched_slab(rate: f64, t_f: f64) -> Simulation {
+    let eos = MieGruneisen { tension_branch: TensionBranch::Linear, ..MieGruneisen::tin() };
+    let reach = eos.c0 * t_f; // release travels this far by t_f
+    let dx = reach / 20.0;
+    let half = 10.0 * reach;
+    let mut p = Particles::default();
+    for x in fill(Shape::Box { min: DVec3::splat(-half), max: DVec3::splat(half) }, dx, Dimension::One, |_| true) {
+        p.push(x, DVec3::new(rate * x.x, 0.0, 0.0), eos.rho0, 0.0, eos.rho0 * dx, 1.2 * dx, 0);
+    }
+    let config = SolverConfig {
+        fracture: Some(TensileStrength::default()),
+        dt_floor_s: 0.0,
+        ..SolverConfig::new(Dimension::One, vec![Material::MieGruneisen(eos)])
+    };
+    Simulation::new(config, p).unwrap()
+}
+
+/// A uniformly stretched slab breaks at t_f = σ(ε̇)/(ρ0 c0² ε̇) within 10 %,
+/// at 1e8, 1e9 and 1e10 1/s (t_f = 214, 42.7 and 8.9 ps).
+#[test]
+fn stretched_slab_breaks_at_the_rate_dependent_strength() {
+    let tin = MieGruneisen::tin();
+    let strength = TensileStrength::default();
+    for rate in [1e8, 1e9, 1e10] {
+        let t_f = strength.at(rate) / (tin.rho0 * tin.c0 * tin.c0 * rate);
+        let mut sim = stretched_slab(rate, t_f);
+        while sim.broken_pairs() == 0 {
+            assert!(sim.time_s < 2.0 * t_f, "rate {rate}: no fracture by 2 t_f");
+            sim.step(t_f / 50.0).unwrap();
+        }
+        let err = (sim.time_s - t_f).abs() / t_f;
+        eprintln!("rate {rate:e}: first break at {:.4e} s, t_f = {t_f:.4e} s, error {:.2} %", sim.time_s, 100.0 * err);
+        assert!(err < 0.10, "rate {rate}: broke at {:e} s, expected {t_f:e} s ({:.1} %)", sim.time_s, 100.0 * err);
+    }
+}
+
+/// Once broken, the cracks carry no tension: at 3 t_f the stretched slab
+/// has relaxed to above −σ everywhere, while the same slab without fracture
+/// pulls at about −3σ in its interior.
+#[test]
+fn broken_pairs_carry_no_tension() {
+    let tin = MieGruneisen::tin();
+    let rate = 1e9;
+    let sigma = TensileStrength::default().at(rate);
+    let t_f = sigma / (tin.rho0 * tin.c0 * tin.c0 * rate);
+    let mut sim = stretched_slab(rate, t_f);
+    sim.advance_to(3.0 * t_f).unwrap();
+    assert!(sim.broken_pairs() > 0);
+    let p = sim.pressures();
+    let min = p.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(min > -sigma, "most tensile pressure {min:e} Pa after fracture (sigma {sigma:e})");
+    // Control: fracture off.
+    let mut intact = stretched_slab(rate, t_f);
+    let mut cfg_off = intact.config().clone();
+    cfg_off.fracture = None;
+    intact = Simulation::new(cfg_off, intact.particles.clone()).unwrap();
+    intact.advance_to(3.0 * t_f).unwrap();
+    let centre_p = {
+        let q = intact.pressures();
+        let x = &intact.particles.position;
+        let i = (0..q.len()).min_by(|&a, &b| x[a].x.abs().total_cmp(&x[b].x.abs())).unwrap();
+        q[i]
+    };
+    assert!((centre_p + 3.0 * sigma).abs() < 0.1 * sigma, "intact centre {centre_p:e} Pa vs -3 sigma");
+    let _ = Material::MieGruneisen(tin).state(tin.rho0, 0.0);
+}
