@@ -11,13 +11,32 @@ use glam::DVec3;
 /// A tin slab at ρ0, P = 0, with v = ε̇ x, linear tension branch (so that
 /// P = −ρ0 c0² ε̇ t exactly in uniform stretch), fracture on.
 fn stretched_slab(rate: f64, t_f: f64) -> Simulation {
-    let eos = MieGruneisen { tension_branch: TensionBranch::Linear, ..MieGruneisen::tin() };
+    let eos = MieGruneisen {
+        tension_branch: TensionBranch::Linear,
+        ..MieGruneisen::tin()
+    };
     let reach = eos.c0 * t_f; // release travels this far by t_f
     let dx = reach / 20.0;
     let half = 10.0 * reach;
     let mut p = Particles::default();
-    for x in fill(Shape::Box { min: DVec3::splat(-half), max: DVec3::splat(half) }, dx, Dimension::One, |_| true) {
-        p.push(x, DVec3::new(rate * x.x, 0.0, 0.0), eos.rho0, 0.0, eos.rho0 * dx, 1.2 * dx, 0);
+    for x in fill(
+        Shape::Box {
+            min: DVec3::splat(-half),
+            max: DVec3::splat(half),
+        },
+        dx,
+        Dimension::One,
+        |_| true,
+    ) {
+        p.push(
+            x,
+            DVec3::new(rate * x.x, 0.0, 0.0),
+            eos.rho0,
+            0.0,
+            eos.rho0 * dx,
+            1.2 * dx,
+            0,
+        );
     }
     let config = SolverConfig {
         fracture: Some(TensileStrength::default()),
@@ -41,8 +60,17 @@ fn stretched_slab_breaks_at_the_rate_dependent_strength() {
             sim.step(t_f / 50.0).unwrap();
         }
         let err = (sim.time_s - t_f).abs() / t_f;
-        eprintln!("rate {rate:e}: first break at {:.4e} s, t_f = {t_f:.4e} s, error {:.2} %", sim.time_s, 100.0 * err);
-        assert!(err < 0.10, "rate {rate}: broke at {:e} s, expected {t_f:e} s ({:.1} %)", sim.time_s, 100.0 * err);
+        eprintln!(
+            "rate {rate:e}: first break at {:.4e} s, t_f = {t_f:.4e} s, error {:.2} %",
+            sim.time_s,
+            100.0 * err
+        );
+        assert!(
+            err < 0.10,
+            "rate {rate}: broke at {:e} s, expected {t_f:e} s ({:.1} %)",
+            sim.time_s,
+            100.0 * err
+        );
     }
 }
 
@@ -60,7 +88,10 @@ fn broken_pairs_carry_no_tension() {
     assert!(sim.broken_pairs() > 0);
     let p = sim.pressures();
     let min = p.iter().cloned().fold(f64::INFINITY, f64::min);
-    assert!(min > -sigma, "most tensile pressure {min:e} Pa after fracture (sigma {sigma:e})");
+    assert!(
+        min > -sigma,
+        "most tensile pressure {min:e} Pa after fracture (sigma {sigma:e})"
+    );
     // Control: fracture off.
     let mut intact = stretched_slab(rate, t_f);
     let mut cfg_off = intact.config().clone();
@@ -70,9 +101,14 @@ fn broken_pairs_carry_no_tension() {
     let centre_p = {
         let q = intact.pressures();
         let x = &intact.particles.position;
-        let i = (0..q.len()).min_by(|&a, &b| x[a].x.abs().total_cmp(&x[b].x.abs())).unwrap();
+        let i = (0..q.len())
+            .min_by(|&a, &b| x[a].x.abs().total_cmp(&x[b].x.abs()))
+            .unwrap();
         q[i]
     };
-    assert!((centre_p + 3.0 * sigma).abs() < 0.1 * sigma, "intact centre {centre_p:e} Pa vs -3 sigma");
+    assert!(
+        (centre_p + 3.0 * sigma).abs() < 0.1 * sigma,
+        "intact centre {centre_p:e} Pa vs -3 sigma"
+    );
     let _ = Material::MieGruneisen(tin).state(tin.rho0, 0.0);
 }

@@ -75,10 +75,17 @@ impl TensileStrength {
     pub fn at(&self, strain_rate: f64) -> f64 {
         let rate = strain_rate.max(0.0);
         match self {
-            TensileStrength::PowerLaw { sigma0_pa, coefficient_pa, exponent, cap_pa } => {
-                (sigma0_pa + coefficient_pa * rate.powf(*exponent)).min(*cap_pa)
-            }
-            TensileStrength::Table { strain_rates_s: x, strengths_pa: y, cap_pa } => {
+            TensileStrength::PowerLaw {
+                sigma0_pa,
+                coefficient_pa,
+                exponent,
+                cap_pa,
+            } => (sigma0_pa + coefficient_pa * rate.powf(*exponent)).min(*cap_pa),
+            TensileStrength::Table {
+                strain_rates_s: x,
+                strengths_pa: y,
+                cap_pa,
+            } => {
                 let s = if rate <= x[0] {
                     y[0]
                 } else if rate >= x[x.len() - 1] {
@@ -96,20 +103,34 @@ impl TensileStrength {
     /// Check the parameters; the error names the field and the range.
     pub fn validate(&self) -> Result<(), String> {
         match self {
-            TensileStrength::PowerLaw { sigma0_pa, coefficient_pa, exponent, cap_pa } => {
+            TensileStrength::PowerLaw {
+                sigma0_pa,
+                coefficient_pa,
+                exponent,
+                cap_pa,
+            } => {
                 if !(*sigma0_pa >= 0.0) || !(*coefficient_pa >= 0.0) {
                     return Err("power_law: sigma0_pa and coefficient_pa must be >= 0".into());
                 }
                 if !(*exponent > 0.0 && *exponent <= 1.0) {
-                    return Err(format!("power_law.exponent must be in (0, 1] (got {exponent})"));
+                    return Err(format!(
+                        "power_law.exponent must be in (0, 1] (got {exponent})"
+                    ));
                 }
                 if !(*cap_pa > 0.0) {
                     return Err(format!("power_law.cap_pa must be > 0 (got {cap_pa})"));
                 }
             }
-            TensileStrength::Table { strain_rates_s: x, strengths_pa: y, cap_pa } => {
+            TensileStrength::Table {
+                strain_rates_s: x,
+                strengths_pa: y,
+                cap_pa,
+            } => {
                 if x.len() < 2 || x.len() != y.len() {
-                    return Err("table: strain_rates_s and strengths_pa need the same length, at least 2".into());
+                    return Err(
+                        "table: strain_rates_s and strengths_pa need the same length, at least 2"
+                            .into(),
+                    );
                 }
                 if x.windows(2).any(|w| !(w[1] > w[0])) || !(x[0] > 0.0) {
                     return Err("table.strain_rates_s must be positive and increasing".into());
@@ -134,7 +155,11 @@ pub fn pair_strain_rate(loading_rate_i: f64, loading_rate_j: f64) -> f64 {
 #[inline]
 pub fn updated_loading_rate(previous: f64, density_rate: f64, density: f64, pressure: f64) -> f64 {
     let now = (-density_rate / density).max(0.0);
-    if pressure < 0.0 { previous.max(now) } else { now }
+    if pressure < 0.0 {
+        previous.max(now)
+    } else {
+        now
+    }
 }
 
 #[cfg(test)]
@@ -145,8 +170,19 @@ mod tests {
     #[test]
     fn default_fit_matches_the_documented_table() {
         let s = TensileStrength::default();
-        for (rate, gpa) in [(1e4, 0.155), (1e6, 0.283), (1e8, 0.877), (1e9, 1.751), (1.3e9, 1.900), (1e10, 3.634)] {
-            assert!((s.at(rate) / 1e9 - gpa).abs() < 2e-3, "rate {rate}: {}", s.at(rate) / 1e9);
+        for (rate, gpa) in [
+            (1e4, 0.155),
+            (1e6, 0.283),
+            (1e8, 0.877),
+            (1e9, 1.751),
+            (1.3e9, 1.900),
+            (1e10, 3.634),
+        ] {
+            assert!(
+                (s.at(rate) / 1e9 - gpa).abs() < 2e-3,
+                "rate {rate}: {}",
+                s.at(rate) / 1e9
+            );
         }
         assert!((s.at(0.0) - 0.12e9).abs() < 1.0);
         assert!((s.at(1e14) - TIN_STRENGTH_CAP_PA).abs() < 1.0);
@@ -155,13 +191,21 @@ mod tests {
 
     #[test]
     fn table_interpolates_in_log_log() {
-        let t = TensileStrength::Table { strain_rates_s: vec![1e4, 1e9], strengths_pa: vec![1e8, 1e9], cap_pa: 1e10 };
+        let t = TensileStrength::Table {
+            strain_rates_s: vec![1e4, 1e9],
+            strengths_pa: vec![1e8, 1e9],
+            cap_pa: 1e10,
+        };
         assert!(t.validate().is_ok());
         // Halfway in log rate is halfway in log strength.
         assert!((t.at(10f64.powf(6.5)) - 10f64.powf(8.5)).abs() / 10f64.powf(8.5) < 1e-12);
         assert_eq!(t.at(1.0), 1e8);
         assert_eq!(t.at(1e12), 1e9);
-        let bad = TensileStrength::Table { strain_rates_s: vec![1e9, 1e4], strengths_pa: vec![1e8, 1e9], cap_pa: 1e10 };
+        let bad = TensileStrength::Table {
+            strain_rates_s: vec![1e9, 1e4],
+            strengths_pa: vec![1e8, 1e9],
+            cap_pa: 1e10,
+        };
         assert!(bad.validate().unwrap_err().contains("increasing"));
     }
 

@@ -21,6 +21,12 @@ pub mod tin {
     /// Surface tension σ in N/m. Seed, "Equation of state for liquid tin"
     /// (Kononenko 1972, 0.55 N/m for both Sn and In).
     pub const SURFACE_TENSION_N_M: f64 = 0.55;
+    /// Density of liquid tin near the melting point, 6980 kg/m³ (Assael et
+    /// al. 2010, cited in the seed's EOS section). The seed's conversion of
+    /// intensity to specific energy, E_exp = 3Iτ/(4ρR), uses this value: it
+    /// reproduces the seed's (0.14–2.81)e6 J/kg for (0.4–8.0)e13 W/cm², while
+    /// Table I's ρ0 = 6824 would give (0.144–2.87)e6.
+    pub const LIQUID_DENSITY_KG_M3: f64 = 6980.0;
     /// Melting temperature in K (PHYSICS.md: "T0 ~ 505 K (melting point)").
     pub const MELTING_TEMPERATURE_K: f64 = 505.0;
 }

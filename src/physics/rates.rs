@@ -18,13 +18,13 @@
 use super::boundary::GhostTransform;
 use super::fracture::{TensileStrength, pair_strain_rate};
 use super::kernel::{Kernel, SUPPORT};
-use std::sync::atomic::{AtomicBool, Ordering};
 use super::neighbors::NeighbourList;
 use super::riemann::{self, Impedance, Side};
 use super::sym_tensor::{SymTensor, monomials};
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Order of the states fed to the pair Riemann solver.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -294,7 +294,10 @@ pub fn gradients(
         let vol_i = pi.mass / pi.density;
         let start = nl.offsets[i];
         for (k, &j) in nl.of(i).iter().enumerate() {
-            if broken.get(start + k).is_some_and(|b| b.load(Ordering::Relaxed)) {
+            if broken
+                .get(start + k)
+                .is_some_and(|b| b.load(Ordering::Relaxed))
+            {
                 continue;
             }
             let j = j as usize;
@@ -417,7 +420,11 @@ impl ParticleRates {
     /// `as_j` (then e → −e, u → −u, U* → −U*).
     #[inline]
     fn add_pair(&mut self, me: &PairParticle, other: &PairParticle, c: &PairFlux, as_j: bool) {
-        let (e, rel) = if as_j { (-c.e, c.rel_j) } else { (c.e, c.rel_i) };
+        let (e, rel) = if as_j {
+            (-c.e, c.rel_j)
+        } else {
+            (c.e, c.rel_i)
+        };
         let pair = 2.0 * c.pressure * c.dw * (me.inv_density * other.inv_density);
         self.acceleration -= e * (other.mass * pair);
         self.energy_rate += other.mass * pair * rel;

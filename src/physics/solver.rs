@@ -15,8 +15,10 @@
 //! The solver owns only scratch memory and its configuration; there is no
 //! global mutable state, no I/O and no clock.
 
+use super::boundary::GhostTransform;
 use super::boundary::{Boundary, Ghosts, build_ghosts, wrap_periodic};
 use super::eos::{EquationOfState, Material};
+use super::fracture::{TensileStrength, updated_loading_rate};
 use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
 use super::neighbors::{ListKind, NeighbourList, build_neighbour_list};
 use super::particles::Particles;
@@ -26,11 +28,9 @@ use super::rates::{
 };
 use super::riemann::Impedance;
 use glam::DVec3;
+use rayon::prelude::*;
 use std::collections::HashSet;
 use std::sync::atomic::{AtomicBool, Ordering};
-use super::fracture::{TensileStrength, updated_loading_rate};
-use super::boundary::GhostTransform;
-use rayon::prelude::*;
 
 /// Everything that defines the numerics of a run.
 #[derive(Clone, Debug)]
@@ -229,7 +229,11 @@ impl Scratch {
         } else {
             let k = j - n;
             let t = self.ghosts.transform[k];
-            let id = self.transforms.iter().position(|u| *u == t).expect("transform registered") as u16;
+            let id = self
+                .transforms
+                .iter()
+                .position(|u| *u == t)
+                .expect("transform registered") as u16;
             (i as u32, self.ghosts.source[k], id)
         }
     }
@@ -296,7 +300,9 @@ impl Scratch {
         for i in 0..n {
             for (k, &j) in self.neighbours.of(i).iter().enumerate() {
                 let flagged = self.broken_flags.get(self.neighbours.offsets[i] + k);
-                if flagged.is_some_and(|b| b.load(Ordering::Relaxed)) && !self.broken_pairs.contains(&self.key(i, j as usize, n)) {
+                if flagged.is_some_and(|b| b.load(Ordering::Relaxed))
+                    && !self.broken_pairs.contains(&self.key(i, j as usize, n))
+                {
                     fresh += 1;
                 }
             }
@@ -548,9 +554,17 @@ impl Simulation {
         // Final kick with the new rates; loading rates for the fracture strength.
         kick(&mut self.particles, &ev.rates, half, !summation);
         let p = &mut self.particles;
-        p.loading_rate.par_iter_mut().enumerate().for_each(|(i, lr)| {
-            *lr = updated_loading_rate(*lr, ev.rates[i].density_rate, p.density[i], ev.pressure[i])
-        });
+        p.loading_rate
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, lr)| {
+                *lr = updated_loading_rate(
+                    *lr,
+                    ev.rates[i].density_rate,
+                    p.density[i],
+                    ev.pressure[i],
+                )
+            });
         self.absorb(ev);
         set_smoothing_lengths(&mut self.particles, &self.config);
         self.steps += 1;

@@ -8,6 +8,7 @@ use schema::*;
 
 use crate::physics::boundary::Boundary;
 use crate::physics::eos::{EquationOfState, IdealGas, Material, MieGruneisen};
+use crate::physics::heating::SkinHeating;
 use crate::physics::kernel::Dimension;
 use crate::physics::lattice::{self, Shape};
 use crate::physics::particles::Particles;
@@ -106,7 +107,9 @@ impl Scene {
         }
         self.validate_boundaries()?;
         if let Some(f) = &self.fracture {
-            f.tensile_strength.validate().map_err(|m| err("fracture.tensile_strength", m))?;
+            f.tensile_strength
+                .validate()
+                .map_err(|m| err("fracture.tensile_strength", m))?;
         }
         if self.materials.is_empty() {
             return Err(err("materials", "at least one material is required"));
@@ -344,20 +347,15 @@ pub fn energy_at(field: &EnergyField, x: DVec3) -> f64 {
             towards_laser,
             one_sided,
         } => {
-            let rel = x - DVec3::from(centre_m);
-            let r = rel.length();
-            let radial = (-((r - radius_m) / depth_m).powi(2)).exp();
-            let angular = if one_sided {
-                let cos_theta = if r > 0.0 {
-                    rel.dot(DVec3::from(towards_laser).normalize()) / r
-                } else {
-                    0.0
-                };
-                cos_theta.max(0.0)
-            } else {
-                1.0
+            let heating = SkinHeating {
+                amplitude_j_kg,
+                centre: centre_m.into(),
+                radius_m,
+                depth_m,
+                towards_laser: DVec3::from(towards_laser).normalize(),
+                one_sided,
             };
-            base_j_kg + amplitude_j_kg * radial * angular
+            base_j_kg + heating.energy(x)
         }
     }
 }
