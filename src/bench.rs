@@ -132,6 +132,7 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
                 smoothing_length: particles.smoothing_length[i],
                 shock_slope: eos.s,
                 loading_rate: 0.0,
+                release_impedance: particles.density[i] * eos.c0,
             }
         })
         .collect();

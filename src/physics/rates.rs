@@ -64,6 +64,11 @@ pub struct PairParticle {
     /// Loading rate of the current tensile episode (1/s), for the fracture
     /// strength (see `fracture`).
     pub loading_rate: f64,
+    /// Impedance for the release of a crack face, ρ·max(c, c_ref) (kg/m²/s)
+    /// with c_ref the material's reference sound speed (c0 for Mie–Grüneisen,
+    /// 0 for a gas): near the spinodal c → 0, and ρc would turn a tension P
+    /// into an unbounded release velocity P/(ρc).
+    pub release_impedance: f64,
 }
 
 /// Local particles followed by ghosts, as the pair loop reads them.
@@ -506,13 +511,14 @@ impl PairLoop {
         let is_broken = was_broken || breaks_now;
         if is_broken && c.pressure < 0.0 {
             // No tension across a crack: each side sees a free surface,
-            // P* = 0, U*_i = u_i + P_i/Z_i, U*_j = u_j − P_j/Z_j (PHYSICS.md §1.8).
+            // P* = 0, U*_i = u_i + P_i/Z_i, U*_j = u_j − P_j/Z_j (PHYSICS.md §1.8),
+            // with the release impedance Z = ρ max(c, c_ref).
             return Some(PairFlux {
                 e,
                 dw,
                 pressure: 0.0,
-                rel_i: -pi.pressure / (pi.density * pi.sound_speed),
-                rel_j: -pj.pressure / (pj.density * pj.sound_speed),
+                rel_i: -pi.pressure / pi.release_impedance,
+                rel_j: -pj.pressure / pj.release_impedance,
                 w,
                 broken: true,
             });
@@ -663,6 +669,7 @@ mod tests {
                         smoothing_length: 1.2 + 0.2 * rng.random::<f64>(),
                         shock_slope: 1.4,
                         loading_rate: 0.0,
+                        release_impedance: 1.0,
                     });
                 }
             }

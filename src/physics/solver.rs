@@ -324,6 +324,8 @@ pub struct Simulation {
     config: SolverConfig,
     pair_loop: PairLoop,
     slopes: Vec<f64>,
+    /// Reference sound speed of each material for crack-face release (m/s).
+    release_speeds: Vec<f64>,
     scratch: Scratch,
 }
 
@@ -397,6 +399,14 @@ impl Simulation {
             fracture: config.fracture.clone(),
         };
         let slopes = config.materials.iter().map(|m| m.shock_slope()).collect();
+        let release_speeds = config
+            .materials
+            .iter()
+            .map(|m| match m {
+                Material::MieGruneisen(mg) => mg.c0,
+                Material::IdealGas(_) => 0.0,
+            })
+            .collect();
         let mut sim = Simulation {
             particles,
             time_s: 0.0,
@@ -405,13 +415,14 @@ impl Simulation {
             config,
             pair_loop,
             slopes,
+            release_speeds,
             scratch: Scratch::default(),
         };
         sim.check_state()?;
         let ev = evaluate(
             &sim.config,
             &sim.pair_loop,
-            &sim.slopes,
+            (&sim.slopes, &sim.release_speeds),
             &StateView::of(&sim.particles),
             &mut sim.scratch,
         );
@@ -547,7 +558,7 @@ impl Simulation {
         let ev = evaluate(
             &self.config,
             &self.pair_loop,
-            &self.slopes,
+            (&self.slopes, &self.release_speeds),
             &StateView::of(&predicted),
             &mut self.scratch,
         );
@@ -711,7 +722,7 @@ struct Evaluation {
 fn evaluate(
     cfg: &SolverConfig,
     pair_loop: &PairLoop,
-    slopes: &[f64],
+    (slopes, release_speeds): (&[f64], &[f64]),
     s: &StateView,
     scratch: &mut Scratch,
 ) -> Evaluation {
@@ -768,6 +779,7 @@ fn evaluate(
             let st = cfg.materials[s.material[i] as usize].state(r.density, s.energy[i]);
             r.pressure = st.pressure;
             r.sound_speed = st.sound_speed;
+            r.release_impedance = r.density * st.sound_speed.max(release_speeds[s.material[i] as usize]);
             st.guarded as u64
         })
         .sum();
