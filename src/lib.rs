@@ -15,4 +15,5 @@ pub mod bench;
 pub mod output;
 pub mod physics;
 pub mod scene;
+pub mod shot;
 pub mod verify;

@@ -33,6 +33,40 @@ enum Command {
         #[arg(long, default_value_t = 1.0)]
         spacing_scale: f64,
     },
+    /// Run one virtual shot without ROS: the laser pulse heats the skin of a
+    /// scaled tin droplet (similarity to the experimental droplet), contact
+    /// SPH with rate-dependent fracture runs to --end-t-star, and DIR gets
+    /// shot.json, axial profiles, pressure slices and shell velocities.
+    /// Default: the seed's high-intensity setting (1.66 mJ, 7.3e13 W/cm^2).
+    Shot {
+        /// Pulse energy on target (J); the laser's range is 8e-5 to 1.66e-3 J.
+        #[arg(long, conflicts_with = "intensity_w_cm2")]
+        energy_j: Option<f64>,
+        /// Peak intensity I_L = 4E/(tau pi D_L^2) (W/cm^2) instead of an energy.
+        #[arg(long)]
+        intensity_w_cm2: Option<f64>,
+        /// Experimental droplet diameter (m).
+        #[arg(long, default_value_t = 49e-6)]
+        diameter_m: f64,
+        /// Radius of the simulated (scaled) droplet (m).
+        #[arg(long, default_value_t = 1e-6)]
+        sim_radius_m: f64,
+        /// Resolution: preview (R/dx = 12), standard (20), fine (32).
+        #[arg(long, value_enum, default_value = "standard")]
+        fidelity: droplet_rig::shot::Fidelity,
+        /// Run until t* = c0 t / R.
+        #[arg(long, default_value_t = 5.0)]
+        end_t_star: f64,
+        /// Simulate the whole sphere instead of the quarter with two mirror planes.
+        #[arg(long)]
+        full_sphere: bool,
+        /// Accept pulse energies outside the real laser's range.
+        #[arg(long)]
+        allow_out_of_range: bool,
+        /// Output directory.
+        #[arg(long, default_value = "recordings/shot")]
+        out: PathBuf,
+    },
     /// Run the verification suite against exact solutions and print a table
     /// (case, N, error, observed order, tolerance, pass). Exits non-zero if
     /// any case fails.
@@ -83,6 +117,27 @@ fn run() -> Result<()> {
             out,
             spacing_scale,
         } => cli::sim::run(&scene, &out, spacing_scale),
+        Command::Shot {
+            energy_j,
+            intensity_w_cm2,
+            diameter_m,
+            sim_radius_m,
+            fidelity,
+            end_t_star,
+            full_sphere,
+            allow_out_of_range,
+            out,
+        } => cli::shot::run(cli::shot::ShotArgs {
+            energy_j,
+            intensity_w_cm2,
+            diameter_m,
+            sim_radius_m,
+            fidelity,
+            end_t_star,
+            full_sphere,
+            allow_out_of_range,
+            out,
+        }),
         Command::Verify { quick, only, json } => {
             cli::verify::run(quick, only.as_deref(), json.as_deref())
         }

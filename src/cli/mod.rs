@@ -1,4 +1,5 @@
 //! Subcommand implementations (I/O and printing live here, not in the library).
 pub mod bench;
+pub mod shot;
 pub mod sim;
 pub mod verify;

@@ -4,6 +4,7 @@
 
 pub mod boundary;
 pub mod eos;
+pub mod diagnostics;
 pub mod droplet;
 pub mod exact;
 pub mod fracture;

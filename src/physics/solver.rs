@@ -458,6 +458,61 @@ impl Simulation {
         self.scratch.broken_pair_count()
     }
 
+    /// Remove the particles with `keep[i] == false` (e.g. ablated material
+    /// leaving the simulation). Broken-pair records follow the renumbering;
+    /// the neighbour list is rebuilt at the next evaluation. Returns the
+    /// removed mass (kg) and total energy Σ m (e + v²/2) (J).
+    pub fn remove_particles(&mut self, keep: &[bool]) -> (f64, f64) {
+        let p = &mut self.particles;
+        let (mut mass, mut energy) = (0.0, 0.0);
+        let mut new_index = vec![u32::MAX; p.len()];
+        let mut next = 0u32;
+        for i in 0..p.len() {
+            if keep[i] {
+                new_index[i] = next;
+                next += 1;
+            } else {
+                mass += p.mass[i];
+                energy += p.mass[i] * (p.specific_energy[i] + 0.5 * p.velocity[i].length_squared());
+            }
+        }
+        if next as usize == p.len() {
+            return (0.0, 0.0);
+        }
+        self.scratch.harvest_broken(self.scratch.list_position.len());
+        fn retain<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
+            let mut k = 0;
+            v.retain(|_| {
+                k += 1;
+                keep[k - 1]
+            });
+        }
+        retain(&mut p.position, keep);
+        retain(&mut p.velocity, keep);
+        retain(&mut p.density, keep);
+        retain(&mut p.specific_energy, keep);
+        retain(&mut p.mass, keep);
+        retain(&mut p.smoothing_length, keep);
+        retain(&mut p.initial_smoothing_length, keep);
+        retain(&mut p.material, keep);
+        retain(&mut p.loading_rate, keep);
+        let mut rates = std::mem::take(&mut self.scratch.rates);
+        retain(&mut rates, keep);
+        self.scratch.rates = rates;
+        self.scratch.broken_pairs = self
+            .scratch
+            .broken_pairs
+            .iter()
+            .filter_map(|&(a, b, t)| {
+                let (na, nb) = (new_index[a as usize], new_index[b as usize]);
+                (na != u32::MAX && nb != u32::MAX).then(|| if t == LOCAL { (na.min(nb), na.max(nb), t) } else { (na, nb, t) })
+            })
+            .collect();
+        self.scratch.list_position.clear();
+        self.scratch.broken_flags.clear();
+        (mass, energy)
+    }
+
     /// How many times the neighbour list has been built.
     pub fn neighbour_list_builds(&self) -> u64 {
         self.scratch.list_builds

@@ -1,0 +1,97 @@
+//! `droplet-rig shot`: one virtual shot without ROS.
+
+use anyhow::{Context, Result};
+use droplet_rig::physics::droplet::Symmetry;
+use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, run_shot};
+use std::io::Write;
+use std::path::Path;
+use std::time::Instant;
+
+/// Command-line options of `shot` (see `main.rs` for the help text).
+pub struct ShotArgs {
+    pub energy_j: Option<f64>,
+    pub intensity_w_cm2: Option<f64>,
+    pub diameter_m: f64,
+    pub sim_radius_m: f64,
+    pub fidelity: Fidelity,
+    pub end_t_star: f64,
+    pub full_sphere: bool,
+    pub allow_out_of_range: bool,
+    pub out: std::path::PathBuf,
+}
+
+/// Run the shot, show progress on a terminal, write the outputs.
+pub fn run(a: ShotArgs) -> Result<()> {
+    let mut spec = ShotSpec {
+        droplet_diameter_m: a.diameter_m,
+        sim_radius_m: a.sim_radius_m,
+        fidelity: a.fidelity,
+        end_t_star: a.end_t_star,
+        symmetry: if a.full_sphere { Symmetry::Full } else { Symmetry::Quarter },
+        allow_out_of_range: a.allow_out_of_range,
+        ..ShotSpec::default()
+    };
+    if let Some(e) = a.energy_j {
+        spec.laser = LaserInput::EnergyJ(e);
+    }
+    if let Some(i) = a.intensity_w_cm2 {
+        spec.laser = LaserInput::IntensityWCm2(i);
+    }
+    let bar = indicatif::ProgressBar::new(1000);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} shot [{bar:40}] {percent}% sim time, {elapsed} elapsed, eta {eta}")
+            .expect("valid template"),
+    );
+    let wall = Instant::now();
+    let result = run_shot(&spec, &mut |f| bar.set_position((f * 1000.0) as u64));
+    bar.finish_and_clear();
+    let result = result?;
+    let wall_s = wall.elapsed().as_secs_f64();
+    write_outputs(&result, wall_s, &a.out)?;
+    println!("{}", serde_json::to_string_pretty(&summary(&result, wall_s))?);
+    Ok(())
+}
+
+/// The key numbers printed to stdout.
+fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
+    serde_json::json!({
+        "intensity_w_cm2": r.intensity_w_cm2,
+        "absorbed_specific_energy_j_kg": r.absorbed_specific_energy_j_kg,
+        "e_in0_j_kg": r.e_in0_j_kg,
+        "initial_peak_pressure_gpa": r.initial_peak_pressure_pa / 1e9,
+        "front_transverse_m_s": r.front_transverse_m_s,
+        "rear_longitudinal_m_s": r.rear_longitudinal_m_s,
+        "velocities_converged": r.velocities_converged,
+        "cavitation": r.cavitation.present,
+        "spall": r.spall.detected,
+        "particles": r.particles,
+        "wall_s": wall_s,
+    })
+}
+
+fn write_outputs(r: &ShotResult, wall_s: f64, out: &Path) -> Result<()> {
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let mut json = serde_json::to_value(r)?;
+    json["wall_s"] = wall_s.into();
+    std::fs::write(out.join("shot.json"), serde_json::to_string_pretty(&json)?)?;
+    for p in &r.profiles {
+        let mut f = std::io::BufWriter::new(std::fs::File::create(out.join(format!("axial_profile_tstar_{:.2}.csv", p.t_star)))?);
+        writeln!(f, "x_over_r,pressure_pa,velocity_m_s,density_kg_m3")?;
+        for k in 0..p.x_over_r.len() {
+            writeln!(f, "{},{:e},{:e},{:e}", p.x_over_r[k], p.pressure_pa[k], p.velocity_m_s[k], p.density_kg_m3[k])?;
+        }
+    }
+    for s in &r.slices {
+        let mut f = std::io::BufWriter::new(std::fs::File::create(out.join(format!("slice_tstar_{:.2}.csv", s.t_star)))?);
+        writeln!(f, "x_over_r,y_over_r,pressure_pa")?;
+        for (x, y, p) in &s.cells {
+            writeln!(f, "{x},{y},{p:e}")?;
+        }
+    }
+    let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("shell_velocities.csv"))?);
+    writeln!(f, "t_star,front_transverse_m_s,rear_longitudinal_m_s")?;
+    for h in &r.shell_history {
+        writeln!(f, "{},{},{}", h.t_star, h.front_transverse_m_s, h.rear_longitudinal_m_s)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,200 @@
+//! Diagnostics of a droplet shot, as data (no I/O).
+//!
+//! Frame as in `droplet`: centre at the origin, laser along +x, front pole
+//! at x = −R, rear pole at x = +R; r⊥ = √(y² + z²) is the distance from the
+//! laser axis. Particles are classified by their *initial* positions, so a
+//! region (the rear cap, the front rim) is followed as a Lagrangian body.
+
+use super::solver::Simulation;
+use glam::DVec3;
+use serde::Serialize;
+
+/// Pressure, axial velocity and density against x/R along the laser axis
+/// (seed Fig. 6), at reduced time t* = c0 t / R.
+#[derive(Clone, Debug, Serialize)]
+pub struct AxialProfile {
+    /// t* = c0 t / R.
+    pub t_star: f64,
+    /// t (s).
+    pub time_s: f64,
+    /// Bin centres x/R (bins without particles are left out).
+    pub x_over_r: Vec<f64>,
+    /// Mean pressure per bin (Pa).
+    pub pressure_pa: Vec<f64>,
+    /// Mean v_x per bin (m/s).
+    pub velocity_m_s: Vec<f64>,
+    /// Mean density per bin (kg/m³).
+    pub density_kg_m3: Vec<f64>,
+}
+
+/// The axial profile over particles with r⊥ < `band_m`, in bins of width
+/// R/`bins_per_radius` from −2R to 2R.
+pub fn axial_profile(sim: &Simulation, radius_m: f64, band_m: f64, bins_per_radius: usize, c0: f64) -> AxialProfile {
+    let p = &sim.particles;
+    let pressure = sim.pressures();
+    let nb = 4 * bins_per_radius;
+    let mut sums = vec![(0.0, 0.0, 0.0, 0usize); nb];
+    for i in 0..p.len() {
+        let x = p.position[i];
+        if (x.y * x.y + x.z * x.z).sqrt() >= band_m {
+            continue;
+        }
+        let b = ((x.x / radius_m + 2.0) * bins_per_radius as f64).floor();
+        if b < 0.0 || b >= nb as f64 {
+            continue;
+        }
+        let s = &mut sums[b as usize];
+        s.0 += pressure[i];
+        s.1 += p.velocity[i].x;
+        s.2 += p.density[i];
+        s.3 += 1;
+    }
+    let mut out = AxialProfile {
+        t_star: c0 * sim.time_s / radius_m,
+        time_s: sim.time_s,
+        x_over_r: vec![],
+        pressure_pa: vec![],
+        velocity_m_s: vec![],
+        density_kg_m3: vec![],
+    };
+    for (b, s) in sums.iter().enumerate().filter(|(_, s)| s.3 > 0) {
+        let n = s.3 as f64;
+        out.x_over_r.push((b as f64 + 0.5) / bins_per_radius as f64 - 2.0);
+        out.pressure_pa.push(s.0 / n);
+        out.velocity_m_s.push(s.1 / n);
+        out.density_kg_m3.push(s.2 / n);
+    }
+    out
+}
+
+/// Pressure map in the plane through the laser axis (z ≈ 0), cells of R/`cells_per_radius`.
+#[derive(Clone, Debug, Serialize)]
+pub struct SliceMap {
+    /// t* = c0 t / R.
+    pub t_star: f64,
+    /// Cell size / R.
+    pub cell_over_r: f64,
+    /// One entry per occupied cell: (x/R, y/R, mean pressure in Pa).
+    pub cells: Vec<(f64, f64, f64)>,
+}
+
+/// The slice map over particles with |z| < `thickness_m`.
+pub fn slice_map(sim: &Simulation, radius_m: f64, thickness_m: f64, cells_per_radius: usize, c0: f64) -> SliceMap {
+    let p = &sim.particles;
+    let pressure = sim.pressures();
+    let mut cells: std::collections::BTreeMap<(i64, i64), (f64, usize)> = Default::default();
+    let k = cells_per_radius as f64 / radius_m;
+    for i in 0..p.len() {
+        let x = p.position[i];
+        if x.z.abs() < thickness_m {
+            let c = cells.entry(((x.x * k).floor() as i64, (x.y * k).floor() as i64)).or_default();
+            c.0 += pressure[i];
+            c.1 += 1;
+        }
+    }
+    let cell = 1.0 / cells_per_radius as f64;
+    SliceMap {
+        t_star: c0 * sim.time_s / radius_m,
+        cell_over_r: cell,
+        cells: cells.iter().map(|(&(a, b), &(s, n))| ((a as f64 + 0.5) * cell, (b as f64 + 0.5) * cell, s / n as f64)).collect(),
+    }
+}
+
+/// The cavitation zone: interior particles (initial radius < 0.85 R) with
+/// at least 30 % of their pairs broken.
+#[derive(Clone, Debug, Serialize)]
+pub struct Cavitation {
+    /// Whether any interior particle is cavitated.
+    pub present: bool,
+    /// Broken pairs / all pairs within the kernel support, whole droplet.
+    pub broken_pair_fraction: f64,
+    /// Number of cavitated interior particles.
+    pub zone_particles: usize,
+    /// Extent of the zone along the axis, initial x/R (min, max), if present.
+    pub zone_x_over_r: Option<(f64, f64)>,
+}
+
+/// Spall at the rear pole: rear-cap particles (initial x > 0.5 R, r⊥ <
+/// 0.35 R) with at least 30 % of their pairs broken.
+#[derive(Clone, Debug, Serialize)]
+pub struct Spall {
+    /// Whether the rear cap has cracked.
+    pub detected: bool,
+    /// Depth of the crack below the rear pole, (R − x)/R of the outermost
+    /// cracked particle (initial positions), if detected.
+    pub depth_over_r: Option<f64>,
+}
+
+/// Shell expansion velocities as the seed's Fig. 9 defines them.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct ShellVelocities {
+    /// t* = c0 t / R.
+    pub t_star: f64,
+    /// Transverse expansion velocity of the front shell (m/s): mean outward
+    /// v⊥ of the front rim, initial polar angle 60–90° from the front pole
+    /// and initial radius > 0.8 R.
+    pub front_transverse_m_s: f64,
+    /// Longitudinal expansion velocity of the rear shell (m/s): mean v_x of
+    /// the rear cap, initial x > 0.8 R and r⊥ < 0.3 R.
+    pub rear_longitudinal_m_s: f64,
+}
+
+fn broken_fraction(sim: &Simulation, i: usize) -> f64 {
+    let r = &sim.rates()[i];
+    if r.neighbours == 0 { 1.0 } else { r.broken as f64 / r.neighbours as f64 }
+}
+
+/// Cavitation diagnostics; `initial` are the initial positions.
+pub fn cavitation(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Cavitation {
+    let rates = sim.rates();
+    let (broken, all) = rates.iter().fold((0u64, 0u64), |a, r| (a.0 + r.broken as u64, a.1 + r.neighbours as u64));
+    let zone: Vec<f64> = (0..initial.len())
+        .filter(|&i| initial[i].length() < 0.85 * radius_m && broken_fraction(sim, i) >= 0.3)
+        .map(|i| initial[i].x / radius_m)
+        .collect();
+    Cavitation {
+        present: !zone.is_empty(),
+        broken_pair_fraction: if all > 0 { broken as f64 / all as f64 } else { 0.0 },
+        zone_particles: zone.len(),
+        zone_x_over_r: (!zone.is_empty()).then(|| {
+            (zone.iter().cloned().fold(f64::INFINITY, f64::min), zone.iter().cloned().fold(f64::NEG_INFINITY, f64::max))
+        }),
+    }
+}
+
+/// Spall diagnostics; `initial` are the initial positions.
+pub fn spall(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Spall {
+    let cracked: Vec<f64> = (0..initial.len())
+        .filter(|&i| {
+            let x = initial[i];
+            x.x > 0.5 * radius_m && (x.y * x.y + x.z * x.z).sqrt() < 0.35 * radius_m && broken_fraction(sim, i) >= 0.3
+        })
+        .map(|i| initial[i].x)
+        .collect();
+    let outer = cracked.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    Spall { detected: !cracked.is_empty(), depth_over_r: (!cracked.is_empty()).then(|| (radius_m - outer) / radius_m) }
+}
+
+/// Shell velocities; `initial` are the initial positions.
+pub fn shell_velocities(sim: &Simulation, initial: &[DVec3], radius_m: f64, c0: f64) -> ShellVelocities {
+    let p = &sim.particles;
+    let mean = |sel: &dyn Fn(usize) -> Option<f64>| {
+        let (s, n) = (0..initial.len()).filter_map(sel).fold((0.0, 0usize), |a, v| (a.0 + v, a.1 + 1));
+        if n > 0 { s / n as f64 } else { 0.0 }
+    };
+    let front = mean(&|i| {
+        let x0 = initial[i];
+        let r0 = x0.length();
+        let cos_from_front = -x0.x / r0;
+        (r0 > 0.8 * radius_m && (0.0..=0.5).contains(&cos_from_front)).then(|| {
+            let x = p.position[i];
+            let rp = (x.y * x.y + x.z * x.z).sqrt();
+            if rp > 0.0 { (p.velocity[i].y * x.y + p.velocity[i].z * x.z) / rp } else { 0.0 }
+        })
+    });
+    let rear = mean(&|i| {
+        let x0 = initial[i];
+        (x0.x > 0.8 * radius_m && (x0.y * x0.y + x0.z * x0.z).sqrt() < 0.3 * radius_m).then(|| p.velocity[i].x)
+    });
+    ShellVelocities { t_star: c0 * sim.time_s / radius_m, front_transverse_m_s: front, rear_longitudinal_m_s: rear }
+}

@@ -1,0 +1,345 @@
+//! One virtual shot without ROS: laser → absorbed energy → scaled droplet
+//! → contact SPH → diagnostics. Pure computation: the caller supplies
+//! progress reporting and writes the files.
+//!
+//! Mapping (seed, "Similarity in droplet expansion"): the absorbed specific
+//! energy per droplet mass of the experimental droplet (radius R_exp),
+//! E = A·3 I_L τ/(4 ρ R_exp), is deposited per total mass in a small
+//! simulated droplet (R_sim); lengths and times scale with R, velocities
+//! and pressures do not (t_exp = t_sim R_exp/R_sim). The heating depth is
+//! kept at δR (widened to 2 dx on the lattice), as the seed does.
+
+use crate::physics::diagnostics::{self, AxialProfile, Cavitation, ShellVelocities, SliceMap, Spall};
+use crate::physics::droplet::{DropletSpec, Heating, Symmetry};
+use crate::physics::eos::{GruneisenModel, MieGruneisen};
+use crate::physics::fracture::TensileStrength;
+use crate::physics::laser::{W_CM2, absorbed_specific_energy, intensity_w_m2};
+use crate::physics::materials::tin;
+use crate::physics::{Simulation, SolverError};
+use glam::DVec3;
+use serde::Serialize;
+
+/// Resolution levels: lattice particles per droplet radius.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Fidelity {
+    /// R/dx = 12 (~1.8e3 particles in the quarter droplet; seconds).
+    Preview,
+    /// R/dx = 20 (~8.4e3 particles; about a minute).
+    Standard,
+    /// R/dx = 32 (~3.4e4 particles; several minutes).
+    Fine,
+}
+
+impl Fidelity {
+    /// Particles per radius.
+    pub fn particles_per_radius(self) -> f64 {
+        match self {
+            Fidelity::Preview => 12.0,
+            Fidelity::Standard => 20.0,
+            Fidelity::Fine => 32.0,
+        }
+    }
+}
+
+/// How the pulse is given.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LaserInput {
+    /// Pulse energy on target E_L (J).
+    EnergyJ(f64),
+    /// Peak intensity I_L (W/cm²).
+    IntensityWCm2(f64),
+}
+
+/// The laser's energy range (J): 0.08–1.66 mJ (seed, "Experimental setup").
+pub const LASER_ENERGY_RANGE_J: (f64, f64) = (0.08e-3, 1.66e-3);
+
+/// Everything that defines a shot.
+#[derive(Clone, Debug, Serialize)]
+pub struct ShotSpec {
+    /// The pulse.
+    pub laser: LaserInput,
+    /// Pulse duration τ (s), 800 fs.
+    pub pulse_duration_s: f64,
+    /// Focal FWHM diameter D_L (m), 60 µm.
+    pub focal_diameter_m: f64,
+    /// Absorption A, 0.125 (seed's estimate E_sim/E_exp).
+    pub absorption: f64,
+    /// Experimental droplet diameter (m), 49 µm.
+    pub droplet_diameter_m: f64,
+    /// Simulated droplet radius (m), 1 µm (the seed's D = 2 µm).
+    pub sim_radius_m: f64,
+    /// Resolution.
+    pub fidelity: Fidelity,
+    /// Requested skin depth δR (m), 70 nm.
+    pub heating_depth_m: f64,
+    /// Run until t* = c0 t / R.
+    pub end_t_star: f64,
+    /// Profiles and slices at these t*.
+    pub profile_t_star: Vec<f64>,
+    /// Simulated part of the sphere.
+    pub symmetry: Symmetry,
+    /// Accept pulse energies outside the laser's 0.08–1.66 mJ.
+    pub allow_out_of_range: bool,
+}
+
+impl Default for ShotSpec {
+    /// The seed's high-intensity setting: 1.66 mJ (7.3e13 W/cm²) on a 49 µm
+    /// droplet, simulated as the seed's D = 2 µm droplet.
+    fn default() -> Self {
+        ShotSpec {
+            laser: LaserInput::EnergyJ(1.66e-3),
+            pulse_duration_s: 800e-15,
+            focal_diameter_m: 60e-6,
+            absorption: 0.125,
+            droplet_diameter_m: 49e-6,
+            sim_radius_m: 1e-6,
+            fidelity: Fidelity::Standard,
+            heating_depth_m: 70e-9,
+            end_t_star: 5.0,
+            profile_t_star: vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0],
+            symmetry: Symmetry::Quarter,
+            allow_out_of_range: false,
+        }
+    }
+}
+
+/// A shot that cannot run: the field and the allowed range, or the solver's
+/// diagnostic.
+#[derive(Debug, thiserror::Error)]
+pub enum ShotError {
+    /// Bad input.
+    #[error("shot `{field}`: {message}")]
+    Input {
+        /// Field name.
+        field: &'static str,
+        /// What is allowed.
+        message: String,
+    },
+    /// The solver stopped.
+    #[error("the solver stopped at t* = {t_star:.3}: {source}")]
+    Solver {
+        /// Reduced time of the failure.
+        t_star: f64,
+        /// The diagnostic.
+        source: SolverError,
+    },
+}
+
+fn input(field: &'static str, message: String) -> ShotError {
+    ShotError::Input { field, message }
+}
+
+/// Ablation criterion: a particle leaves the simulation when its specific
+/// internal energy exceeds `ABLATION_ENERGY_J_KG`, it lies outside the
+/// initial radius and it moves away from the centre. 3.0e6 J/kg is the
+/// energy to heat tin from 505 K to its boiling point (2875 K) at
+/// Cv = 227 J/(kg K) plus its heat of vaporisation (2.49e6 J/kg, 296 kJ/mol).
+pub const ABLATION_ENERGY_J_KG: f64 = 227.0 * (2875.0 - 505.0) + 2.49e6;
+
+/// The result of a shot (`shot.json`).
+#[derive(Clone, Debug, Serialize)]
+pub struct ShotResult {
+    /// The specification.
+    pub spec: ShotSpec,
+    /// Pulse energy (J).
+    pub energy_j: f64,
+    /// Peak intensity I_L (W/cm²).
+    pub intensity_w_cm2: f64,
+    /// Absorbed specific energy per droplet mass, A·3Iτ/(4ρR_exp) (J/kg).
+    pub absorbed_specific_energy_j_kg: f64,
+    /// E_in0 that deposits it in the simulated particles (J/kg).
+    pub e_in0_j_kg: f64,
+    /// Peak initial pressure (Pa).
+    pub initial_peak_pressure_pa: f64,
+    /// Requested and used heating depth (m).
+    pub heating_depth_requested_m: f64,
+    /// Heating depth used on the lattice (m).
+    pub heating_depth_used_m: f64,
+    /// Simulated radius (m).
+    pub sim_radius_m: f64,
+    /// Lattice spacing (m).
+    pub spacing_m: f64,
+    /// Particles at the start.
+    pub particles: usize,
+    /// Solver steps.
+    pub steps: u64,
+    /// Simulated time (s) and its experimental equivalent (s).
+    pub t_end_s: f64,
+    /// t_end scaled to the experimental droplet (s).
+    pub t_end_experiment_s: f64,
+    /// Front-shell transverse expansion velocity at the end (m/s).
+    pub front_transverse_m_s: f64,
+    /// Rear-shell longitudinal expansion velocity at the end (m/s).
+    pub rear_longitudinal_m_s: f64,
+    /// Both velocities changed by less than 5 % over the last profile interval.
+    pub velocities_converged: bool,
+    /// Shell velocities at each profile time.
+    pub shell_history: Vec<ShellVelocities>,
+    /// Cavitation at the end.
+    pub cavitation: Cavitation,
+    /// Spall at the end.
+    pub spall: Spall,
+    /// Ablated mass fraction and energy (J, in the simulated droplet).
+    pub ablated_mass_fraction: f64,
+    /// Ablated total energy Σ m (e + v²/2) (J).
+    pub ablated_energy_j: f64,
+    /// Axial profiles at the profile times.
+    pub profiles: Vec<AxialProfile>,
+    /// Pressure slices through the axis at the profile times.
+    #[serde(skip)]
+    pub slices: Vec<SliceMap>,
+    /// Relative total-energy drift, including the ablated energy.
+    pub energy_drift_rel: f64,
+}
+
+impl ShotSpec {
+    /// Pulse energy and intensity (W/m²) after checking the laser's range.
+    fn laser(&self) -> Result<(f64, f64), ShotError> {
+        let area = self.pulse_duration_s * std::f64::consts::PI * self.focal_diameter_m.powi(2) / 4.0;
+        let (e, i) = match self.laser {
+            LaserInput::EnergyJ(e) => (e, intensity_w_m2(e, self.pulse_duration_s, self.focal_diameter_m)),
+            LaserInput::IntensityWCm2(i) => (i * W_CM2 * area, i * W_CM2),
+        };
+        let (lo, hi) = LASER_ENERGY_RANGE_J;
+        if !(e > 0.0 && e.is_finite()) {
+            return Err(input("energy_j", format!("must be a finite number > 0 J (got {e})")));
+        }
+        if !self.allow_out_of_range && !(lo..=hi).contains(&e) {
+            return Err(input(
+                "energy_j",
+                format!("{e:e} J is outside the laser's range [{lo:e}, {hi:e}] J (intensity {:.3e} W/cm^2); pass --allow-out-of-range to run it anyway", i / W_CM2),
+            ));
+        }
+        Ok((e, i))
+    }
+
+    fn validate(&self) -> Result<(), ShotError> {
+        let a = self.absorption;
+        if !(a > 0.0 && a <= 1.0) {
+            return Err(input("absorption", format!("must be in (0, 1] (got {a})")));
+        }
+        let d = self.droplet_diameter_m;
+        if !(d > 1e-6 && d <= 1e-3) {
+            return Err(input("droplet_diameter_m", format!("must be in (1e-6, 1e-3] m (got {d})")));
+        }
+        let r = self.sim_radius_m;
+        if !(r > 0.0 && r <= d / 2.0) {
+            return Err(input("sim_radius_m", format!("must be in (0, D/2 = {:e}] m (got {r})", d / 2.0)));
+        }
+        if !(self.end_t_star > 0.0 && self.end_t_star <= 50.0) {
+            return Err(input("end_t_star", format!("must be in (0, 50] (got {})", self.end_t_star)));
+        }
+        Ok(())
+    }
+}
+
+/// Run a shot. `progress(fraction)` is called as simulated time advances.
+pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotResult, ShotError> {
+    spec.validate()?;
+    let (energy_j, intensity) = spec.laser()?;
+    let r_exp = 0.5 * spec.droplet_diameter_m;
+    let absorbed = absorbed_specific_energy(intensity, spec.pulse_duration_s, spec.absorption, tin::LIQUID_DENSITY_KG_M3, r_exp);
+    let r = spec.sim_radius_m;
+    let dx = r / spec.fidelity.particles_per_radius();
+    // Γ = const: the seed's P = P_r + Γρ(e − e_r) with Table I's Γ, and the
+    // form whose thermal pressure falls with density in the expanding hot layer.
+    let eos = MieGruneisen { gruneisen_model: GruneisenModel::GammaConstant, ..MieGruneisen::tin() };
+    let droplet = DropletSpec {
+        radius_m: r,
+        spacing_m: dx,
+        heating_depth_m: spec.heating_depth_m,
+        heating: Heating::PerTotalMass(absorbed),
+        symmetry: spec.symmetry,
+        fracture: Some(TensileStrength::default()),
+        eos,
+    }
+    .build()
+    .map_err(|e| input(e.field, e.message))?;
+    let n0 = droplet.particles.len();
+    let total_mass: f64 = droplet.particles.mass.iter().sum();
+    let mut initial: Vec<DVec3> = droplet.particles.position.clone();
+    let heating = droplet.heating;
+    let mut sim = Simulation::new(droplet.config, droplet.particles).map_err(|s| ShotError::Solver { t_star: 0.0, source: s })?;
+    let initial_peak_pressure_pa = sim.pressures().iter().cloned().fold(f64::MIN, f64::max);
+    let e0 = sim.totals().energy;
+    let c0 = eos.c0;
+    let t_of = |t_star: f64| t_star * r / c0;
+    let mut times: Vec<f64> = spec.profile_t_star.iter().cloned().filter(|t| *t <= spec.end_t_star).collect();
+    times.push(spec.end_t_star);
+    times.sort_by(f64::total_cmp);
+    times.dedup();
+    let (mut profiles, mut slices, mut history) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut ablated_mass, mut ablated_energy) = (0.0, 0.0);
+    for &t_star in &times {
+        let target = t_of(t_star);
+        while sim.time_s < target {
+            sim.step(target - sim.time_s).map_err(|s| ShotError::Solver { t_star: c0 * sim.time_s / r, source: s })?;
+            if sim.steps % 10 == 0 {
+                let (m, e) = ablate(&mut sim, &mut initial, r);
+                ablated_mass += m;
+                ablated_energy += e;
+            }
+            progress((sim.time_s / t_of(spec.end_t_star)).min(1.0));
+        }
+        profiles.push(diagnostics::axial_profile(&sim, r, (0.15 * r).max(1.5 * dx), 10, c0));
+        slices.push(diagnostics::slice_map(&sim, r, 1.5 * dx, 20, c0));
+        history.push(diagnostics::shell_velocities(&sim, &initial, r, c0));
+    }
+    let last = *history.last().expect("at least the end time");
+    let converged = history.len() >= 2 && {
+        let prev = history[history.len() - 2];
+        let rel = |a: f64, b: f64| (a - b).abs() / a.abs().max(b.abs()).max(1.0);
+        rel(last.front_transverse_m_s, prev.front_transverse_m_s) < 0.05 && rel(last.rear_longitudinal_m_s, prev.rear_longitudinal_m_s) < 0.05
+    };
+    let e_end = sim.totals().energy + ablated_energy;
+    Ok(ShotResult {
+        spec: spec.clone(),
+        energy_j,
+        intensity_w_cm2: intensity / W_CM2,
+        absorbed_specific_energy_j_kg: absorbed,
+        e_in0_j_kg: heating.amplitude_j_kg,
+        initial_peak_pressure_pa,
+        heating_depth_requested_m: spec.heating_depth_m,
+        heating_depth_used_m: heating.depth_m,
+        sim_radius_m: r,
+        spacing_m: dx,
+        particles: n0,
+        steps: sim.steps,
+        t_end_s: sim.time_s,
+        t_end_experiment_s: sim.time_s * r_exp / r,
+        front_transverse_m_s: last.front_transverse_m_s,
+        rear_longitudinal_m_s: last.rear_longitudinal_m_s,
+        velocities_converged: converged,
+        shell_history: history,
+        cavitation: diagnostics::cavitation(&sim, &initial, r),
+        spall: diagnostics::spall(&sim, &initial, r),
+        ablated_mass_fraction: ablated_mass / total_mass,
+        ablated_energy_j: ablated_energy,
+        profiles,
+        slices,
+        energy_drift_rel: (e_end - e0).abs() / e0,
+    })
+}
+
+/// Remove ablated particles (see [`ABLATION_ENERGY_J_KG`]); returns their
+/// mass and energy.
+fn ablate(sim: &mut Simulation, initial: &mut Vec<DVec3>, radius_m: f64) -> (f64, f64) {
+    let p = &sim.particles;
+    let keep: Vec<bool> = (0..p.len())
+        .map(|i| {
+            let x = p.position[i];
+            !(p.specific_energy[i] > ABLATION_ENERGY_J_KG && x.length() > radius_m && p.velocity[i].dot(x) > 0.0)
+        })
+        .collect();
+    if keep.iter().all(|k| *k) {
+        return (0.0, 0.0);
+    }
+    let mut k = 0;
+    initial.retain(|_| {
+        k += 1;
+        keep[k - 1]
+    });
+    sim.remove_particles(&keep)
+}
