@@ -153,7 +153,7 @@ fn bad_scenes_are_rejected_naming_field_and_range() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["sim", "verify", "bench"] {
+    for sub in ["sim", "shot", "verify", "bench"] {
         let o = bin().args([sub, "--help"]).output().unwrap();
         assert!(o.status.success());
         let text = String::from_utf8_lossy(&o.stdout);
@@ -199,4 +199,55 @@ fn every_shipped_scene_parses_and_builds() {
         n += 1;
     }
     assert_eq!(n, droplet_rig::verify::CASES.len());
+}
+
+#[test]
+fn shot_writes_shot_json_and_profiles() {
+    let dir = tmp("shot");
+    let out = dir.join("out");
+    let st = bin()
+        .args(["shot", "--fidelity", "preview", "--end-t-star", "1.0", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    let shot: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("shot.json")).unwrap()).unwrap();
+    for key in [
+        "front_transverse_m_s",
+        "rear_longitudinal_m_s",
+        "cavitation",
+        "spall",
+        "intensity_w_cm2",
+        "absorbed_specific_energy_j_kg",
+        "e_in0_j_kg",
+        "sim_radius_m",
+        "particles",
+        "wall_s",
+    ] {
+        assert!(!shot[key].is_null(), "shot.json lacks {key}");
+    }
+    // Default pulse: 1.66 mJ, 800 fs, 60 um FWHM -> 7.34e13 W/cm^2.
+    assert!((shot["intensity_w_cm2"].as_f64().unwrap() - 7.34e13).abs() < 0.01e13);
+    // Absorbed: 0.125 * 3 I tau / (4 * 6980 * 24.5e-6) = 3.22e5 J/kg.
+    assert!((shot["absorbed_specific_energy_j_kg"].as_f64().unwrap() - 3.22e5).abs() < 0.01e5);
+    let csv = std::fs::read_to_string(out.join("axial_profile_tstar_1.00.csv")).unwrap();
+    assert!(csv.starts_with("x_over_r,pressure_pa,velocity_m_s,density_kg_m3\n"));
+    assert!(csv.lines().count() > 10);
+    assert!(out.join("shell_velocities.csv").exists() && out.join("slice_tstar_1.00.csv").exists());
+}
+
+#[test]
+fn shot_rejects_energies_outside_the_laser_range_unless_allowed() {
+    let dir = tmp("shot_range");
+    let st = bin().args(["shot", "--energy-j", "5e-3", "--out", dir.to_str().unwrap()]).output().unwrap();
+    assert!(!st.status.success());
+    let e = String::from_utf8_lossy(&st.stderr);
+    assert!(e.contains("energy_j") && e.contains("allow-out-of-range") && e.contains("1.66e-3"), "{e}");
+    let st = bin()
+        .args(["shot", "--energy-j", "5e-5", "--allow-out-of-range", "--fidelity", "preview", "--end-t-star", "0.3", "--out", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    let st = bin().args(["shot", "--sim-radius-m=-1", "--out", dir.to_str().unwrap()]).output().unwrap();
+    let e = String::from_utf8_lossy(&st.stderr);
+    assert!(!st.status.success() && e.contains("sim_radius_m"), "{e}");
 }

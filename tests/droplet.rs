@@ -1,0 +1,65 @@
+//! Droplet scene: symmetry reduction and similarity scaling.
+
+use droplet_rig::physics::Simulation;
+use droplet_rig::physics::diagnostics::{AxialProfile, axial_profile};
+use droplet_rig::physics::droplet::{DropletSpec, Heating, Symmetry};
+use droplet_rig::physics::eos::{GruneisenModel, MieGruneisen};
+use droplet_rig::physics::fracture::TensileStrength;
+
+fn eos() -> MieGruneisen {
+    MieGruneisen { gruneisen_model: GruneisenModel::GammaConstant, ..MieGruneisen::tin() }
+}
+
+fn spec(radius: f64, symmetry: Symmetry, fracture: bool) -> DropletSpec {
+    DropletSpec {
+        radius_m: radius,
+        spacing_m: radius / 8.0,
+        heating_depth_m: radius / 4.0,
+        heating: Heating::PerTotalMass(2e5),
+        symmetry,
+        fracture: fracture.then(TensileStrength::default),
+        eos: eos(),
+    }
+}
+
+fn run(s: &DropletSpec, t_star: f64) -> AxialProfile {
+    let d = s.build().unwrap();
+    let mut sim = Simulation::new(d.config, d.particles).unwrap();
+    sim.advance_to(t_star * s.radius_m / s.eos.c0).unwrap();
+    axial_profile(&sim, s.radius_m, 0.2 * s.radius_m, 8, s.eos.c0)
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// The quarter domain with mirror planes y = 0 and z = 0 gives the same
+/// axial profiles as the full sphere (low resolution, fracture on).
+#[test]
+fn quarter_domain_matches_the_full_sphere() {
+    let q = run(&spec(1e-6, Symmetry::Quarter, true), 1.0);
+    let f = run(&spec(1e-6, Symmetry::Full, true), 1.0);
+    assert_eq!(q.x_over_r, f.x_over_r);
+    let scale = max_abs(&f.pressure_pa);
+    assert!(scale > 1e9, "the shot must produce GPa pressures (got {scale:e})");
+    for k in 0..q.x_over_r.len() {
+        assert!((q.pressure_pa[k] - f.pressure_pa[k]).abs() < 0.02 * scale, "x/R {}: {} vs {}", q.x_over_r[k], q.pressure_pa[k], f.pressure_pa[k]);
+        assert!((q.velocity_m_s[k] - f.velocity_m_s[k]).abs() < 0.02 * max_abs(&f.velocity_m_s));
+    }
+}
+
+/// Similarity: D = 2 um and 4 um with every length scaled (R, dx, δR) and the
+/// same energy per mass give the same profiles against x/R at the same t*.
+/// Without fracture the equations have no length scale, so the reduced
+/// profiles coincide to round-off; with the rate-dependent strength (rates
+/// scale as 1/R) they may differ only where the material is in tension.
+#[test]
+fn scaled_droplets_give_coinciding_reduced_profiles() {
+    let (small, big) = (run(&spec(1e-6, Symmetry::Quarter, false), 1.5), run(&spec(2e-6, Symmetry::Quarter, false), 1.5));
+    assert!((small.t_star - big.t_star).abs() < 1e-9);
+    let scale = max_abs(&small.pressure_pa);
+    for k in 0..small.x_over_r.len() {
+        assert!((small.pressure_pa[k] - big.pressure_pa[k]).abs() < 1e-6 * scale);
+        assert!((small.velocity_m_s[k] - big.velocity_m_s[k]).abs() < 1e-6 * max_abs(&small.velocity_m_s));
+    }
+}
