@@ -14,6 +14,8 @@
 pub mod bench;
 pub mod output;
 pub mod physics;
+pub mod plots;
 pub mod scene;
 pub mod shot;
+pub mod validate;
 pub mod verify;

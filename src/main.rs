@@ -67,6 +67,21 @@ enum Command {
         #[arg(long, default_value = "recordings/shot")]
         out: PathBuf,
     },
+    /// Compare the shot physics with the seed's reported numbers (pressures
+    /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
+    /// against intensity); prints a table and writes validation.json,
+    /// fig9.csv and PNG plots into --out.
+    Validate {
+        /// Resolution of every run.
+        #[arg(long, value_enum, default_value = "standard")]
+        fidelity: droplet_rig::shot::Fidelity,
+        /// Fig. 9 intensities (W/cm^2).
+        #[arg(long, value_delimiter = ',', default_value = "1.1e13,2e13,3e13,4.5e13,6e13,7.3e13")]
+        intensities_w_cm2: Vec<f64>,
+        /// Output directory.
+        #[arg(long, default_value = "recordings/validation")]
+        out: PathBuf,
+    },
     /// Run the verification suite against exact solutions and print a table
     /// (case, N, error, observed order, tolerance, pass). Exits non-zero if
     /// any case fails.
@@ -138,6 +153,7 @@ fn run() -> Result<()> {
             allow_out_of_range,
             out,
         }),
+        Command::Validate { fidelity, intensities_w_cm2, out } => cli::validate::run(fidelity, &intensities_w_cm2, &out),
         Command::Verify { quick, only, json } => {
             cli::verify::run(quick, only.as_deref(), json.as_deref())
         }

@@ -13,7 +13,8 @@ use crate::physics::diagnostics::{self, AxialProfile, Cavitation, ShellVelocitie
 use crate::physics::droplet::{DropletSpec, Heating, Symmetry};
 use crate::physics::eos::{GruneisenModel, MieGruneisen};
 use crate::physics::fracture::TensileStrength;
-use crate::physics::laser::{W_CM2, absorbed_specific_energy, intensity_w_m2};
+use crate::physics::heating::specific_energy_of_field;
+use crate::physics::laser::{W_CM2, absorbed_specific_energy, intensity_for_specific_energy, intensity_w_m2};
 use crate::physics::materials::tin;
 use crate::physics::{Simulation, SolverError};
 use glam::DVec3;
@@ -50,6 +51,10 @@ pub enum LaserInput {
     EnergyJ(f64),
     /// Peak intensity I_L (W/cm²).
     IntensityWCm2(f64),
+    /// The skin heating amplitude E_in0 (J/kg) at the requested δR on the
+    /// simulated droplet, as the seed specifies its runs; the equivalent
+    /// intensity follows by similarity.
+    SkinAmplitudeJKg(f64),
 }
 
 /// The laser's energy range (J): 0.08–1.66 mJ (seed, "Experimental setup").
@@ -201,6 +206,17 @@ impl ShotSpec {
         let (e, i) = match self.laser {
             LaserInput::EnergyJ(e) => (e, intensity_w_m2(e, self.pulse_duration_s, self.focal_diameter_m)),
             LaserInput::IntensityWCm2(i) => (i * W_CM2 * area, i * W_CM2),
+            LaserInput::SkinAmplitudeJKg(a) => {
+                let per_mass = specific_energy_of_field(a, self.heating_depth_m, self.sim_radius_m);
+                let i = intensity_for_specific_energy(
+                    per_mass,
+                    self.pulse_duration_s,
+                    self.absorption,
+                    tin::LIQUID_DENSITY_KG_M3,
+                    0.5 * self.droplet_diameter_m,
+                );
+                (i * area, i)
+            }
         };
         let (lo, hi) = LASER_ENERGY_RANGE_J;
         if !(e > 0.0 && e.is_finite()) {
@@ -285,7 +301,7 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
         }
         profiles.push(diagnostics::axial_profile(&sim, r, (0.15 * r).max(1.5 * dx), 10, c0));
         slices.push(diagnostics::slice_map(&sim, r, 1.5 * dx, 20, c0));
-        history.push(diagnostics::shell_velocities(&sim, &initial, r, c0));
+        history.push(diagnostics::shell_velocities(&sim, &initial, r, 2.0 * dx, c0));
     }
     let last = *history.last().expect("at least the end time");
     let converged = history.len() >= 2 && {

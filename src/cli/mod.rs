@@ -2,4 +2,5 @@
 pub mod bench;
 pub mod shot;
 pub mod sim;
+pub mod validate;
 pub mod verify;

@@ -88,6 +88,10 @@ fn write_outputs(r: &ShotResult, wall_s: f64, out: &Path) -> Result<()> {
             writeln!(f, "{x},{y},{p:e}")?;
         }
     }
+    droplet_rig::plots::axial_profiles(&r.profiles, "Pressure on the laser axis", &out.join("axial_profiles.png"))?;
+    if let Some(s) = r.slices.iter().min_by(|a, b| (a.t_star - 1.0).abs().total_cmp(&(b.t_star - 1.0).abs())) {
+        droplet_rig::plots::slice(s, "Pressure through the axis", &out.join("slice.png"))?;
+    }
     let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("shell_velocities.csv"))?);
     writeln!(f, "t_star,front_transverse_m_s,rear_longitudinal_m_s")?;
     for h in &r.shell_history {

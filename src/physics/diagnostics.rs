@@ -135,7 +135,8 @@ pub struct ShellVelocities {
     /// and initial radius > 0.8 R.
     pub front_transverse_m_s: f64,
     /// Longitudinal expansion velocity of the rear shell (m/s): mean v_x of
-    /// the rear cap, initial x > 0.8 R and r⊥ < 0.3 R.
+    /// the rear surface, the outer layer (initial x within `layer_m` of the
+    /// outermost initial x, r⊥ < 0.3 R) that spallation carries away.
     pub rear_longitudinal_m_s: f64,
 }
 
@@ -175,8 +176,9 @@ pub fn spall(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Spall {
     Spall { detected: !cracked.is_empty(), depth_over_r: (!cracked.is_empty()).then(|| (radius_m - outer) / radius_m) }
 }
 
-/// Shell velocities; `initial` are the initial positions.
-pub fn shell_velocities(sim: &Simulation, initial: &[DVec3], radius_m: f64, c0: f64) -> ShellVelocities {
+/// Shell velocities; `initial` are the initial positions, `layer_m` the
+/// thickness of the rear-surface layer (two lattice spacings in `shot`).
+pub fn shell_velocities(sim: &Simulation, initial: &[DVec3], radius_m: f64, layer_m: f64, c0: f64) -> ShellVelocities {
     let p = &sim.particles;
     let mean = |sel: &dyn Fn(usize) -> Option<f64>| {
         let (s, n) = (0..initial.len()).filter_map(sel).fold((0.0, 0usize), |a, v| (a.0 + v, a.1 + 1));
@@ -192,9 +194,11 @@ pub fn shell_velocities(sim: &Simulation, initial: &[DVec3], radius_m: f64, c0: 
             if rp > 0.0 { (p.velocity[i].y * x.y + p.velocity[i].z * x.z) / rp } else { 0.0 }
         })
     });
+    let near_axis = |x0: DVec3| (x0.y * x0.y + x0.z * x0.z).sqrt() < 0.3 * radius_m;
+    let outer = initial.iter().filter(|x| near_axis(**x)).map(|x| x.x).fold(f64::NEG_INFINITY, f64::max);
     let rear = mean(&|i| {
         let x0 = initial[i];
-        (x0.x > 0.8 * radius_m && (x0.y * x0.y + x0.z * x0.z).sqrt() < 0.3 * radius_m).then(|| p.velocity[i].x)
+        (near_axis(x0) && x0.x > outer - layer_m).then(|| p.velocity[i].x)
     });
     ShellVelocities { t_star: c0 * sim.time_s / radius_m, front_transverse_m_s: front, rear_longitudinal_m_s: rear }
 }

@@ -85,6 +85,21 @@ pub fn thin_layer_specific_energy(amplitude_j_kg: f64, depth_m: f64, radius_m: f
     amplitude_j_kg * depth_m * 3.0 * std::f64::consts::PI.sqrt() / (8.0 * radius_m)
 }
 
+/// Exact energy per total mass of the one-sided field on a sphere (J/kg):
+/// E_in0 · π ∫₀^R exp(−((r − R)/δR)²) r² dr / (4πR³/3), by the midpoint rule.
+/// Below the thin-layer value by the curvature term ≈ 2δR/(√π R).
+pub fn specific_energy_of_field(amplitude_j_kg: f64, depth_m: f64, radius_m: f64) -> f64 {
+    let n = 100_000;
+    let dr = radius_m / n as f64;
+    let radial: f64 = (0..n)
+        .map(|k| {
+            let r = (k as f64 + 0.5) * dr;
+            (-((r - radius_m) / depth_m).powi(2)).exp() * r * r * dr
+        })
+        .sum();
+    amplitude_j_kg * radial * std::f64::consts::PI / (4.0 / 3.0 * std::f64::consts::PI * radius_m.powi(3))
+}
+
 /// The heating depth the lattice can carry: δR widened to two particle
 /// spacings when it is thinner (the deposited energy is kept by choosing
 /// E_in0 with `amplitude_for`).
@@ -97,20 +112,6 @@ mod tests {
     use super::*;
     use crate::physics::kernel::Dimension;
     use crate::physics::lattice::{Shape, fill};
-
-    /// ∫ exp(−((r−R)/δ)²) r² dr over [0, R] · π / (4πR³/3): the exact
-    /// energy per mass of the one-sided field per unit E_in0 (midpoint rule).
-    fn exact_specific_energy(depth: f64, radius: f64) -> f64 {
-        let n = 200_000;
-        let dr = radius / n as f64;
-        let radial: f64 = (0..n)
-            .map(|k| {
-                let r = (k as f64 + 0.5) * dr;
-                (-((r - radius) / depth).powi(2)).exp() * r * r * dr
-            })
-            .sum();
-        radial * std::f64::consts::PI / (4.0 / 3.0 * std::f64::consts::PI * radius.powi(3))
-    }
 
     /// Seed, "Similarity": D = 4 um with E_in0 = 7.5e6 J/kg (δR = 70 nm)
     /// gives "0.176e6 J/kg" per total mass. The exact integral of the seed's
@@ -129,7 +130,7 @@ mod tests {
             towards_laser: DVec3::NEG_X,
             one_sided: true,
         };
-        let exact = 7.5e6 * exact_specific_energy(70e-9, r);
+        let exact = specific_energy_of_field(7.5e6, 70e-9, r);
         let thin = thin_layer_specific_energy(7.5e6, 70e-9, r);
         assert!((thin - 0.176e6).abs() / 0.176e6 < 0.01, "thin layer {thin}");
         assert!((exact - 0.176e6).abs() / 0.176e6 < 0.05, "exact {exact}");

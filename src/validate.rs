@@ -1,0 +1,121 @@
+//! Validation of the shot physics against the numbers the seed reports
+//! (seed, "Simulation results", "Similarity", Fig. 9). Pure computation;
+//! the CLI prints and writes the results.
+
+use crate::physics::diagnostics::AxialProfile;
+use crate::shot::{Fidelity, LaserInput, ShotError, ShotResult, ShotSpec, run_shot};
+use serde::Serialize;
+
+/// One compared quantity.
+#[derive(Clone, Debug, Serialize)]
+pub struct Comparison {
+    /// Case.
+    pub case: String,
+    /// Quantity.
+    pub quantity: String,
+    /// The seed's value, in the unit of the quantity.
+    pub seed: f64,
+    /// This emulator's value.
+    pub simulated: f64,
+    /// Lattice particles per radius of the run.
+    pub particles_per_radius: f64,
+}
+
+/// A Fig. 9 point.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct VelocityPoint {
+    /// Intensity (W/cm²).
+    pub intensity_w_cm2: f64,
+    /// Front transverse (m/s).
+    pub front_transverse_m_s: f64,
+    /// Rear longitudinal (m/s).
+    pub rear_longitudinal_m_s: f64,
+    /// Whether the velocities had converged in time.
+    pub converged: bool,
+}
+
+/// The validation report.
+#[derive(Clone, Debug, Serialize)]
+pub struct Validation {
+    /// Scalar comparisons.
+    pub comparisons: Vec<Comparison>,
+    /// Velocities against intensity (seed Fig. 9).
+    pub fig9: Vec<VelocityPoint>,
+    /// Axial profiles of the D = 2 µm high-intensity run.
+    pub profiles_high: Vec<AxialProfile>,
+}
+
+/// Max over the profiles of the pressure at bins with x/R in [lo, hi] (Pa).
+fn peak_pressure(profiles: &[AxialProfile], lo: f64, hi: f64) -> f64 {
+    profiles
+        .iter()
+        .flat_map(|p| p.x_over_r.iter().zip(&p.pressure_pa).filter(|(x, _)| **x >= lo && **x <= hi).map(|(_, v)| *v))
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+fn dense_times(end: f64) -> Vec<f64> {
+    (1..=(end * 10.0) as usize).map(|k| k as f64 * 0.1).collect()
+}
+
+/// A shot with E_in0 given on a simulated droplet of diameter `d_sim`.
+fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> ShotSpec {
+    ShotSpec {
+        laser: LaserInput::SkinAmplitudeJKg(e_in0),
+        sim_radius_m: 0.5 * d_sim,
+        fidelity,
+        end_t_star,
+        profile_t_star: dense_times(end_t_star),
+        allow_out_of_range: true,
+        ..ShotSpec::default()
+    }
+}
+
+/// Run the comparison at `fidelity`; `progress(case)` names each run.
+pub fn validate(fidelity: Fidelity, fig9_intensities_w_cm2: &[f64], progress: &mut dyn FnMut(&str)) -> Result<Validation, ShotError> {
+    let n = fidelity.particles_per_radius();
+    let row = |case: &str, q: &str, seed: f64, sim: f64| Comparison {
+        case: case.into(),
+        quantity: q.into(),
+        seed,
+        simulated: sim,
+        particles_per_radius: n,
+    };
+    let mut rows = Vec::new();
+    // D = 2 um, high intensity: the seed's similarity reading E_in0 = 3.75e6 J/kg.
+    progress("D = 2 um, E_in0 = 3.75e6 J/kg");
+    let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, fidelity, 4.0), &mut |_| {})?;
+    let c = "D = 2 um high intensity (E_in0 = 3.75e6 J/kg)";
+    rows.push(row(c, "initial peak pressure (GPa)", 30.0, high.initial_peak_pressure_pa / 1e9));
+    rows.push(row(c, "peak pressure at x/R = -0.5 (GPa)", 12.0, peak_pressure(&high.profiles, -0.6, -0.4) / 1e9));
+    rows.push(row(c, "peak pressure near the centre, |x/R| < 0.1 (GPa)", 20.0, peak_pressure(&high.profiles, -0.1, 0.1) / 1e9));
+    rows.push(row(c, "peak pressure at the rear pole, x/R > 0.8 (GPa)", 3.0, peak_pressure(&high.profiles, 0.8, 1.0) / 1e9));
+    rows.push(row(c, "central cavitation (1 = yes)", 1.0, high.cavitation.present as u8 as f64));
+    rows.push(row(c, "rear spall (1 = yes)", 1.0, high.spall.detected as u8 as f64));
+    progress("D = 2 um, E_in0 = 1.875e6 J/kg");
+    let half = run_shot(&seed_shot(2e-6, 1.875e6, fidelity, 4.0), &mut |_| {})?;
+    let c = "D = 2 um half intensity (E_in0 = 1.875e6 J/kg)";
+    rows.push(row(c, "peak pressure at the rear pole, x/R > 0.8 (GPa)", 0.8, peak_pressure(&half.profiles, 0.8, 1.0) / 1e9));
+    rows.push(row(c, "rear spall (1 = yes)", 0.0, half.spall.detected as u8 as f64));
+    progress("D = 4 um, E_in0 = 7.5e6 J/kg");
+    let d4 = run_shot(&seed_shot(4e-6, 7.5e6, fidelity, 5.0), &mut |_| {})?;
+    rows.push(row("D = 4 um (E_in0 = 7.5e6 J/kg)", "rear surface velocity (m/s)", 300.0, d4.rear_longitudinal_m_s));
+    let mut fig9 = Vec::new();
+    for &i in fig9_intensities_w_cm2 {
+        progress(&format!("Fig. 9 point {i:.2e} W/cm^2"));
+        let r = run_shot(
+            &ShotSpec { laser: LaserInput::IntensityWCm2(i), fidelity, allow_out_of_range: true, ..ShotSpec::default() },
+            &mut |_| {},
+        )?;
+        fig9.push(VelocityPoint {
+            intensity_w_cm2: i,
+            front_transverse_m_s: r.front_transverse_m_s,
+            rear_longitudinal_m_s: r.rear_longitudinal_m_s,
+            converged: r.velocities_converged,
+        });
+    }
+    if let Some(top) = fig9.iter().find(|p| (p.intensity_w_cm2 - 7.3e13).abs() < 1e12) {
+        rows.push(row("Fig. 9 at 7.3e13 W/cm^2", "rear longitudinal (m/s)", 500.0, top.rear_longitudinal_m_s));
+        rows.push(row("Fig. 9 at 7.3e13 W/cm^2", "front transverse (m/s)", 130.0, top.front_transverse_m_s));
+    }
+    Ok(Validation { comparisons: rows, fig9, profiles_high: high.profiles })
+}
