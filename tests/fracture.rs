@@ -112,3 +112,25 @@ fn broken_pairs_carry_no_tension() {
     );
     let _ = Material::MieGruneisen(tin).state(tin.rho0, 0.0);
 }
+
+/// Removing particles (ablation) keeps the broken-pair records of the rest
+/// and the run continues.
+#[test]
+fn removing_particles_keeps_the_cracks_of_the_rest() {
+    let tin = MieGruneisen::tin();
+    let rate = 1e9;
+    let t_f = TensileStrength::default().at(rate) / (tin.rho0 * tin.c0 * tin.c0 * rate);
+    let mut sim = stretched_slab(rate, t_f);
+    sim.advance_to(2.0 * t_f).unwrap();
+    let before = sim.broken_pairs();
+    assert!(before > 0);
+    let n = sim.particles.len();
+    let mass0: f64 = sim.particles.mass.iter().sum();
+    let keep: Vec<bool> = (0..n).map(|i| sim.particles.position[i].x > 0.0).collect();
+    let (removed_mass, _) = sim.remove_particles(&keep);
+    assert!((removed_mass - 0.5 * mass0).abs() < 0.02 * mass0);
+    assert_eq!(sim.particles.len(), keep.iter().filter(|k| **k).count());
+    sim.step(t_f / 50.0).unwrap();
+    let after = sim.broken_pairs();
+    assert!(after > 0 && after < before, "broken pairs {before} -> {after}");
+}
