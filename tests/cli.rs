@@ -147,6 +147,11 @@ fn bad_scenes_are_rejected_naming_field_and_range() {
         e.contains("unknown field") && e.contains("speed_of_light"),
         "{e}"
     );
+    let e = sim_error(&SMALL_SCENE.replace(
+        "end_time_s: 1.0e-9",
+        "end_time_s: 1.0e-9\nfracture: {tensile_strength: {table: {strain_rates_s: [1.0e9, 1.0e4], strengths_pa: [1.0e8, 1.0e9], cap_pa: 1.0e10}}}",
+    ));
+    assert!(e.contains("fracture.tensile_strength") && e.contains("increasing"), "{e}");
     let e = sim_error(&SMALL_SCENE.replace("end_time_s: 1.0e-9", "end_time_s: fast"));
     assert!(e.contains("end_time_s"), "{e}");
 }
