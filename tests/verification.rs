@@ -75,3 +75,8 @@ fn noh_2d_shock_radius_preshock_density_and_energy() {
         "shock at {front}, exact {rs}"
     );
 }
+
+#[test]
+fn stretched_slab_fracture_time() {
+    assert_case_passes("fracture_stretch");
+}

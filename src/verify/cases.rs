@@ -17,6 +17,7 @@ const TIN_IMPACT: &str = include_str!("../../tests/verification/tin_impact/scene
 const NOH_2D: &str = include_str!("../../tests/verification/noh_2d/scene.yaml");
 const NOH_3D: &str = include_str!("../../tests/verification/noh_3d/scene.yaml");
 const TWO_RAREFACTION: &str = include_str!("../../tests/verification/two_rarefaction/scene.yaml");
+const FRACTURE_STRETCH: &str = include_str!("../../tests/verification/fracture_stretch/scene.yaml");
 
 /// Parse a shipped scene and scale its lattice spacing.
 fn scene(text: &str, spacing_scale: f64) -> Result<Scene> {
@@ -270,4 +271,31 @@ pub fn two_rarefaction(size: Size) -> Result<Vec<Row>> {
         (mean - exact.centre_pressure).abs() / exact.centre_pressure.abs(),
         0.05,
     )])
+}
+
+/// Uniformly stretched tin slab with fracture (PHYSICS.md §4.5b): the first
+/// pair breaks at t_f = σ(ε̇)/(ρ0 c0² ε̇) within 10 %, at 1e8, 1e9 and 1e10
+/// 1/s. The shipped scene is the 1e9 case; the others rescale it.
+pub fn fracture_stretch(_size: Size) -> Result<Vec<Row>> {
+    use crate::physics::fracture::TensileStrength;
+    use crate::scene::schema::{ShapeSpec, VelocityField};
+    let tin = MieGruneisen::tin();
+    let sigma = TensileStrength::default();
+    let mut rows = Vec::new();
+    for rate in [1e8, 1e9, 1e10] {
+        let t_f = sigma.at(rate) / (tin.rho0 * tin.c0 * tin.c0 * rate);
+        let reach = tin.c0 * t_f;
+        let mut s = Scene::from_yaml(FRACTURE_STRETCH)?;
+        let r = &mut s.regions[0];
+        r.spacing_m = reach / 20.0;
+        r.shape = ShapeSpec::Box { min_m: [-10.0 * reach, 0.0, 0.0], max_m: [10.0 * reach, 0.0, 0.0] };
+        r.velocity = VelocityField::Stretch { axis: crate::physics::boundary::Axis::X, rate_s: rate, centre_m: 0.0 };
+        let mut sim = simulation(&s)?;
+        while sim.broken_pairs() == 0 && sim.time_s < 2.0 * t_f {
+            sim.step(t_f / 50.0)?;
+        }
+        let err = if sim.broken_pairs() > 0 { (sim.time_s - t_f).abs() / t_f } else { f64::INFINITY };
+        rows.push(Row::error_at_most(format!("fracture_stretch t_f at {rate:.0e} 1/s ({:.1} ps)", t_f * 1e12), sim.particles.len(), err, 0.10));
+    }
+    Ok(rows)
 }

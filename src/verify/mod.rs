@@ -10,7 +10,7 @@ mod cases;
 
 use serde::Serialize;
 
-pub use cases::{noh, sod, tin_impact, two_rarefaction};
+pub use cases::{fracture_stretch, noh, sod, tin_impact, two_rarefaction};
 
 /// One line of the verification table.
 #[derive(Clone, Debug, Serialize)]
@@ -74,7 +74,7 @@ pub enum Size {
 }
 
 /// Names of all cases, in table order.
-pub const CASES: &[&str] = &["sod", "tin_impact", "noh_2d", "noh_3d", "two_rarefaction"];
+pub const CASES: &[&str] = &["sod", "tin_impact", "noh_2d", "noh_3d", "two_rarefaction", "fracture_stretch"];
 
 /// Run one case by name.
 pub fn run_case(name: &str, size: Size) -> anyhow::Result<Vec<Row>> {
@@ -84,6 +84,7 @@ pub fn run_case(name: &str, size: Size) -> anyhow::Result<Vec<Row>> {
         "noh_2d" => noh(2, size),
         "noh_3d" => noh(3, size),
         "two_rarefaction" => two_rarefaction(size),
+        "fracture_stretch" => fracture_stretch(size),
         _ => anyhow::bail!(
             "unknown verification case `{name}` (known: {})",
             CASES.join(", ")
