@@ -38,35 +38,7 @@ enum Command {
     /// SPH with rate-dependent fracture runs to --end-t-star, and DIR gets
     /// shot.json, axial profiles, pressure slices and shell velocities.
     /// Default: the seed's high-intensity setting (1.66 mJ, 7.3e13 W/cm^2).
-    Shot {
-        /// Pulse energy on target (J); the laser's range is 8e-5 to 1.66e-3 J.
-        #[arg(long, conflicts_with = "intensity_w_cm2")]
-        energy_j: Option<f64>,
-        /// Peak intensity I_L = 4E/(tau pi D_L^2) (W/cm^2) instead of an energy.
-        #[arg(long)]
-        intensity_w_cm2: Option<f64>,
-        /// Experimental droplet diameter (m).
-        #[arg(long, default_value_t = 49e-6)]
-        diameter_m: f64,
-        /// Radius of the simulated (scaled) droplet (m).
-        #[arg(long, default_value_t = 1e-6)]
-        sim_radius_m: f64,
-        /// Resolution: preview (R/dx = 12), standard (20), fine (32).
-        #[arg(long, value_enum, default_value = "standard")]
-        fidelity: droplet_rig::shot::Fidelity,
-        /// Run until t* = c0 t / R.
-        #[arg(long, default_value_t = 5.0)]
-        end_t_star: f64,
-        /// Simulate the whole sphere instead of the quarter with two mirror planes.
-        #[arg(long)]
-        full_sphere: bool,
-        /// Accept pulse energies outside the real laser's range.
-        #[arg(long)]
-        allow_out_of_range: bool,
-        /// Output directory.
-        #[arg(long, default_value = "recordings/shot")]
-        out: PathBuf,
-    },
+    Shot(cli::shot::ShotArgs),
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
     /// against intensity); prints a table and writes validation.json,
@@ -76,7 +48,11 @@ enum Command {
         #[arg(long, value_enum, default_value = "standard")]
         fidelity: droplet_rig::shot::Fidelity,
         /// Fig. 9 intensities (W/cm^2).
-        #[arg(long, value_delimiter = ',', default_value = "1.1e13,2e13,3e13,4.5e13,6e13,7.3e13")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "1.1e13,2e13,3e13,4.5e13,6e13,7.3e13"
+        )]
         intensities_w_cm2: Vec<f64>,
         /// Output directory.
         #[arg(long, default_value = "recordings/validation")]
@@ -132,28 +108,12 @@ fn run() -> Result<()> {
             out,
             spacing_scale,
         } => cli::sim::run(&scene, &out, spacing_scale),
-        Command::Shot {
-            energy_j,
-            intensity_w_cm2,
-            diameter_m,
-            sim_radius_m,
+        Command::Shot(args) => cli::shot::run(args),
+        Command::Validate {
             fidelity,
-            end_t_star,
-            full_sphere,
-            allow_out_of_range,
+            intensities_w_cm2,
             out,
-        } => cli::shot::run(cli::shot::ShotArgs {
-            energy_j,
-            intensity_w_cm2,
-            diameter_m,
-            sim_radius_m,
-            fidelity,
-            end_t_star,
-            full_sphere,
-            allow_out_of_range,
-            out,
-        }),
-        Command::Validate { fidelity, intensities_w_cm2, out } => cli::validate::run(fidelity, &intensities_w_cm2, &out),
+        } => cli::validate::run(fidelity, &intensities_w_cm2, &out),
         Command::Verify { quick, only, json } => {
             cli::verify::run(quick, only.as_deref(), json.as_deref())
         }

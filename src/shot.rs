@@ -9,12 +9,16 @@
 //! and pressures do not (t_exp = t_sim R_exp/R_sim). The heating depth is
 //! kept at δR (widened to 2 dx on the lattice), as the seed does.
 
-use crate::physics::diagnostics::{self, AxialProfile, Cavitation, ShellVelocities, SliceMap, Spall};
+use crate::physics::diagnostics::{
+    self, AxialProfile, Cavitation, ShellVelocities, SliceMap, Spall,
+};
 use crate::physics::droplet::{DropletSpec, Heating, Symmetry};
 use crate::physics::eos::{GruneisenModel, MieGruneisen};
 use crate::physics::fracture::TensileStrength;
 use crate::physics::heating::specific_energy_of_field;
-use crate::physics::laser::{W_CM2, absorbed_specific_energy, intensity_for_specific_energy, intensity_w_m2};
+use crate::physics::laser::{
+    W_CM2, absorbed_specific_energy, intensity_for_specific_energy, intensity_w_m2,
+};
 use crate::physics::materials::tin;
 use crate::physics::{Simulation, SolverError};
 use glam::DVec3;
@@ -202,9 +206,13 @@ pub struct ShotResult {
 impl ShotSpec {
     /// Pulse energy and intensity (W/m²) after checking the laser's range.
     fn laser(&self) -> Result<(f64, f64), ShotError> {
-        let area = self.pulse_duration_s * std::f64::consts::PI * self.focal_diameter_m.powi(2) / 4.0;
+        let area =
+            self.pulse_duration_s * std::f64::consts::PI * self.focal_diameter_m.powi(2) / 4.0;
         let (e, i) = match self.laser {
-            LaserInput::EnergyJ(e) => (e, intensity_w_m2(e, self.pulse_duration_s, self.focal_diameter_m)),
+            LaserInput::EnergyJ(e) => (
+                e,
+                intensity_w_m2(e, self.pulse_duration_s, self.focal_diameter_m),
+            ),
             LaserInput::IntensityWCm2(i) => (i * W_CM2 * area, i * W_CM2),
             LaserInput::SkinAmplitudeJKg(a) => {
                 let per_mass = specific_energy_of_field(a, self.heating_depth_m, self.sim_radius_m);
@@ -220,12 +228,18 @@ impl ShotSpec {
         };
         let (lo, hi) = LASER_ENERGY_RANGE_J;
         if !(e > 0.0 && e.is_finite()) {
-            return Err(input("energy_j", format!("must be a finite number > 0 J (got {e})")));
+            return Err(input(
+                "energy_j",
+                format!("must be a finite number > 0 J (got {e})"),
+            ));
         }
         if !self.allow_out_of_range && !(lo..=hi).contains(&e) {
             return Err(input(
                 "energy_j",
-                format!("{e:e} J is outside the laser's range [{lo:e}, {hi:e}] J (intensity {:.3e} W/cm^2); pass --allow-out-of-range to run it anyway", i / W_CM2),
+                format!(
+                    "{e:e} J is outside the laser's range [{lo:e}, {hi:e}] J (intensity {:.3e} W/cm^2); pass --allow-out-of-range to run it anyway",
+                    i / W_CM2
+                ),
             ));
         }
         Ok((e, i))
@@ -238,14 +252,23 @@ impl ShotSpec {
         }
         let d = self.droplet_diameter_m;
         if !(d > 1e-6 && d <= 1e-3) {
-            return Err(input("droplet_diameter_m", format!("must be in (1e-6, 1e-3] m (got {d})")));
+            return Err(input(
+                "droplet_diameter_m",
+                format!("must be in (1e-6, 1e-3] m (got {d})"),
+            ));
         }
         let r = self.sim_radius_m;
         if !(r > 0.0 && r <= d / 2.0) {
-            return Err(input("sim_radius_m", format!("must be in (0, D/2 = {:e}] m (got {r})", d / 2.0)));
+            return Err(input(
+                "sim_radius_m",
+                format!("must be in (0, D/2 = {:e}] m (got {r})", d / 2.0),
+            ));
         }
         if !(self.end_t_star > 0.0 && self.end_t_star <= 50.0) {
-            return Err(input("end_t_star", format!("must be in (0, 50] (got {})", self.end_t_star)));
+            return Err(input(
+                "end_t_star",
+                format!("must be in (0, 50] (got {})", self.end_t_star),
+            ));
         }
         Ok(())
     }
@@ -256,12 +279,21 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
     spec.validate()?;
     let (energy_j, intensity) = spec.laser()?;
     let r_exp = 0.5 * spec.droplet_diameter_m;
-    let absorbed = absorbed_specific_energy(intensity, spec.pulse_duration_s, spec.absorption, tin::LIQUID_DENSITY_KG_M3, r_exp);
+    let absorbed = absorbed_specific_energy(
+        intensity,
+        spec.pulse_duration_s,
+        spec.absorption,
+        tin::LIQUID_DENSITY_KG_M3,
+        r_exp,
+    );
     let r = spec.sim_radius_m;
     let dx = r / spec.fidelity.particles_per_radius();
     // Γ = const: the seed's P = P_r + Γρ(e − e_r) with Table I's Γ, and the
     // form whose thermal pressure falls with density in the expanding hot layer.
-    let eos = MieGruneisen { gruneisen_model: GruneisenModel::GammaConstant, ..MieGruneisen::tin() };
+    let eos = MieGruneisen {
+        gruneisen_model: GruneisenModel::GammaConstant,
+        ..MieGruneisen::tin()
+    };
     let droplet = DropletSpec {
         radius_m: r,
         spacing_m: dx,
@@ -277,12 +309,21 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
     let total_mass: f64 = droplet.particles.mass.iter().sum();
     let mut initial: Vec<DVec3> = droplet.particles.position.clone();
     let heating = droplet.heating;
-    let mut sim = Simulation::new(droplet.config, droplet.particles).map_err(|s| ShotError::Solver { t_star: 0.0, source: s })?;
+    let mut sim =
+        Simulation::new(droplet.config, droplet.particles).map_err(|s| ShotError::Solver {
+            t_star: 0.0,
+            source: s,
+        })?;
     let initial_peak_pressure_pa = sim.pressures().iter().cloned().fold(f64::MIN, f64::max);
     let e0 = sim.totals().energy;
     let c0 = eos.c0;
     let t_of = |t_star: f64| t_star * r / c0;
-    let mut times: Vec<f64> = spec.profile_t_star.iter().cloned().filter(|t| *t <= spec.end_t_star).collect();
+    let mut times: Vec<f64> = spec
+        .profile_t_star
+        .iter()
+        .cloned()
+        .filter(|t| *t <= spec.end_t_star)
+        .collect();
     times.push(spec.end_t_star);
     times.sort_by(f64::total_cmp);
     times.dedup();
@@ -291,7 +332,11 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
     for &t_star in &times {
         let target = t_of(t_star);
         while sim.time_s < target {
-            sim.step(target - sim.time_s).map_err(|s| ShotError::Solver { t_star: c0 * sim.time_s / r, source: s })?;
+            sim.step(target - sim.time_s)
+                .map_err(|s| ShotError::Solver {
+                    t_star: c0 * sim.time_s / r,
+                    source: s,
+                })?;
             if sim.steps % 10 == 0 {
                 let (m, e) = ablate(&mut sim, &mut initial, r);
                 ablated_mass += m;
@@ -299,15 +344,28 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
             }
             progress((sim.time_s / t_of(spec.end_t_star)).min(1.0));
         }
-        profiles.push(diagnostics::axial_profile(&sim, r, (0.15 * r).max(1.5 * dx), 10, c0));
+        profiles.push(diagnostics::axial_profile(
+            &sim,
+            r,
+            (0.15 * r).max(1.5 * dx),
+            10,
+            c0,
+        ));
         slices.push(diagnostics::slice_map(&sim, r, 1.5 * dx, 20, c0));
-        history.push(diagnostics::shell_velocities(&sim, &initial, r, 2.0 * dx, c0));
+        history.push(diagnostics::shell_velocities(
+            &sim,
+            &initial,
+            r,
+            2.0 * dx,
+            c0,
+        ));
     }
     let last = *history.last().expect("at least the end time");
     let converged = history.len() >= 2 && {
         let prev = history[history.len() - 2];
         let rel = |a: f64, b: f64| (a - b).abs() / a.abs().max(b.abs()).max(1.0);
-        rel(last.front_transverse_m_s, prev.front_transverse_m_s) < 0.05 && rel(last.rear_longitudinal_m_s, prev.rear_longitudinal_m_s) < 0.05
+        rel(last.front_transverse_m_s, prev.front_transverse_m_s) < 0.05
+            && rel(last.rear_longitudinal_m_s, prev.rear_longitudinal_m_s) < 0.05
     };
     let e_end = sim.totals().energy + ablated_energy;
     Ok(ShotResult {
@@ -346,7 +404,9 @@ fn ablate(sim: &mut Simulation, initial: &mut Vec<DVec3>, radius_m: f64) -> (f64
     let keep: Vec<bool> = (0..p.len())
         .map(|i| {
             let x = p.position[i];
-            !(p.specific_energy[i] > ABLATION_ENERGY_J_KG && x.length() > radius_m && p.velocity[i].dot(x) > 0.0)
+            !(p.specific_energy[i] > ABLATION_ENERGY_J_KG
+                && x.length() > radius_m
+                && p.velocity[i].dot(x) > 0.0)
         })
         .collect();
     if keep.iter().all(|k| *k) {

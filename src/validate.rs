@@ -49,12 +49,20 @@ pub struct Validation {
 fn peak_pressure(profiles: &[AxialProfile], lo: f64, hi: f64) -> f64 {
     profiles
         .iter()
-        .flat_map(|p| p.x_over_r.iter().zip(&p.pressure_pa).filter(|(x, _)| **x >= lo && **x <= hi).map(|(_, v)| *v))
+        .flat_map(|p| {
+            p.x_over_r
+                .iter()
+                .zip(&p.pressure_pa)
+                .filter(|(x, _)| **x >= lo && **x <= hi)
+                .map(|(_, v)| *v)
+        })
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
 fn dense_times(end: f64) -> Vec<f64> {
-    (1..=(end * 10.0) as usize).map(|k| k as f64 * 0.1).collect()
+    (1..=(end * 10.0) as usize)
+        .map(|k| k as f64 * 0.1)
+        .collect()
 }
 
 /// A shot with E_in0 given on a simulated droplet of diameter `d_sim`.
@@ -71,7 +79,11 @@ fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> Sho
 }
 
 /// Run the comparison at `fidelity`; `progress(case)` names each run.
-pub fn validate(fidelity: Fidelity, fig9_intensities_w_cm2: &[f64], progress: &mut dyn FnMut(&str)) -> Result<Validation, ShotError> {
+pub fn validate(
+    fidelity: Fidelity,
+    fig9_intensities_w_cm2: &[f64],
+    progress: &mut dyn FnMut(&str),
+) -> Result<Validation, ShotError> {
     let n = fidelity.particles_per_radius();
     let row = |case: &str, q: &str, seed: f64, sim: f64| Comparison {
         case: case.into(),
@@ -85,25 +97,75 @@ pub fn validate(fidelity: Fidelity, fig9_intensities_w_cm2: &[f64], progress: &m
     progress("D = 2 um, E_in0 = 3.75e6 J/kg");
     let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, fidelity, 4.0), &mut |_| {})?;
     let c = "D = 2 um high intensity (E_in0 = 3.75e6 J/kg)";
-    rows.push(row(c, "initial peak pressure (GPa)", 30.0, high.initial_peak_pressure_pa / 1e9));
-    rows.push(row(c, "peak pressure at x/R = -0.5 (GPa)", 12.0, peak_pressure(&high.profiles, -0.6, -0.4) / 1e9));
-    rows.push(row(c, "peak pressure near the centre, |x/R| < 0.1 (GPa)", 20.0, peak_pressure(&high.profiles, -0.1, 0.1) / 1e9));
-    rows.push(row(c, "peak pressure at the rear pole, x/R > 0.8 (GPa)", 3.0, peak_pressure(&high.profiles, 0.8, 1.0) / 1e9));
-    rows.push(row(c, "central cavitation (1 = yes)", 1.0, high.cavitation.present as u8 as f64));
-    rows.push(row(c, "rear spall (1 = yes)", 1.0, high.spall.detected as u8 as f64));
+    rows.push(row(
+        c,
+        "initial peak pressure (GPa)",
+        30.0,
+        high.initial_peak_pressure_pa / 1e9,
+    ));
+    rows.push(row(
+        c,
+        "peak pressure at x/R = -0.5 (GPa)",
+        12.0,
+        peak_pressure(&high.profiles, -0.6, -0.4) / 1e9,
+    ));
+    rows.push(row(
+        c,
+        "peak pressure near the centre, |x/R| < 0.1 (GPa)",
+        20.0,
+        peak_pressure(&high.profiles, -0.1, 0.1) / 1e9,
+    ));
+    rows.push(row(
+        c,
+        "peak pressure at the rear pole, x/R > 0.8 (GPa)",
+        3.0,
+        peak_pressure(&high.profiles, 0.8, 1.0) / 1e9,
+    ));
+    rows.push(row(
+        c,
+        "central cavitation (1 = yes)",
+        1.0,
+        high.cavitation.present as u8 as f64,
+    ));
+    rows.push(row(
+        c,
+        "rear spall (1 = yes)",
+        1.0,
+        high.spall.detected as u8 as f64,
+    ));
     progress("D = 2 um, E_in0 = 1.875e6 J/kg");
     let half = run_shot(&seed_shot(2e-6, 1.875e6, fidelity, 4.0), &mut |_| {})?;
     let c = "D = 2 um half intensity (E_in0 = 1.875e6 J/kg)";
-    rows.push(row(c, "peak pressure at the rear pole, x/R > 0.8 (GPa)", 0.8, peak_pressure(&half.profiles, 0.8, 1.0) / 1e9));
-    rows.push(row(c, "rear spall (1 = yes)", 0.0, half.spall.detected as u8 as f64));
+    rows.push(row(
+        c,
+        "peak pressure at the rear pole, x/R > 0.8 (GPa)",
+        0.8,
+        peak_pressure(&half.profiles, 0.8, 1.0) / 1e9,
+    ));
+    rows.push(row(
+        c,
+        "rear spall (1 = yes)",
+        0.0,
+        half.spall.detected as u8 as f64,
+    ));
     progress("D = 4 um, E_in0 = 7.5e6 J/kg");
     let d4 = run_shot(&seed_shot(4e-6, 7.5e6, fidelity, 5.0), &mut |_| {})?;
-    rows.push(row("D = 4 um (E_in0 = 7.5e6 J/kg)", "rear surface velocity (m/s)", 300.0, d4.rear_longitudinal_m_s));
+    rows.push(row(
+        "D = 4 um (E_in0 = 7.5e6 J/kg)",
+        "rear surface velocity (m/s)",
+        300.0,
+        d4.rear_longitudinal_m_s,
+    ));
     let mut fig9 = Vec::new();
     for &i in fig9_intensities_w_cm2 {
         progress(&format!("Fig. 9 point {i:.2e} W/cm^2"));
         let r = run_shot(
-            &ShotSpec { laser: LaserInput::IntensityWCm2(i), fidelity, allow_out_of_range: true, ..ShotSpec::default() },
+            &ShotSpec {
+                laser: LaserInput::IntensityWCm2(i),
+                fidelity,
+                allow_out_of_range: true,
+                ..ShotSpec::default()
+            },
             &mut |_| {},
         )?;
         fig9.push(VelocityPoint {
@@ -113,9 +175,26 @@ pub fn validate(fidelity: Fidelity, fig9_intensities_w_cm2: &[f64], progress: &m
             converged: r.velocities_converged,
         });
     }
-    if let Some(top) = fig9.iter().find(|p| (p.intensity_w_cm2 - 7.3e13).abs() < 1e12) {
-        rows.push(row("Fig. 9 at 7.3e13 W/cm^2", "rear longitudinal (m/s)", 500.0, top.rear_longitudinal_m_s));
-        rows.push(row("Fig. 9 at 7.3e13 W/cm^2", "front transverse (m/s)", 130.0, top.front_transverse_m_s));
+    if let Some(top) = fig9
+        .iter()
+        .find(|p| (p.intensity_w_cm2 - 7.3e13).abs() < 1e12)
+    {
+        rows.push(row(
+            "Fig. 9 at 7.3e13 W/cm^2",
+            "rear longitudinal (m/s)",
+            500.0,
+            top.rear_longitudinal_m_s,
+        ));
+        rows.push(row(
+            "Fig. 9 at 7.3e13 W/cm^2",
+            "front transverse (m/s)",
+            130.0,
+            top.front_transverse_m_s,
+        ));
     }
-    Ok(Validation { comparisons: rows, fig9, profiles_high: high.profiles })
+    Ok(Validation {
+        comparisons: rows,
+        fig9,
+        profiles_high: high.profiles,
+    })
 }

@@ -106,54 +106,65 @@ fn sim_error(scene: &str) -> String {
 
 #[test]
 fn bad_scenes_are_rejected_naming_field_and_range() {
-    let e = sim_error(&SMALL_SCENE.replace("spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [-500.0", "spacing_m: -1.0\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [-500.0"));
-    assert!(
-        e.contains("regions[1].spacing_m") && e.contains("> 0"),
-        "{e}"
-    );
-    let e = sim_error(&SMALL_SCENE.replace("dimension: 1", "dimension: 4"));
-    assert!(e.contains("dimension") && e.contains("1, 2 or 3"), "{e}");
-    let e = sim_error(&SMALL_SCENE.replace(
-        "material: tin\n    shape: {box: {min_m: [0.0",
-        "material: steel\n    shape: {box: {min_m: [0.0",
-    ));
-    assert!(
-        e.contains("regions[1].material") && e.contains("tin"),
-        "{e}"
-    );
-    let e = sim_error(&SMALL_SCENE.replace(
-        "end_time_s: 1.0e-9",
-        "end_time_s: 1.0e-9\nnumerics: {cfl: 3.0}",
-    ));
-    assert!(
-        e.contains("numerics.cfl") && e.contains("[0.000001, 1]"),
-        "{e}"
-    );
-    let e = sim_error(&SMALL_SCENE.replace(
-        "dimension: 1",
-        "dimension: 1\nboundaries: [{mirror: {axis: y, position_m: 0}}]",
-    ));
-    assert!(e.contains("boundaries[0].axis"), "{e}");
-    let e = sim_error(&SMALL_SCENE.replace("spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [500.0", "spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    specific_energy: {uniform: 1.0}\n    velocity: {uniform: [500.0"));
-    assert!(
-        e.contains("regions[0].pressure_pa") && e.contains("exactly one"),
-        "{e}"
-    );
-    let e = sim_error(&SMALL_SCENE.replace(
-        "end_time_s: 1.0e-9",
-        "end_time_s: 1.0e-9\nspeed_of_light: 3",
-    ));
-    assert!(
-        e.contains("unknown field") && e.contains("speed_of_light"),
-        "{e}"
-    );
-    let e = sim_error(&SMALL_SCENE.replace(
-        "end_time_s: 1.0e-9",
-        "end_time_s: 1.0e-9\nfracture: {tensile_strength: {table: {strain_rates_s: [1.0e9, 1.0e4], strengths_pa: [1.0e8, 1.0e9], cap_pa: 1.0e10}}}",
-    ));
-    assert!(e.contains("fracture.tensile_strength") && e.contains("increasing"), "{e}");
-    let e = sim_error(&SMALL_SCENE.replace("end_time_s: 1.0e-9", "end_time_s: fast"));
-    assert!(e.contains("end_time_s"), "{e}");
+    let region0 = "spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [500.0";
+    let region1 = "spacing_m: 2.5e-7\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    velocity: {uniform: [-500.0";
+    let end = "end_time_s: 1.0e-9";
+    let table = "fracture: {tensile_strength: {table: {strain_rates_s: [1.0e9, 1.0e4], strengths_pa: [1.0e8, 1.0e9], cap_pa: 1.0e10}}}";
+    // (text to replace, replacement, substrings the error must contain)
+    let cases: Vec<(&str, String, Vec<&str>)> = vec![
+        (
+            region1,
+            region1.replace("spacing_m: 2.5e-7", "spacing_m: -1.0"),
+            vec!["regions[1].spacing_m", "> 0"],
+        ),
+        (
+            "dimension: 1",
+            "dimension: 4".into(),
+            vec!["dimension", "1, 2 or 3"],
+        ),
+        (
+            "material: tin\n    shape: {box: {min_m: [0.0",
+            "material: steel\n    shape: {box: {min_m: [0.0".into(),
+            vec!["regions[1].material", "tin"],
+        ),
+        (
+            end,
+            format!("{end}\nnumerics: {{cfl: 3.0}}"),
+            vec!["numerics.cfl", "[0.000001, 1]"],
+        ),
+        (
+            "dimension: 1",
+            "dimension: 1\nboundaries: [{mirror: {axis: y, position_m: 0}}]".into(),
+            vec!["boundaries[0].axis"],
+        ),
+        (
+            region0,
+            region0.replace(
+                "pressure_pa: 0.0",
+                "pressure_pa: 0.0\n    specific_energy: {uniform: 1.0}",
+            ),
+            vec!["regions[0].pressure_pa", "exactly one"],
+        ),
+        (
+            end,
+            format!("{end}\nspeed_of_light: 3"),
+            vec!["unknown field", "speed_of_light"],
+        ),
+        (
+            end,
+            format!("{end}\n{table}"),
+            vec!["fracture.tensile_strength", "increasing"],
+        ),
+        (end, "end_time_s: fast".into(), vec!["end_time_s"]),
+    ];
+    for (from, to, expect) in cases {
+        assert!(
+            SMALL_SCENE.contains(from),
+            "test set-up: {from:?} not in the scene"
+        );
+        let e = sim_error(&SMALL_SCENE.replace(from, &to));
+        assert!(expect.iter().all(|x| e.contains(x)), "{to:?}: {e}");
+    }
 }
 
 #[test]
@@ -211,11 +222,24 @@ fn shot_writes_shot_json_and_profiles() {
     let dir = tmp("shot");
     let out = dir.join("out");
     let st = bin()
-        .args(["shot", "--fidelity", "preview", "--end-t-star", "1.0", "--out", out.to_str().unwrap()])
+        .args([
+            "shot",
+            "--fidelity",
+            "preview",
+            "--end-t-star",
+            "1.0",
+            "--out",
+            out.to_str().unwrap(),
+        ])
         .output()
         .unwrap();
-    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
-    let shot: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("shot.json")).unwrap()).unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let shot: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("shot.json")).unwrap()).unwrap();
     for key in [
         "front_transverse_m_s",
         "rear_longitudinal_m_s",
@@ -243,16 +267,40 @@ fn shot_writes_shot_json_and_profiles() {
 #[test]
 fn shot_rejects_energies_outside_the_laser_range_unless_allowed() {
     let dir = tmp("shot_range");
-    let st = bin().args(["shot", "--energy-j", "5e-3", "--out", dir.to_str().unwrap()]).output().unwrap();
-    assert!(!st.status.success());
-    let e = String::from_utf8_lossy(&st.stderr);
-    assert!(e.contains("energy_j") && e.contains("allow-out-of-range") && e.contains("1.66e-3"), "{e}");
     let st = bin()
-        .args(["shot", "--energy-j", "5e-5", "--allow-out-of-range", "--fidelity", "preview", "--end-t-star", "0.3", "--out", dir.to_str().unwrap()])
+        .args(["shot", "--energy-j", "5e-3", "--out", dir.to_str().unwrap()])
         .output()
         .unwrap();
-    assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
-    let st = bin().args(["shot", "--sim-radius-m=-1", "--out", dir.to_str().unwrap()]).output().unwrap();
+    assert!(!st.status.success());
+    let e = String::from_utf8_lossy(&st.stderr);
+    assert!(
+        e.contains("energy_j") && e.contains("allow-out-of-range") && e.contains("1.66e-3"),
+        "{e}"
+    );
+    let st = bin()
+        .args([
+            "shot",
+            "--energy-j",
+            "5e-5",
+            "--allow-out-of-range",
+            "--fidelity",
+            "preview",
+            "--end-t-star",
+            "0.3",
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let st = bin()
+        .args(["shot", "--sim-radius-m=-1", "--out", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
     let e = String::from_utf8_lossy(&st.stderr);
     assert!(!st.status.success() && e.contains("sim_radius_m"), "{e}");
 }

@@ -7,7 +7,10 @@ use droplet_rig::physics::eos::{GruneisenModel, MieGruneisen};
 use droplet_rig::physics::fracture::TensileStrength;
 
 fn eos() -> MieGruneisen {
-    MieGruneisen { gruneisen_model: GruneisenModel::GammaConstant, ..MieGruneisen::tin() }
+    MieGruneisen {
+        gruneisen_model: GruneisenModel::GammaConstant,
+        ..MieGruneisen::tin()
+    }
 }
 
 fn spec(radius: f64, symmetry: Symmetry, fracture: bool) -> DropletSpec {
@@ -41,9 +44,18 @@ fn quarter_domain_matches_the_full_sphere() {
     let f = run(&spec(1e-6, Symmetry::Full, true), 1.0);
     assert_eq!(q.x_over_r, f.x_over_r);
     let scale = max_abs(&f.pressure_pa);
-    assert!(scale > 1e9, "the shot must produce GPa pressures (got {scale:e})");
+    assert!(
+        scale > 1e9,
+        "the shot must produce GPa pressures (got {scale:e})"
+    );
     for k in 0..q.x_over_r.len() {
-        assert!((q.pressure_pa[k] - f.pressure_pa[k]).abs() < 0.02 * scale, "x/R {}: {} vs {}", q.x_over_r[k], q.pressure_pa[k], f.pressure_pa[k]);
+        assert!(
+            (q.pressure_pa[k] - f.pressure_pa[k]).abs() < 0.02 * scale,
+            "x/R {}: {} vs {}",
+            q.x_over_r[k],
+            q.pressure_pa[k],
+            f.pressure_pa[k]
+        );
         assert!((q.velocity_m_s[k] - f.velocity_m_s[k]).abs() < 0.02 * max_abs(&f.velocity_m_s));
     }
 }
@@ -55,11 +67,17 @@ fn quarter_domain_matches_the_full_sphere() {
 /// scale as 1/R) they may differ only where the material is in tension.
 #[test]
 fn scaled_droplets_give_coinciding_reduced_profiles() {
-    let (small, big) = (run(&spec(1e-6, Symmetry::Quarter, false), 1.5), run(&spec(2e-6, Symmetry::Quarter, false), 1.5));
+    let (small, big) = (
+        run(&spec(1e-6, Symmetry::Quarter, false), 1.5),
+        run(&spec(2e-6, Symmetry::Quarter, false), 1.5),
+    );
     assert!((small.t_star - big.t_star).abs() < 1e-9);
     let scale = max_abs(&small.pressure_pa);
     for k in 0..small.x_over_r.len() {
         assert!((small.pressure_pa[k] - big.pressure_pa[k]).abs() < 1e-6 * scale);
-        assert!((small.velocity_m_s[k] - big.velocity_m_s[k]).abs() < 1e-6 * max_abs(&small.velocity_m_s));
+        assert!(
+            (small.velocity_m_s[k] - big.velocity_m_s[k]).abs()
+                < 1e-6 * max_abs(&small.velocity_m_s)
+        );
     }
 }

@@ -132,5 +132,8 @@ fn removing_particles_keeps_the_cracks_of_the_rest() {
     assert_eq!(sim.particles.len(), keep.iter().filter(|k| **k).count());
     sim.step(t_f / 50.0).unwrap();
     let after = sim.broken_pairs();
-    assert!(after > 0 && after < before, "broken pairs {before} -> {after}");
+    assert!(
+        after > 0 && after < before,
+        "broken pairs {before} -> {after}"
+    );
 }

@@ -7,16 +7,35 @@ use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
 
-/// Command-line options of `shot` (see `main.rs` for the help text).
+/// Command-line options of `shot`.
+#[derive(clap::Args)]
 pub struct ShotArgs {
+    /// Pulse energy on target (J); the laser's range is 8e-5 to 1.66e-3 J.
+    #[arg(long, conflicts_with = "intensity_w_cm2")]
     pub energy_j: Option<f64>,
+    /// Peak intensity I_L = 4E/(tau pi D_L^2) (W/cm^2) instead of an energy.
+    #[arg(long)]
     pub intensity_w_cm2: Option<f64>,
+    /// Experimental droplet diameter (m).
+    #[arg(long, default_value_t = 49e-6)]
     pub diameter_m: f64,
+    /// Radius of the simulated (scaled) droplet (m).
+    #[arg(long, default_value_t = 1e-6)]
     pub sim_radius_m: f64,
+    /// Resolution: preview (R/dx = 12), standard (20), fine (32).
+    #[arg(long, value_enum, default_value = "standard")]
     pub fidelity: Fidelity,
+    /// Run until t* = c0 t / R.
+    #[arg(long, default_value_t = 5.0)]
     pub end_t_star: f64,
+    /// Simulate the whole sphere instead of the quarter with two mirror planes.
+    #[arg(long)]
     pub full_sphere: bool,
+    /// Accept pulse energies outside the real laser's range.
+    #[arg(long)]
     pub allow_out_of_range: bool,
+    /// Output directory.
+    #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
 }
 
@@ -27,7 +46,11 @@ pub fn run(a: ShotArgs) -> Result<()> {
         sim_radius_m: a.sim_radius_m,
         fidelity: a.fidelity,
         end_t_star: a.end_t_star,
-        symmetry: if a.full_sphere { Symmetry::Full } else { Symmetry::Quarter },
+        symmetry: if a.full_sphere {
+            Symmetry::Full
+        } else {
+            Symmetry::Quarter
+        },
         allow_out_of_range: a.allow_out_of_range,
         ..ShotSpec::default()
     };
@@ -39,8 +62,10 @@ pub fn run(a: ShotArgs) -> Result<()> {
     }
     let bar = indicatif::ProgressBar::new(1000);
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{spinner} shot [{bar:40}] {percent}% sim time, {elapsed} elapsed, eta {eta}")
-            .expect("valid template"),
+        indicatif::ProgressStyle::with_template(
+            "{spinner} shot [{bar:40}] {percent}% sim time, {elapsed} elapsed, eta {eta}",
+        )
+        .expect("valid template"),
     );
     let wall = Instant::now();
     let result = run_shot(&spec, &mut |f| bar.set_position((f * 1000.0) as u64));
@@ -48,7 +73,10 @@ pub fn run(a: ShotArgs) -> Result<()> {
     let result = result?;
     let wall_s = wall.elapsed().as_secs_f64();
     write_outputs(&result, wall_s, &a.out)?;
-    println!("{}", serde_json::to_string_pretty(&summary(&result, wall_s))?);
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&summary(&result, wall_s))?
+    );
     Ok(())
 }
 
@@ -75,27 +103,47 @@ fn write_outputs(r: &ShotResult, wall_s: f64, out: &Path) -> Result<()> {
     json["wall_s"] = wall_s.into();
     std::fs::write(out.join("shot.json"), serde_json::to_string_pretty(&json)?)?;
     for p in &r.profiles {
-        let mut f = std::io::BufWriter::new(std::fs::File::create(out.join(format!("axial_profile_tstar_{:.2}.csv", p.t_star)))?);
+        let mut f = std::io::BufWriter::new(std::fs::File::create(
+            out.join(format!("axial_profile_tstar_{:.2}.csv", p.t_star)),
+        )?);
         writeln!(f, "x_over_r,pressure_pa,velocity_m_s,density_kg_m3")?;
         for k in 0..p.x_over_r.len() {
-            writeln!(f, "{},{:e},{:e},{:e}", p.x_over_r[k], p.pressure_pa[k], p.velocity_m_s[k], p.density_kg_m3[k])?;
+            writeln!(
+                f,
+                "{},{:e},{:e},{:e}",
+                p.x_over_r[k], p.pressure_pa[k], p.velocity_m_s[k], p.density_kg_m3[k]
+            )?;
         }
     }
     for s in &r.slices {
-        let mut f = std::io::BufWriter::new(std::fs::File::create(out.join(format!("slice_tstar_{:.2}.csv", s.t_star)))?);
+        let mut f = std::io::BufWriter::new(std::fs::File::create(
+            out.join(format!("slice_tstar_{:.2}.csv", s.t_star)),
+        )?);
         writeln!(f, "x_over_r,y_over_r,pressure_pa")?;
         for (x, y, p) in &s.cells {
             writeln!(f, "{x},{y},{p:e}")?;
         }
     }
-    droplet_rig::plots::axial_profiles(&r.profiles, "Pressure on the laser axis", &out.join("axial_profiles.png"))?;
-    if let Some(s) = r.slices.iter().min_by(|a, b| (a.t_star - 1.0).abs().total_cmp(&(b.t_star - 1.0).abs())) {
+    droplet_rig::plots::axial_profiles(
+        &r.profiles,
+        "Pressure on the laser axis",
+        &out.join("axial_profiles.png"),
+    )?;
+    if let Some(s) = r
+        .slices
+        .iter()
+        .min_by(|a, b| (a.t_star - 1.0).abs().total_cmp(&(b.t_star - 1.0).abs()))
+    {
         droplet_rig::plots::slice(s, "Pressure through the axis", &out.join("slice.png"))?;
     }
     let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("shell_velocities.csv"))?);
     writeln!(f, "t_star,front_transverse_m_s,rear_longitudinal_m_s")?;
     for h in &r.shell_history {
-        writeln!(f, "{},{},{}", h.t_star, h.front_transverse_m_s, h.rear_longitudinal_m_s)?;
+        writeln!(
+            f,
+            "{},{},{}",
+            h.t_star, h.front_transverse_m_s, h.rear_longitudinal_m_s
+        )?;
     }
     Ok(())
 }

@@ -9,21 +9,57 @@ use std::path::Path;
 /// Run, print the table, write validation.json, fig9.csv and PNG plots.
 pub fn run(fidelity: Fidelity, intensities: &[f64], out: &Path) -> Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    let v = validate(fidelity, intensities, &mut |case| eprintln!("running {case} ..."))?;
-    println!("{:<48} {:<52} {:>10} {:>10} {:>6}", "case", "quantity", "seed", "emulator", "R/dx");
+    let v = validate(fidelity, intensities, &mut |case| {
+        eprintln!("running {case} ...")
+    })?;
+    println!(
+        "{:<48} {:<52} {:>10} {:>10} {:>6}",
+        "case", "quantity", "seed", "emulator", "R/dx"
+    );
     for c in &v.comparisons {
-        println!("{:<48} {:<52} {:>10.3} {:>10.3} {:>6}", c.case, c.quantity, c.seed, c.simulated, c.particles_per_radius);
+        println!(
+            "{:<48} {:<52} {:>10.3} {:>10.3} {:>6}",
+            c.case, c.quantity, c.seed, c.simulated, c.particles_per_radius
+        );
     }
-    println!("\nFig. 9: intensity (W/cm^2), front transverse (m/s), rear longitudinal (m/s), converged");
+    println!(
+        "\nFig. 9: intensity (W/cm^2), front transverse (m/s), rear longitudinal (m/s), converged"
+    );
     let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("fig9.csv"))?);
-    writeln!(f, "intensity_w_cm2,front_transverse_m_s,rear_longitudinal_m_s,converged")?;
+    writeln!(
+        f,
+        "intensity_w_cm2,front_transverse_m_s,rear_longitudinal_m_s,converged"
+    )?;
     for p in &v.fig9 {
-        println!("{:.3e} {:8.1} {:8.1} {}", p.intensity_w_cm2, p.front_transverse_m_s, p.rear_longitudinal_m_s, p.converged);
-        writeln!(f, "{},{},{},{}", p.intensity_w_cm2, p.front_transverse_m_s, p.rear_longitudinal_m_s, p.converged)?;
+        println!(
+            "{:.3e} {:8.1} {:8.1} {}",
+            p.intensity_w_cm2, p.front_transverse_m_s, p.rear_longitudinal_m_s, p.converged
+        );
+        writeln!(
+            f,
+            "{},{},{},{}",
+            p.intensity_w_cm2, p.front_transverse_m_s, p.rear_longitudinal_m_s, p.converged
+        )?;
     }
-    std::fs::write(out.join("validation.json"), serde_json::to_string_pretty(&v)?)?;
-    let picks: Vec<_> = v.profiles_high.iter().filter(|p| [0.2, 0.5, 1.0, 1.5, 2.0, 3.0].iter().any(|t| (p.t_star - t).abs() < 0.05)).cloned().collect();
-    droplet_rig::plots::axial_profiles(&picks, "D = 2 um, E_in0 = 3.75e6 J/kg: pressure on the axis", &out.join("axial_profiles_d2um_high.png"))?;
+    std::fs::write(
+        out.join("validation.json"),
+        serde_json::to_string_pretty(&v)?,
+    )?;
+    let picks: Vec<_> = v
+        .profiles_high
+        .iter()
+        .filter(|p| {
+            [0.2, 0.5, 1.0, 1.5, 2.0, 3.0]
+                .iter()
+                .any(|t| (p.t_star - t).abs() < 0.05)
+        })
+        .cloned()
+        .collect();
+    droplet_rig::plots::axial_profiles(
+        &picks,
+        "D = 2 um, E_in0 = 3.75e6 J/kg: pressure on the axis",
+        &out.join("axial_profiles_d2um_high.png"),
+    )?;
     droplet_rig::plots::fig9(&v.fig9, &out.join("fig9.png"))?;
     Ok(())
 }

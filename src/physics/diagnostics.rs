@@ -5,6 +5,9 @@
 //! laser axis. Particles are classified by their *initial* positions, so a
 //! region (the rear cap, the front rim) is followed as a Lagrangian body.
 
+// Loops index several parallel arrays of one particle at a time.
+#![allow(clippy::needless_range_loop)]
+
 use super::solver::Simulation;
 use glam::DVec3;
 use serde::Serialize;
@@ -29,7 +32,13 @@ pub struct AxialProfile {
 
 /// The axial profile over particles with r⊥ < `band_m`, in bins of width
 /// R/`bins_per_radius` from −2R to 2R.
-pub fn axial_profile(sim: &Simulation, radius_m: f64, band_m: f64, bins_per_radius: usize, c0: f64) -> AxialProfile {
+pub fn axial_profile(
+    sim: &Simulation,
+    radius_m: f64,
+    band_m: f64,
+    bins_per_radius: usize,
+    c0: f64,
+) -> AxialProfile {
     let p = &sim.particles;
     let pressure = sim.pressures();
     let nb = 4 * bins_per_radius;
@@ -59,7 +68,8 @@ pub fn axial_profile(sim: &Simulation, radius_m: f64, band_m: f64, bins_per_radi
     };
     for (b, s) in sums.iter().enumerate().filter(|(_, s)| s.3 > 0) {
         let n = s.3 as f64;
-        out.x_over_r.push((b as f64 + 0.5) / bins_per_radius as f64 - 2.0);
+        out.x_over_r
+            .push((b as f64 + 0.5) / bins_per_radius as f64 - 2.0);
         out.pressure_pa.push(s.0 / n);
         out.velocity_m_s.push(s.1 / n);
         out.density_kg_m3.push(s.2 / n);
@@ -79,7 +89,13 @@ pub struct SliceMap {
 }
 
 /// The slice map over particles with |z| < `thickness_m`.
-pub fn slice_map(sim: &Simulation, radius_m: f64, thickness_m: f64, cells_per_radius: usize, c0: f64) -> SliceMap {
+pub fn slice_map(
+    sim: &Simulation,
+    radius_m: f64,
+    thickness_m: f64,
+    cells_per_radius: usize,
+    c0: f64,
+) -> SliceMap {
     let p = &sim.particles;
     let pressure = sim.pressures();
     let mut cells: std::collections::BTreeMap<(i64, i64), (f64, usize)> = Default::default();
@@ -87,7 +103,9 @@ pub fn slice_map(sim: &Simulation, radius_m: f64, thickness_m: f64, cells_per_ra
     for i in 0..p.len() {
         let x = p.position[i];
         if x.z.abs() < thickness_m {
-            let c = cells.entry(((x.x * k).floor() as i64, (x.y * k).floor() as i64)).or_default();
+            let c = cells
+                .entry(((x.x * k).floor() as i64, (x.y * k).floor() as i64))
+                .or_default();
             c.0 += pressure[i];
             c.1 += 1;
         }
@@ -96,7 +114,16 @@ pub fn slice_map(sim: &Simulation, radius_m: f64, thickness_m: f64, cells_per_ra
     SliceMap {
         t_star: c0 * sim.time_s / radius_m,
         cell_over_r: cell,
-        cells: cells.iter().map(|(&(a, b), &(s, n))| ((a as f64 + 0.5) * cell, (b as f64 + 0.5) * cell, s / n as f64)).collect(),
+        cells: cells
+            .iter()
+            .map(|(&(a, b), &(s, n))| {
+                (
+                    (a as f64 + 0.5) * cell,
+                    (b as f64 + 0.5) * cell,
+                    s / n as f64,
+                )
+            })
+            .collect(),
     }
 }
 
@@ -142,23 +169,36 @@ pub struct ShellVelocities {
 
 fn broken_fraction(sim: &Simulation, i: usize) -> f64 {
     let r = &sim.rates()[i];
-    if r.neighbours == 0 { 1.0 } else { r.broken as f64 / r.neighbours as f64 }
+    if r.neighbours == 0 {
+        1.0
+    } else {
+        r.broken as f64 / r.neighbours as f64
+    }
 }
 
 /// Cavitation diagnostics; `initial` are the initial positions.
 pub fn cavitation(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Cavitation {
     let rates = sim.rates();
-    let (broken, all) = rates.iter().fold((0u64, 0u64), |a, r| (a.0 + r.broken as u64, a.1 + r.neighbours as u64));
+    let (broken, all) = rates.iter().fold((0u64, 0u64), |a, r| {
+        (a.0 + r.broken as u64, a.1 + r.neighbours as u64)
+    });
     let zone: Vec<f64> = (0..initial.len())
         .filter(|&i| initial[i].length() < 0.85 * radius_m && broken_fraction(sim, i) >= 0.3)
         .map(|i| initial[i].x / radius_m)
         .collect();
     Cavitation {
         present: !zone.is_empty(),
-        broken_pair_fraction: if all > 0 { broken as f64 / all as f64 } else { 0.0 },
+        broken_pair_fraction: if all > 0 {
+            broken as f64 / all as f64
+        } else {
+            0.0
+        },
         zone_particles: zone.len(),
         zone_x_over_r: (!zone.is_empty()).then(|| {
-            (zone.iter().cloned().fold(f64::INFINITY, f64::min), zone.iter().cloned().fold(f64::NEG_INFINITY, f64::max))
+            (
+                zone.iter().cloned().fold(f64::INFINITY, f64::min),
+                zone.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+            )
         }),
     }
 }
@@ -168,20 +208,33 @@ pub fn spall(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Spall {
     let cracked: Vec<f64> = (0..initial.len())
         .filter(|&i| {
             let x = initial[i];
-            x.x > 0.5 * radius_m && (x.y * x.y + x.z * x.z).sqrt() < 0.35 * radius_m && broken_fraction(sim, i) >= 0.3
+            x.x > 0.5 * radius_m
+                && (x.y * x.y + x.z * x.z).sqrt() < 0.35 * radius_m
+                && broken_fraction(sim, i) >= 0.3
         })
         .map(|i| initial[i].x)
         .collect();
     let outer = cracked.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    Spall { detected: !cracked.is_empty(), depth_over_r: (!cracked.is_empty()).then(|| (radius_m - outer) / radius_m) }
+    Spall {
+        detected: !cracked.is_empty(),
+        depth_over_r: (!cracked.is_empty()).then(|| (radius_m - outer) / radius_m),
+    }
 }
 
 /// Shell velocities; `initial` are the initial positions, `layer_m` the
 /// thickness of the rear-surface layer (two lattice spacings in `shot`).
-pub fn shell_velocities(sim: &Simulation, initial: &[DVec3], radius_m: f64, layer_m: f64, c0: f64) -> ShellVelocities {
+pub fn shell_velocities(
+    sim: &Simulation,
+    initial: &[DVec3],
+    radius_m: f64,
+    layer_m: f64,
+    c0: f64,
+) -> ShellVelocities {
     let p = &sim.particles;
     let mean = |sel: &dyn Fn(usize) -> Option<f64>| {
-        let (s, n) = (0..initial.len()).filter_map(sel).fold((0.0, 0usize), |a, v| (a.0 + v, a.1 + 1));
+        let (s, n) = (0..initial.len())
+            .filter_map(sel)
+            .fold((0.0, 0usize), |a, v| (a.0 + v, a.1 + 1));
         if n > 0 { s / n as f64 } else { 0.0 }
     };
     let front = mean(&|i| {
@@ -191,14 +244,26 @@ pub fn shell_velocities(sim: &Simulation, initial: &[DVec3], radius_m: f64, laye
         (r0 > 0.8 * radius_m && (0.0..=0.5).contains(&cos_from_front)).then(|| {
             let x = p.position[i];
             let rp = (x.y * x.y + x.z * x.z).sqrt();
-            if rp > 0.0 { (p.velocity[i].y * x.y + p.velocity[i].z * x.z) / rp } else { 0.0 }
+            if rp > 0.0 {
+                (p.velocity[i].y * x.y + p.velocity[i].z * x.z) / rp
+            } else {
+                0.0
+            }
         })
     });
     let near_axis = |x0: DVec3| (x0.y * x0.y + x0.z * x0.z).sqrt() < 0.3 * radius_m;
-    let outer = initial.iter().filter(|x| near_axis(**x)).map(|x| x.x).fold(f64::NEG_INFINITY, f64::max);
+    let outer = initial
+        .iter()
+        .filter(|x| near_axis(**x))
+        .map(|x| x.x)
+        .fold(f64::NEG_INFINITY, f64::max);
     let rear = mean(&|i| {
         let x0 = initial[i];
         (near_axis(x0) && x0.x > outer - layer_m).then(|| p.velocity[i].x)
     });
-    ShellVelocities { t_star: c0 * sim.time_s / radius_m, front_transverse_m_s: front, rear_longitudinal_m_s: rear }
+    ShellVelocities {
+        t_star: c0 * sim.time_s / radius_m,
+        front_transverse_m_s: front,
+        rear_longitudinal_m_s: rear,
+    }
 }

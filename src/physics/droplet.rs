@@ -82,22 +82,45 @@ pub struct DropletError {
 }
 
 fn check(ok: bool, field: &'static str, message: String) -> Result<(), DropletError> {
-    if ok { Ok(()) } else { Err(DropletError { field, message }) }
+    if ok {
+        Ok(())
+    } else {
+        Err(DropletError { field, message })
+    }
 }
 
 impl DropletSpec {
     /// Validate the ranges.
     pub fn validate(&self) -> Result<(), DropletError> {
         let (r, dx, d) = (self.radius_m, self.spacing_m, self.heating_depth_m);
-        check(r > 0.0 && r <= 1e-3, "radius_m", format!("must be in (0, 1e-3] m (got {r})"))?;
-        check(dx > 0.0 && dx <= r / 4.0, "spacing_m", format!("must be in (0, R/4 = {:e}] m (got {dx})", r / 4.0))?;
-        check(d > 0.0 && d <= r / 2.0, "heating_depth_m", format!("must be in (0, R/2 = {:e}] m (got {d})", r / 2.0))?;
+        check(
+            r > 0.0 && r <= 1e-3,
+            "radius_m",
+            format!("must be in (0, 1e-3] m (got {r})"),
+        )?;
+        check(
+            dx > 0.0 && dx <= r / 4.0,
+            "spacing_m",
+            format!("must be in (0, R/4 = {:e}] m (got {dx})", r / 4.0),
+        )?;
+        check(
+            d > 0.0 && d <= r / 2.0,
+            "heating_depth_m",
+            format!("must be in (0, R/2 = {:e}] m (got {d})", r / 2.0),
+        )?;
         let e = match self.heating {
             Heating::PerTotalMass(e) | Heating::Amplitude(e) => e,
         };
-        check(e >= 0.0 && e <= 1e9, "heating", format!("specific energy must be in [0, 1e9] J/kg (got {e})"))?;
+        check(
+            (0.0..=1e9).contains(&e),
+            "heating",
+            format!("specific energy must be in [0, 1e9] J/kg (got {e})"),
+        )?;
         if let Some(f) = &self.fracture {
-            f.validate().map_err(|m| DropletError { field: "fracture", message: m })?;
+            f.validate().map_err(|m| DropletError {
+                field: "fracture",
+                message: m,
+            })?;
         }
         Ok(())
     }
@@ -107,9 +130,15 @@ impl DropletSpec {
         self.validate()?;
         let (r, dx) = (self.radius_m, self.spacing_m);
         let quarter = self.symmetry == Symmetry::Quarter;
-        let pts = fill(Shape::Sphere { centre: DVec3::ZERO, radius: r }, dx, Dimension::Three, |p| {
-            !quarter || (p.y > 0.0 && p.z > 0.0)
-        });
+        let pts = fill(
+            Shape::Sphere {
+                centre: DVec3::ZERO,
+                radius: r,
+            },
+            dx,
+            Dimension::Three,
+            |p| !quarter || (p.y > 0.0 && p.z > 0.0),
+        );
         let rho0 = self.eos.rho0;
         let mass = rho0 * dx * dx * dx;
         let mut heating = SkinHeating {
@@ -130,7 +159,16 @@ impl DropletSpec {
             particles.push(*x, DVec3::ZERO, rho0, heating.energy(*x), mass, 1.2 * dx, 0);
         }
         let boundaries = if quarter {
-            vec![Boundary::Mirror { axis: Axis::Y, position: 0.0 }, Boundary::Mirror { axis: Axis::Z, position: 0.0 }]
+            vec![
+                Boundary::Mirror {
+                    axis: Axis::Y,
+                    position: 0.0,
+                },
+                Boundary::Mirror {
+                    axis: Axis::Z,
+                    position: 0.0,
+                },
+            ]
         } else {
             Vec::new()
         };
@@ -169,7 +207,12 @@ mod tests {
     #[test]
     fn quarter_droplet_is_a_quarter_with_the_target_energy() {
         let q = spec().build().unwrap();
-        let f = DropletSpec { symmetry: Symmetry::Full, ..spec() }.build().unwrap();
+        let f = DropletSpec {
+            symmetry: Symmetry::Full,
+            ..spec()
+        }
+        .build()
+        .unwrap();
         assert_eq!(4 * q.particles.len(), f.particles.len());
         assert_eq!(q.config.boundaries.len(), 2);
         assert!((q.deposited_specific_energy - 3e5).abs() < 1e-6);
@@ -177,19 +220,43 @@ mod tests {
         assert_eq!(q.heating.depth_m, 2e-7);
         assert_eq!(q.requested_depth_m, 70e-9);
         // The heated pole is at x = -R.
-        let hot = (0..q.particles.len()).max_by(|&a, &b| q.particles.specific_energy[a].total_cmp(&q.particles.specific_energy[b])).unwrap();
+        let hot = (0..q.particles.len())
+            .max_by(|&a, &b| {
+                q.particles.specific_energy[a].total_cmp(&q.particles.specific_energy[b])
+            })
+            .unwrap();
         assert!(q.particles.position[hot].x < -0.8e-6);
     }
 
     #[test]
     fn bad_specs_name_the_field() {
-        let e = DropletSpec { spacing_m: 5e-7, ..spec() }.build().unwrap_err();
+        let e = DropletSpec {
+            spacing_m: 5e-7,
+            ..spec()
+        }
+        .build()
+        .unwrap_err();
         assert_eq!(e.field, "spacing_m");
-        let e = DropletSpec { heating_depth_m: -1.0, ..spec() }.build().unwrap_err();
+        let e = DropletSpec {
+            heating_depth_m: -1.0,
+            ..spec()
+        }
+        .build()
+        .unwrap_err();
         assert_eq!(e.field, "heating_depth_m");
-        let e = DropletSpec { heating: Heating::Amplitude(f64::NAN), ..spec() }.build().unwrap_err();
+        let e = DropletSpec {
+            heating: Heating::Amplitude(f64::NAN),
+            ..spec()
+        }
+        .build()
+        .unwrap_err();
         assert_eq!(e.field, "heating");
-        let e = DropletSpec { radius_m: 0.0, ..spec() }.build().unwrap_err();
+        let e = DropletSpec {
+            radius_m: 0.0,
+            ..spec()
+        }
+        .build()
+        .unwrap_err();
         assert!(e.to_string().contains("radius_m") && e.to_string().contains("(0, 1e-3]"));
     }
 }

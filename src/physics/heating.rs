@@ -97,7 +97,8 @@ pub fn specific_energy_of_field(amplitude_j_kg: f64, depth_m: f64, radius_m: f64
             (-((r - radius_m) / depth_m).powi(2)).exp() * r * r * dr
         })
         .sum();
-    amplitude_j_kg * radial * std::f64::consts::PI / (4.0 / 3.0 * std::f64::consts::PI * radius_m.powi(3))
+    amplitude_j_kg * radial * std::f64::consts::PI
+        / (4.0 / 3.0 * std::f64::consts::PI * radius_m.powi(3))
 }
 
 /// The heating depth the lattice can carry: δR widened to two particle

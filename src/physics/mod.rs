@@ -3,9 +3,9 @@
 //! test: build `Particles`, a `SolverConfig`, then `Simulation::step`.
 
 pub mod boundary;
-pub mod eos;
 pub mod diagnostics;
 pub mod droplet;
+pub mod eos;
 pub mod exact;
 pub mod fracture;
 pub mod heating;

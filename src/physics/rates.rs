@@ -503,10 +503,8 @@ impl PairLoop {
             && self.fracture.as_ref().is_some_and(|s| {
                 c.pressure <= -s.at(pair_strain_rate(pi.loading_rate, pj.loading_rate))
             });
-        if breaks_now {
-            if let Some(b) = broken {
-                b.store(true, Ordering::Relaxed);
-            }
+        if breaks_now && let Some(b) = broken {
+            b.store(true, Ordering::Relaxed);
         }
         let is_broken = was_broken || breaks_now;
         if is_broken && c.pressure < 0.0 {

@@ -479,7 +479,8 @@ impl Simulation {
         if next as usize == p.len() {
             return (0.0, 0.0);
         }
-        self.scratch.harvest_broken(self.scratch.list_position.len());
+        self.scratch
+            .harvest_broken(self.scratch.list_position.len());
         fn retain<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
             let mut k = 0;
             v.retain(|_| {
@@ -505,7 +506,13 @@ impl Simulation {
             .iter()
             .filter_map(|&(a, b, t)| {
                 let (na, nb) = (new_index[a as usize], new_index[b as usize]);
-                (na != u32::MAX && nb != u32::MAX).then(|| if t == LOCAL { (na.min(nb), na.max(nb), t) } else { (na, nb, t) })
+                (na != u32::MAX && nb != u32::MAX).then(|| {
+                    if t == LOCAL {
+                        (na.min(nb), na.max(nb), t)
+                    } else {
+                        (na, nb, t)
+                    }
+                })
             })
             .collect();
         self.scratch.list_position.clear();
@@ -834,7 +841,8 @@ fn evaluate(
             let st = cfg.materials[s.material[i] as usize].state(r.density, s.energy[i]);
             r.pressure = st.pressure;
             r.sound_speed = st.sound_speed;
-            r.release_impedance = r.density * st.sound_speed.max(release_speeds[s.material[i] as usize]);
+            r.release_impedance =
+                r.density * st.sound_speed.max(release_speeds[s.material[i] as usize]);
             st.guarded as u64
         })
         .sum();

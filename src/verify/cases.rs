@@ -288,14 +288,33 @@ pub fn fracture_stretch(_size: Size) -> Result<Vec<Row>> {
         let mut s = Scene::from_yaml(FRACTURE_STRETCH)?;
         let r = &mut s.regions[0];
         r.spacing_m = reach / 20.0;
-        r.shape = ShapeSpec::Box { min_m: [-10.0 * reach, 0.0, 0.0], max_m: [10.0 * reach, 0.0, 0.0] };
-        r.velocity = VelocityField::Stretch { axis: crate::physics::boundary::Axis::X, rate_s: rate, centre_m: 0.0 };
+        r.shape = ShapeSpec::Box {
+            min_m: [-10.0 * reach, 0.0, 0.0],
+            max_m: [10.0 * reach, 0.0, 0.0],
+        };
+        r.velocity = VelocityField::Stretch {
+            axis: crate::physics::boundary::Axis::X,
+            rate_s: rate,
+            centre_m: 0.0,
+        };
         let mut sim = simulation(&s)?;
         while sim.broken_pairs() == 0 && sim.time_s < 2.0 * t_f {
             sim.step(t_f / 50.0)?;
         }
-        let err = if sim.broken_pairs() > 0 { (sim.time_s - t_f).abs() / t_f } else { f64::INFINITY };
-        rows.push(Row::error_at_most(format!("fracture_stretch t_f at {rate:.0e} 1/s ({:.1} ps)", t_f * 1e12), sim.particles.len(), err, 0.10));
+        let err = if sim.broken_pairs() > 0 {
+            (sim.time_s - t_f).abs() / t_f
+        } else {
+            f64::INFINITY
+        };
+        rows.push(Row::error_at_most(
+            format!(
+                "fracture_stretch t_f at {rate:.0e} 1/s ({:.1} ps)",
+                t_f * 1e12
+            ),
+            sim.particles.len(),
+            err,
+            0.10,
+        ));
     }
     Ok(rows)
 }

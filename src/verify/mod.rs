@@ -74,7 +74,14 @@ pub enum Size {
 }
 
 /// Names of all cases, in table order.
-pub const CASES: &[&str] = &["sod", "tin_impact", "noh_2d", "noh_3d", "two_rarefaction", "fracture_stretch"];
+pub const CASES: &[&str] = &[
+    "sod",
+    "tin_impact",
+    "noh_2d",
+    "noh_3d",
+    "two_rarefaction",
+    "fracture_stretch",
+];
 
 /// Run one case by name.
 pub fn run_case(name: &str, size: Size) -> anyhow::Result<Vec<Row>> {
