@@ -1,0 +1,17 @@
+# One laser pulse fired on a droplet.
+std_msgs/Header header
+uint64 shot_id
+uint64 droplet_id
+# Pulse energy on target after the attenuator (J).
+float64 energy_j
+# Wavelength (m) and duration (s).
+float64 wavelength_m
+float64 duration_s
+# Focal FWHM diameter (m).
+float64 focal_diameter_m
+# Peak intensity as the seed defines it, I_L = 4 E / (tau pi D_L^2) (W/m^2).
+float64 intensity_w_m2
+# Peak fluence at the droplet given its offset from the focus (J/m^2).
+float64 fluence_on_droplet_j_m2
+# Offset of the beam axis from the droplet centre (m).
+float64 pointing_offset_m

@@ -1,0 +1,11 @@
+# Shell expansion velocities of one shot (seed Fig. 9).
+std_msgs/Header header
+uint64 shot_id
+# Front-shell transverse expansion velocity (m/s).
+float64 front_transverse_m_s
+# Rear-shell longitudinal expansion velocity (m/s).
+float64 rear_longitudinal_m_s
+# Both changed by less than 5 % over the last output interval.
+bool converged
+bool cavitation
+bool spall

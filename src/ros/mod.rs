@@ -1,0 +1,6 @@
+//! ROS 2 adapters. Today: the message and service types of the interface
+//! package `msgs/droplet_rig_msgs` (plain serde mirrors, field order equal
+//! to the `.msg` files, so CDR serialisation matches); the nodes arrive
+//! with the rest of the ROS 2 issue.
+
+pub mod msgs;

@@ -1,0 +1,170 @@
+//! Rust mirrors of the ROS 2 messages the rig publishes and the services it
+//! offers. Field names, types and order equal the `.msg`/`.srv` files in
+//! `msgs/droplet_rig_msgs` and the standard packages (checked by
+//! `tests/msgs.rs`); CDR serialises structs positionally, so the order is
+//! the wire format.
+
+use serde::{Deserialize, Serialize};
+
+/// `builtin_interfaces/Time`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Time {
+    /// Seconds.
+    pub sec: i32,
+    /// Nanoseconds within the second.
+    pub nanosec: u32,
+}
+
+impl Time {
+    /// From seconds (s ≥ 0).
+    pub fn from_secs_f64(t: f64) -> Self {
+        let sec = t.floor();
+        Time {
+            sec: sec as i32,
+            nanosec: ((t - sec) * 1e9).round().min(999_999_999.0) as u32,
+        }
+    }
+}
+
+/// `std_msgs/Header`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Header {
+    /// Time stamp.
+    pub stamp: Time,
+    /// Coordinate frame.
+    pub frame_id: String,
+}
+
+/// `droplet_rig_msgs/Droplet`: a droplet reaching the focus.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Droplet {
+    /// Header.
+    pub header: Header,
+    /// Sequence number in the stream.
+    pub droplet_id: u64,
+    /// Diameter (m).
+    pub diameter_m: f64,
+    /// Fall velocity (m/s).
+    pub velocity_m_s: f64,
+    /// Offset of the centre from the focus, perpendicular to the beam (m).
+    pub offset_x_m: f64,
+    /// Offset of the centre from the focus, perpendicular to the beam (m).
+    pub offset_y_m: f64,
+}
+
+/// `droplet_rig_msgs/LaserPulse`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LaserPulse {
+    /// Header.
+    pub header: Header,
+    /// Shot number.
+    pub shot_id: u64,
+    /// The droplet it hit.
+    pub droplet_id: u64,
+    /// Energy on target (J).
+    pub energy_j: f64,
+    /// Wavelength (m).
+    pub wavelength_m: f64,
+    /// Duration (s).
+    pub duration_s: f64,
+    /// Focal FWHM diameter (m).
+    pub focal_diameter_m: f64,
+    /// I_L = 4E/(τπD_L²) (W/m²).
+    pub intensity_w_m2: f64,
+    /// Peak fluence at the droplet given the offset (J/m²).
+    pub fluence_on_droplet_j_m2: f64,
+    /// Beam-axis offset from the droplet centre (m).
+    pub pointing_offset_m: f64,
+}
+
+/// `droplet_rig_msgs/ShellVelocities`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ShellVelocities {
+    /// Header.
+    pub header: Header,
+    /// Shot number.
+    pub shot_id: u64,
+    /// Front transverse (m/s).
+    pub front_transverse_m_s: f64,
+    /// Rear longitudinal (m/s).
+    pub rear_longitudinal_m_s: f64,
+    /// Converged in time.
+    pub converged: bool,
+    /// Central cavitation.
+    pub cavitation: bool,
+    /// Rear spall.
+    pub spall: bool,
+}
+
+/// `droplet_rig_msgs/AxialProfile`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct AxialProfile {
+    /// Header.
+    pub header: Header,
+    /// Shot number.
+    pub shot_id: u64,
+    /// t* = c0 t / R.
+    pub t_star: f64,
+    /// x/R.
+    pub x_over_r: Vec<f64>,
+    /// Pressure (Pa).
+    pub pressure_pa: Vec<f64>,
+    /// v_x (m/s).
+    pub velocity_m_s: Vec<f64>,
+    /// Density (kg/m³).
+    pub density_kg_m3: Vec<f64>,
+}
+
+/// `droplet_rig_msgs/TargetStatus`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct TargetStatus {
+    /// Header.
+    pub header: Header,
+    /// Shot number.
+    pub shot_id: u64,
+    /// idle, running, done or failed.
+    pub state: String,
+    /// 0..1.
+    pub progress: f64,
+    /// Detail.
+    pub message: String,
+}
+
+/// `droplet_rig_msgs/SettingStatistics`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SettingStatistics {
+    /// Header.
+    pub header: Header,
+    /// Energy setting (J).
+    pub energy_j: f64,
+    /// Camera delay (s).
+    pub delay_s: f64,
+    /// Samples.
+    pub samples: u32,
+    /// Mean front transverse (m/s).
+    pub front_transverse_mean_m_s: f64,
+    /// Standard deviation (m/s).
+    pub front_transverse_std_m_s: f64,
+    /// Mean rear longitudinal (m/s).
+    pub rear_longitudinal_mean_m_s: f64,
+    /// Standard deviation (m/s).
+    pub rear_longitudinal_std_m_s: f64,
+}
+
+/// `droplet_rig_msgs/srv/Fire` request.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FireRequest {
+    /// Energy on target (J).
+    pub energy_j: f64,
+}
+
+/// `droplet_rig_msgs/srv/Fire` response.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FireResponse {
+    /// Whether the laser was armed.
+    pub accepted: bool,
+    /// Shot number when accepted.
+    pub shot_id: u64,
+    /// Why a request was refused, with the allowed range.
+    pub message: String,
+}
