@@ -39,6 +39,29 @@ enum Command {
     /// shot.json, axial profiles, pressure slices and shell velocities.
     /// Default: the seed's high-intensity setting (1.66 mJ, 7.3e13 W/cm^2).
     Shot(cli::shot::ShotArgs),
+    /// Run the rig on ROS 2 in one process: droplet generator, laser,
+    /// target and clock nodes under /rig, DDS on loopback only unless
+    /// --all-networks. Stops on Ctrl-C or after --duration-s.
+    Launch {
+        /// DDS domain id (default: ROS_DOMAIN_ID, else 0).
+        #[arg(long)]
+        domain_id: Option<u16>,
+        /// Service mapping: enhanced (Fast DDS, the Jazzy default) or cyclone (rmw_cyclonedds).
+        #[arg(long, default_value = "enhanced", value_parser = ["enhanced", "cyclone"])]
+        service_mapping: String,
+        /// Shot resolution.
+        #[arg(long, value_enum, default_value = "preview")]
+        fidelity: droplet_rig::shot::Fidelity,
+        /// Each shot runs to t* = c0 t / R.
+        #[arg(long, default_value_t = 3.0)]
+        end_t_star: f64,
+        /// Stop after this many seconds (default: run until interrupted).
+        #[arg(long)]
+        duration_s: Option<f64>,
+        /// Let DDS discovery use every network interface, not just 127.0.0.1.
+        #[arg(long)]
+        all_networks: bool,
+    },
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
     /// against intensity); prints a table and writes validation.json,
@@ -109,6 +132,21 @@ fn run() -> Result<()> {
             spacing_scale,
         } => cli::sim::run(&scene, &out, spacing_scale),
         Command::Shot(args) => cli::shot::run(args),
+        Command::Launch {
+            domain_id,
+            service_mapping,
+            fidelity,
+            end_t_star,
+            duration_s,
+            all_networks,
+        } => cli::launch::run(
+            domain_id,
+            &service_mapping,
+            fidelity,
+            end_t_star,
+            duration_s,
+            all_networks,
+        ),
         Command::Validate {
             fidelity,
             intensities_w_cm2,

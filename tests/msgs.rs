@@ -56,6 +56,8 @@ fn registry() -> Registry {
         AxialProfile,
         TargetStatus,
         SettingStatistics,
+        FireTrigger,
+        Clock,
         FireRequest,
         FireResponse
     );
@@ -137,6 +139,12 @@ fn rust_types_mirror_every_msg_and_srv_file() {
         "Time",
         "int32 sec\nuint32 nanosec",
         "builtin_interfaces/Time",
+    );
+    assert_mirrors(
+        &reg,
+        "Clock",
+        "builtin_interfaces/Time clock",
+        "rosgraph_msgs/Clock",
     );
 }
 

@@ -13,6 +13,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/AxialProfile.msg"
   "msg/TargetStatus.msg"
   "msg/SettingStatistics.msg"
+  "msg/FireTrigger.msg"
   "srv/Fire.srv"
   DEPENDENCIES builtin_interfaces std_msgs
 )

@@ -1,5 +1,6 @@
 //! Subcommand implementations (I/O and printing live here, not in the library).
 pub mod bench;
+pub mod launch;
 pub mod shot;
 pub mod sim;
 pub mod validate;

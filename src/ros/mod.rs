@@ -4,3 +4,4 @@
 //! with the rest of the ROS 2 issue.
 
 pub mod msgs;
+pub mod rig;

@@ -151,6 +151,20 @@ pub struct SettingStatistics {
     pub rear_longitudinal_std_m_s: f64,
 }
 
+/// `droplet_rig_msgs/FireTrigger`: trigger by topic.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FireTrigger {
+    /// Energy on target (J).
+    pub energy_j: f64,
+}
+
+/// `rosgraph_msgs/Clock`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Clock {
+    /// The simulated time.
+    pub clock: Time,
+}
+
 /// `droplet_rig_msgs/srv/Fire` request.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FireRequest {
@@ -168,3 +182,21 @@ pub struct FireResponse {
     /// Why a request was refused, with the allowed range.
     pub message: String,
 }
+
+macro_rules! ros_message {
+    ($($t:ty),*) => { $( impl ros2_client::Message for $t {} )* };
+}
+ros_message!(
+    Time,
+    Header,
+    Droplet,
+    LaserPulse,
+    ShellVelocities,
+    AxialProfile,
+    TargetStatus,
+    SettingStatistics,
+    FireTrigger,
+    Clock,
+    FireRequest,
+    FireResponse
+);

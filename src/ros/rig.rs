@@ -1,0 +1,340 @@
+//! The rig over ROS 2: one process, one DDS participant restricted to
+//! loopback by default, one ROS 2 node per instrument, each a thin adapter.
+//!
+//! Topics (namespace `/rig` by default; types in `msgs/droplet_rig_msgs`):
+//! - `/rig/laser/trigger` (FireTrigger, subscribed): fire on the next droplet;
+//! - `/rig/laser/fire` (service Fire): the same with an answer;
+//! - `/rig/droplet_generator/droplet` (Droplet), `/rig/laser/pulse`
+//!   (LaserPulse), `/rig/target/shells` (ShellVelocities),
+//!   `/rig/target/axial_profile` (AxialProfile), `/rig/target/status`
+//!   (TargetStatus), `/clock` (rosgraph_msgs/Clock, sim time).
+//!
+//! QoS: reliable, volatile, keep-last 10 on every topic and service.
+//! Shots run one at a time on a worker thread; triggers wait in a bounded
+//! queue, and a trigger that finds it full is refused with the reason.
+
+use super::msgs::*;
+use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
+use crate::rig::laser::{Laser, LaserSettings};
+use crate::rig::target::shot_spec;
+use crate::shot::{Fidelity, run_shot};
+use anyhow::{Context as _, Result};
+use ros2_client::dds::rustdds::DomainParticipantBuilder;
+use ros2_client::dds::{Context, Node, Publisher, ServiceMapping};
+use ros2_client::{MessageTypeName, Name, NodeName, NodeOptions, ServiceTypeName};
+use std::net::{IpAddr, Ipv4Addr};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{SyncSender, TrySendError, sync_channel};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+/// How the rig is reached and run.
+#[derive(Clone, Debug)]
+pub struct RigOptions {
+    /// DDS domain (ROS_DOMAIN_ID).
+    pub domain_id: u16,
+    /// Restrict DDS to 127.0.0.1 (default true).
+    pub loopback_only: bool,
+    /// Service wire mapping: Enhanced (Fast DDS, the Jazzy default RMW) or
+    /// Cyclone (rmw_cyclonedds).
+    pub service_mapping: ServiceMapping,
+    /// Shot resolution.
+    pub fidelity: Fidelity,
+    /// End of each shot, t* = c0 t / R.
+    pub end_t_star: f64,
+    /// Seed of the instruments' random streams.
+    pub seed: u64,
+    /// Triggers that may wait for the target.
+    pub queue_capacity: usize,
+}
+
+impl Default for RigOptions {
+    fn default() -> Self {
+        RigOptions {
+            domain_id: std::env::var("ROS_DOMAIN_ID")
+                .ok()
+                .and_then(|d| d.parse().ok())
+                .unwrap_or(0),
+            loopback_only: true,
+            service_mapping: ServiceMapping::Enhanced,
+            fidelity: Fidelity::Preview,
+            end_t_star: 3.0,
+            seed: 1,
+            queue_capacity: 8,
+        }
+    }
+}
+
+fn qos() -> ros2_client::QosProfile {
+    use ros2_client::qos::{Durability, History, WhenFull};
+    ros2_client::QosProfile::publisher_default()
+        .reliability_reliable(WhenFull::DEFAULT)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth: 10 })
+}
+
+fn header(t_s: f64, frame: &str) -> Header {
+    Header {
+        stamp: Time::from_secs_f64(t_s),
+        frame_id: frame.into(),
+    }
+}
+
+/// Publishers of the shot results (moved to the worker).
+struct Outputs {
+    droplet: Publisher<Droplet>,
+    pulse: Publisher<LaserPulse>,
+    shells: Publisher<ShellVelocities>,
+    profile: Publisher<AxialProfile>,
+    status: Publisher<TargetStatus>,
+    clock: Publisher<Clock>,
+}
+
+fn publisher<M: ros2_client::Message>(
+    node: &mut Node,
+    ns: &str,
+    name: &str,
+    ty: (&str, &str),
+) -> Result<Publisher<M>> {
+    let topic = node.create_topic(
+        &Name::new(ns, name)?,
+        MessageTypeName::new(ty.0, ty.1),
+        &qos(),
+    )?;
+    Ok(node.create_publisher::<M>(&topic, None)?)
+}
+
+fn spin(node: &mut Node) -> Result<()> {
+    let spinner = node.spinner()?;
+    std::thread::spawn(move || {
+        let _ = futures::executor::block_on(spinner.spin());
+    });
+    Ok(())
+}
+
+/// The physics side of the rig: instruments and the simulated clock.
+struct Bench {
+    generator: DropletGenerator,
+    laser: Laser,
+    time_s: f64,
+}
+
+/// Run one queued shot and publish everything it produces.
+fn process(bench: &Mutex<Bench>, out: &Outputs, opts: &RigOptions, energy_j: f64) {
+    let (droplet, pulse) = {
+        let mut b = bench.lock().expect("bench lock");
+        let t = b.time_s;
+        let d = b.generator.next_droplet_after(t);
+        let shot_id = match b.laser.arm(energy_j) {
+            Ok(id) => id,
+            Err(_) => return, // validated when queued
+        };
+        let p = b.laser.fire_on(&d).expect("armed");
+        b.time_s = d.arrival_time_s;
+        let _ = shot_id;
+        (d, p)
+    };
+    let t = droplet.arrival_time_s;
+    let _ = out.clock.publish(Clock {
+        clock: Time::from_secs_f64(t),
+    });
+    let _ = out.droplet.publish(Droplet {
+        header: header(t, "focus"),
+        droplet_id: droplet.droplet_id,
+        diameter_m: droplet.diameter_m,
+        velocity_m_s: droplet.velocity_m_s,
+        offset_x_m: droplet.offset_m.0,
+        offset_y_m: droplet.offset_m.1,
+    });
+    let s = crate::rig::laser::LaserSettings::default();
+    let _ = out.pulse.publish(LaserPulse {
+        header: header(t, "focus"),
+        shot_id: pulse.shot_id,
+        droplet_id: pulse.droplet_id,
+        energy_j: pulse.energy_j,
+        wavelength_m: s.wavelength_m,
+        duration_s: s.duration_s,
+        focal_diameter_m: s.focal_diameter_m,
+        intensity_w_m2: pulse.intensity_w_m2,
+        fluence_on_droplet_j_m2: pulse.fluence_on_droplet_j_m2,
+        pointing_offset_m: pulse.pointing_offset_m,
+    });
+    let status = |state: &str, progress: f64, message: String| TargetStatus {
+        header: header(t, "target"),
+        shot_id: pulse.shot_id,
+        state: state.into(),
+        progress,
+        message,
+    };
+    let _ = out.status.publish(status("running", 0.0, String::new()));
+    let spec = crate::shot::ShotSpec {
+        end_t_star: opts.end_t_star,
+        ..shot_spec(&pulse, &droplet, opts.fidelity)
+    };
+    let mut last = 0.0;
+    let result = run_shot(&spec, &mut |f| {
+        if f - last >= 0.1 {
+            last = f;
+            let _ = out.status.publish(status("running", f, String::new()));
+        }
+    });
+    match result {
+        Ok(r) => {
+            let _ = out.shells.publish(ShellVelocities {
+                header: header(t, "droplet"),
+                shot_id: pulse.shot_id,
+                front_transverse_m_s: r.front_transverse_m_s,
+                rear_longitudinal_m_s: r.rear_longitudinal_m_s,
+                converged: r.velocities_converged,
+                cavitation: r.cavitation.present,
+                spall: r.spall.detected,
+            });
+            if let Some(p) = r.profiles.last() {
+                let _ = out.profile.publish(AxialProfile {
+                    header: header(t, "droplet"),
+                    shot_id: pulse.shot_id,
+                    t_star: p.t_star,
+                    x_over_r: p.x_over_r.clone(),
+                    pressure_pa: p.pressure_pa.clone(),
+                    velocity_m_s: p.velocity_m_s.clone(),
+                    density_kg_m3: p.density_kg_m3.clone(),
+                });
+            }
+            let _ = out.status.publish(status("done", 1.0, String::new()));
+        }
+        Err(e) => {
+            let _ = out.status.publish(status("failed", last, e.to_string()));
+        }
+    }
+}
+
+/// Validate a trigger and queue it; the answer says why a trigger was refused.
+fn enqueue(queue: &SyncSender<f64>, energy_j: f64) -> Result<(), String> {
+    let (lo, hi) = crate::rig::laser::ENERGY_RANGE_J;
+    if !(energy_j >= lo && energy_j <= hi) {
+        return Err(format!(
+            "energy_j must be in [{lo:e}, {hi:e}] J (got {energy_j:e})"
+        ));
+    }
+    match queue.try_send(energy_j) {
+        Ok(()) => Ok(()),
+        Err(TrySendError::Full(_)) => Err("the target is busy and the trigger queue is full; try again after the next TargetStatus 'done'".into()),
+        Err(TrySendError::Disconnected(_)) => Err("the target has stopped".into()),
+    }
+}
+
+/// Run the rig until `stop` is set.
+pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
+    let mut dp = DomainParticipantBuilder::new(opts.domain_id);
+    if opts.loopback_only {
+        dp = dp.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
+    }
+    let ctx =
+        Context::from_domain_participant(dp.build().context("creating the DDS participant")?)?;
+    let ns = "/rig";
+    let mut laser_node = ctx.new_node(NodeName::new(ns, "laser")?, NodeOptions::new())?;
+    let mut generator_node =
+        ctx.new_node(NodeName::new(ns, "droplet_generator")?, NodeOptions::new())?;
+    let mut target_node = ctx.new_node(NodeName::new(ns, "target")?, NodeOptions::new())?;
+    let mut clock_node = ctx.new_node(NodeName::new(ns, "clock")?, NodeOptions::new())?;
+    let pkg = "droplet_rig_msgs";
+    let out = Outputs {
+        droplet: publisher(
+            &mut generator_node,
+            "/rig/droplet_generator",
+            "droplet",
+            (pkg, "Droplet"),
+        )?,
+        pulse: publisher(&mut laser_node, "/rig/laser", "pulse", (pkg, "LaserPulse"))?,
+        shells: publisher(
+            &mut target_node,
+            "/rig/target",
+            "shells",
+            (pkg, "ShellVelocities"),
+        )?,
+        profile: publisher(
+            &mut target_node,
+            "/rig/target",
+            "axial_profile",
+            (pkg, "AxialProfile"),
+        )?,
+        status: publisher(
+            &mut target_node,
+            "/rig/target",
+            "status",
+            (pkg, "TargetStatus"),
+        )?,
+        clock: publisher(&mut clock_node, "/", "clock", ("rosgraph_msgs", "Clock"))?,
+    };
+    let trigger_topic = laser_node.create_topic(
+        &Name::new("/rig/laser", "trigger")?,
+        MessageTypeName::new(pkg, "FireTrigger"),
+        &qos(),
+    )?;
+    let triggers = laser_node.create_subscription::<FireTrigger>(&trigger_topic, None)?;
+    let server = laser_node.create_server::<FireRequest, FireResponse>(
+        opts.service_mapping,
+        &Name::new("/rig/laser", "fire")?,
+        &ServiceTypeName::new(pkg, "Fire"),
+        qos(),
+        qos(),
+    )?;
+    for node in [
+        &mut laser_node,
+        &mut generator_node,
+        &mut target_node,
+        &mut clock_node,
+    ] {
+        spin(node)?;
+    }
+    let bench = Arc::new(Mutex::new(Bench {
+        generator: DropletGenerator::new(DropletGeneratorSettings::default(), opts.seed)?,
+        laser: Laser::new(LaserSettings::default(), opts.seed.wrapping_add(1))?,
+        time_s: 0.0,
+    }));
+    let (queue, jobs) = sync_channel::<f64>(opts.queue_capacity);
+    let worker = {
+        let (bench, opts) = (bench.clone(), opts.clone());
+        std::thread::spawn(move || {
+            while let Ok(energy) = jobs.recv() {
+                process(&bench, &out, &opts, energy);
+            }
+        })
+    };
+    let mut next_shot_id = 0u64;
+    while !stop.load(Ordering::Relaxed) {
+        let mut idle = true;
+        while let Ok(Some((t, _))) = triggers.take() {
+            idle = false;
+            // A topic has no answer: refusals are dropped, accepted triggers get the next shot id.
+            if enqueue(&queue, t.energy_j).is_ok() {
+                next_shot_id += 1;
+            }
+        }
+        while let Ok(Some((id, req))) = server.receive_request() {
+            idle = false;
+            let resp = match enqueue(&queue, req.energy_j) {
+                Ok(()) => {
+                    next_shot_id += 1;
+                    FireResponse {
+                        accepted: true,
+                        shot_id: next_shot_id - 1,
+                        message: "armed: fires on the next droplet".into(),
+                    }
+                }
+                Err(m) => FireResponse {
+                    accepted: false,
+                    shot_id: 0,
+                    message: m,
+                },
+            };
+            let _ = server.send_response(id, resp);
+        }
+        if idle {
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    }
+    drop(queue);
+    let _ = worker.join();
+    Ok(())
+}

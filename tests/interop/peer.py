@@ -1,0 +1,192 @@
+"""An independent ROS 2 peer for droplet-rig: Eclipse Cyclone DDS (Python),
+loopback only. Triggers shots by topic and by service (Cyclone service
+mapping), receives LaserPulse and ShellVelocities, checks their values, reads
+the topic and type names a ROS 2 tool would see, and sends an out-of-range
+request. Prints one JSON line with the results; exits non-zero on failure."""
+
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+
+os.environ.setdefault("CYCLONEDDS_URI", "file://" + os.path.join(os.path.dirname(__file__), "cyclonedds.xml"))
+
+from cyclonedds.core import Qos, Policy  # noqa: E402
+from cyclonedds.domain import DomainParticipant  # noqa: E402
+from cyclonedds.idl import IdlStruct  # noqa: E402
+from cyclonedds.idl.types import array, float64, int32, int64, sequence, uint8, uint32, uint64  # noqa: E402
+from cyclonedds.pub import DataWriter  # noqa: E402
+from cyclonedds.sub import DataReader  # noqa: E402
+from cyclonedds.topic import Topic  # noqa: E402
+
+
+@dataclass
+class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
+    sec: int32
+    nanosec: uint32
+
+
+@dataclass
+class Header(IdlStruct, typename="std_msgs::msg::dds_::Header_"):
+    stamp: Time
+    frame_id: str
+
+
+@dataclass
+class FireTrigger(IdlStruct, typename="droplet_rig_msgs::msg::dds_::FireTrigger_"):
+    energy_j: float64
+
+
+@dataclass
+class LaserPulse(IdlStruct, typename="droplet_rig_msgs::msg::dds_::LaserPulse_"):
+    header: Header
+    shot_id: uint64
+    droplet_id: uint64
+    energy_j: float64
+    wavelength_m: float64
+    duration_s: float64
+    focal_diameter_m: float64
+    intensity_w_m2: float64
+    fluence_on_droplet_j_m2: float64
+    pointing_offset_m: float64
+
+
+@dataclass
+class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVelocities_"):
+    header: Header
+    shot_id: uint64
+    front_transverse_m_s: float64
+    rear_longitudinal_m_s: float64
+    converged: bool
+    cavitation: bool
+    spall: bool
+
+
+@dataclass
+class Gid(IdlStruct, typename="rmw_dds_common::msg::dds_::Gid_"):
+    data: array[uint8, 16]
+
+
+@dataclass
+class NodeEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::NodeEntitiesInfo_"):
+    node_namespace: str
+    node_name: str
+    reader_gid_seq: sequence[Gid]
+    writer_gid_seq: sequence[Gid]
+
+
+@dataclass
+class ParticipantEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_"):
+    gid: Gid
+    node_entities_info_seq: sequence[NodeEntitiesInfo]
+
+
+@dataclass
+class FireRequest(IdlStruct, typename="droplet_rig_msgs::srv::dds_::Fire_Request_"):
+    client_guid: uint64
+    seq: int64
+    energy_j: float64
+
+
+@dataclass
+class FireResponse(IdlStruct, typename="droplet_rig_msgs::srv::dds_::Fire_Response_"):
+    client_guid: uint64
+    seq: int64
+    accepted: bool
+    shot_id: uint64
+    message: str
+
+
+def fail(msg, **extra):
+    print(json.dumps({"ok": False, "error": msg, **extra}))
+    sys.exit(1)
+
+
+def wait_for(reader, pred, timeout_s):
+    end = time.time() + timeout_s
+    while time.time() < end:
+        for s in reader.take(N=100):
+            if pred(s):
+                return s
+        time.sleep(0.02)
+    return None
+
+
+def main():
+    domain = int(os.environ.get("ROS_DOMAIN_ID", "0"))
+    qos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(10))
+    dp = DomainParticipant(domain)
+    trig = DataWriter(dp, Topic(dp, "rt/rig/laser/trigger", FireTrigger, qos=qos), qos=qos)
+    pulses = DataReader(dp, Topic(dp, "rt/rig/laser/pulse", LaserPulse, qos=qos), qos=qos)
+    shells = DataReader(dp, Topic(dp, "rt/rig/target/shells", ShellVelocities, qos=qos), qos=qos)
+    req = DataWriter(dp, Topic(dp, "rq/rig/laser/fireRequest", FireRequest, qos=qos), qos=qos)
+    rep = DataReader(dp, Topic(dp, "rr/rig/laser/fireReply", FireResponse, qos=qos), qos=qos)
+    # Wait until the rig's endpoints have matched ours (samples sent before are lost).
+    end = time.time() + 20
+    while time.time() < end:
+        if trig.get_matched_subscriptions() and req.get_matched_subscriptions() and pulses.get_matched_publications() and rep.get_matched_publications():
+            break
+        time.sleep(0.05)
+    else:
+        fail("rig endpoints did not match within 20 s")
+
+    result = {}
+    # 1. Trigger by topic.
+    trig.write(FireTrigger(energy_j=1.0e-3))
+    p = wait_for(pulses, lambda s: True, 30)
+    if p is None:
+        fail("no LaserPulse after a topic trigger")
+    expected_i = 4 * p.energy_j / (p.duration_s * math.pi * p.focal_diameter_m ** 2)
+    if not (0.85e-3 < p.energy_j < 1.15e-3):
+        fail("pulse energy not near the 1 mJ trigger", energy_j=p.energy_j)
+    if abs(p.intensity_w_m2 - expected_i) > 1e-9 * expected_i or abs(p.duration_s - 800e-15) > 1e-18 or abs(p.focal_diameter_m - 60e-6) > 1e-12:
+        fail("pulse fields inconsistent", pulse=str(p))
+    sv = wait_for(shells, lambda s: s.shot_id == p.shot_id, 120)
+    if sv is None:
+        fail("no ShellVelocities for the topic-triggered shot")
+    if not all(math.isfinite(v) for v in (sv.front_transverse_m_s, sv.rear_longitudinal_m_s)):
+        fail("non-finite shell velocities")
+    result["topic_shot"] = {"shot_id": p.shot_id, "energy_j": p.energy_j, "intensity_w_m2": p.intensity_w_m2,
+                            "front_m_s": sv.front_transverse_m_s, "rear_m_s": sv.rear_longitudinal_m_s}
+    # 2. Trigger by service (Cyclone mapping), then an out-of-range request.
+    guid = 0x1234_5678
+    req.write(FireRequest(client_guid=guid, seq=1, energy_j=0.8e-3))
+    r = wait_for(rep, lambda s: s.client_guid == guid and s.seq == 1, 20)
+    if r is None or not r.accepted:
+        fail("service trigger not accepted", reply=str(r))
+    p2 = wait_for(pulses, lambda s: s.shot_id == r.shot_id, 60)
+    if p2 is None:
+        fail("no LaserPulse for the service-triggered shot", shot_id=r.shot_id)
+    req.write(FireRequest(client_guid=guid, seq=2, energy_j=5.0e-3))
+    bad = wait_for(rep, lambda s: s.client_guid == guid and s.seq == 2, 20)
+    if bad is None or bad.accepted or "energy_j" not in bad.message or "1.66e-3" not in bad.message:
+        fail("out-of-range request not refused with the range", reply=str(bad))
+    result["service_shot"] = {"shot_id": r.shot_id, "energy_j": p2.energy_j}
+    result["refusal"] = bad.message
+    # 3. What `ros2 node list` reads: ros_discovery_info (transient local).
+    # Topic and type names are already proven: the samples above only
+    # arrive when both match (rt/rig/laser/pulse, droplet_rig_msgs::msg::dds_::LaserPulse_, ...).
+    tl = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(1))
+    info = DataReader(dp, Topic(dp, "ros_discovery_info", ParticipantEntitiesInfo, qos=tl), qos=tl)
+    nodes = set()
+    end = time.time() + 10
+    while time.time() < end and len(nodes) < 4:
+        for s in info.take(N=20):
+            for n in s.node_entities_info_seq:
+                nodes.add((n.node_namespace, n.node_name, len(n.writer_gid_seq)))
+        time.sleep(0.05)
+    names = {(ns, n) for ns, n, _ in nodes}
+    want = {("/rig", "laser"), ("/rig", "droplet_generator"), ("/rig", "target"), ("/rig", "clock")}
+    if not want <= names:
+        fail("nodes not seen in ros_discovery_info", seen=sorted(names))
+    result["nodes"] = sorted(nodes)
+    result["topics_matched"] = ["rt/rig/laser/trigger", "rt/rig/laser/pulse", "rt/rig/target/shells",
+                                "rq/rig/laser/fireRequest", "rr/rig/laser/fireReply"]
+    time.sleep(0.5)  # linger so the last acks complete (INTEROP.md)
+    print(json.dumps({"ok": True, **result}))
+
+
+if __name__ == "__main__":
+    main()
