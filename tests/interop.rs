@@ -1,0 +1,61 @@
+//! Interop with an independent DDS implementation: the Eclipse Cyclone DDS
+//! Python binding (PyPI `cyclonedds==11.0.1`, installed here if missing)
+//! triggers shots by topic and by service, checks LaserPulse and
+//! ShellVelocities, reads the rig's node names from ros_discovery_info, and
+//! gets an out-of-range request refused (tests/interop/peer.py).
+//!
+//! Both sides are restricted to loopback; where `unshare -n` works (root),
+//! the pair runs inside a fresh network namespace with only `lo` up, so no
+//! DDS packet can leave the host.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn ensure_cyclonedds() {
+    let ok = Command::new("python3").args(["-c", "import cyclonedds.domain"]).status().map(|s| s.success()).unwrap_or(false);
+    if !ok {
+        let st = Command::new("python3")
+            .args(["-m", "pip", "install", "--quiet", "cyclonedds==11.0.1"])
+            .status()
+            .expect("python3 -m pip");
+        assert!(st.success(), "pip install cyclonedds==11.0.1 failed");
+    }
+}
+
+fn netns_available() -> bool {
+    Command::new("unshare").args(["-n", "true"]).status().map(|s| s.success()).unwrap_or(false)
+}
+
+#[test]
+fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
+    ensure_cyclonedds();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let rig = env!("CARGO_BIN_EXE_droplet-rig");
+    let peer = root.join("tests/interop/peer.py");
+    let log = std::env::temp_dir().join(format!("droplet-rig-interop-{}.log", std::process::id()));
+    // Domain 42 keeps the test apart from anything on the default domain.
+    let script = format!(
+        "ip link set lo up 2>/dev/null; ROS_DOMAIN_ID=42 {rig} launch --service-mapping cyclone --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
+         ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; exit $S",
+        log = log.display(),
+        peer = peer.display()
+    );
+    let out = if netns_available() {
+        Command::new("unshare").args(["-n", "sh", "-c", &script]).output().unwrap()
+    } else {
+        Command::new("sh").args(["-c", &script]).output().unwrap()
+    };
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let rig_log = std::fs::read_to_string(&log).unwrap_or_default();
+    assert!(out.status.success(), "peer failed:\n{stdout}\n{}\nrig log:\n{rig_log}", String::from_utf8_lossy(&out.stderr));
+    let line = stdout.lines().rev().find(|l| l.starts_with('{')).expect("peer prints a JSON result");
+    let v: serde_json::Value = serde_json::from_str(line).unwrap();
+    assert_eq!(v["ok"], true);
+    assert_eq!(v["topic_shot"]["shot_id"], 0);
+    assert_eq!(v["service_shot"]["shot_id"], 1);
+    assert!(v["refusal"].as_str().unwrap().contains("[8e-5, 1.66e-3] J"));
+    let nodes: Vec<String> = v["nodes"].as_array().unwrap().iter().map(|n| n[1].as_str().unwrap().to_string()).collect();
+    for n in ["laser", "droplet_generator", "target", "clock"] {
+        assert!(nodes.iter().any(|x| x == n), "node {n} missing from {nodes:?}");
+    }
+}
