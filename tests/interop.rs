@@ -12,7 +12,11 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn ensure_cyclonedds() {
-    let ok = Command::new("python3").args(["-c", "import cyclonedds.domain"]).status().map(|s| s.success()).unwrap_or(false);
+    let ok = Command::new("python3")
+        .args(["-c", "import cyclonedds.domain"])
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
     if !ok {
         let st = Command::new("python3")
             .args(["-m", "pip", "install", "--quiet", "cyclonedds==11.0.1"])
@@ -23,7 +27,11 @@ fn ensure_cyclonedds() {
 }
 
 fn netns_available() -> bool {
-    Command::new("unshare").args(["-n", "true"]).status().map(|s| s.success()).unwrap_or(false)
+    Command::new("unshare")
+        .args(["-n", "true"])
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false)
 }
 
 #[test]
@@ -36,26 +44,79 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     // Domain 42 keeps the test apart from anything on the default domain.
     let script = format!(
         "ip link set lo up 2>/dev/null; ROS_DOMAIN_ID=42 {rig} launch --service-mapping cyclone --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
-         ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; exit $S",
+         ROS_DOMAIN_ID=42 timeout 60 python3 {peer} leave || exit 3; \
+         ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; \
+         [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 110 python3 {peer} burst; S=$?; }}; \
+         kill -0 $RIG || S=4; grep -E '^VmHWM' /proc/$RIG/status; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; exit $S",
         log = log.display(),
         peer = peer.display()
     );
     let out = if netns_available() {
-        Command::new("unshare").args(["-n", "sh", "-c", &script]).output().unwrap()
+        Command::new("unshare")
+            .args(["-n", "sh", "-c", &script])
+            .output()
+            .unwrap()
     } else {
         Command::new("sh").args(["-c", &script]).output().unwrap()
     };
     let stdout = String::from_utf8_lossy(&out.stdout);
     let rig_log = std::fs::read_to_string(&log).unwrap_or_default();
-    assert!(out.status.success(), "peer failed:\n{stdout}\n{}\nrig log:\n{rig_log}", String::from_utf8_lossy(&out.stderr));
-    let line = stdout.lines().rev().find(|l| l.starts_with('{')).expect("peer prints a JSON result");
-    let v: serde_json::Value = serde_json::from_str(line).unwrap();
+    assert!(
+        out.status.success(),
+        "peer failed:\n{stdout}\n{}\nrig log:\n{rig_log}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let results: Vec<serde_json::Value> = stdout
+        .lines()
+        .filter(|l| l.starts_with('{'))
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(results.len(), 3, "leave, check and burst results: {stdout}");
+    assert_eq!(
+        results[0]["left"], true,
+        "a peer that vanished mid-shot; the rig kept running"
+    );
+    let burst = &results[2]["burst"];
+    eprintln!("burst: {burst}");
+    assert_eq!(burst["answered"], 1000);
+    let (acc, refused) = (
+        burst["accepted"].as_u64().unwrap(),
+        burst["refused_queue_full"].as_u64().unwrap(),
+    );
+    assert_eq!(
+        acc + refused,
+        1000,
+        "every request accepted or refused for a full queue"
+    );
+    assert!(
+        acc >= 1 && acc <= 10,
+        "the bounded queue (8) accepts only a few of a burst: {acc}"
+    );
+    // Memory stays bounded: the rig's peak resident set after the burst.
+    let hwm_kb: u64 = stdout
+        .lines()
+        .find(|l| l.starts_with("VmHWM"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .expect("the rig's VmHWM");
+    eprintln!("rig peak memory after the burst: {hwm_kb} kB");
+    assert!(hwm_kb < 500_000, "rig peak memory {hwm_kb} kB");
+    let v = &results[1];
     assert_eq!(v["ok"], true);
-    assert_eq!(v["topic_shot"]["shot_id"], 0);
-    assert_eq!(v["service_shot"]["shot_id"], 1);
+    // Shot 0 was the vanished peer's; then the topic and the service shots.
+    assert_eq!(v["topic_shot"]["shot_id"], 1);
+    assert_eq!(v["service_shot"]["shot_id"], 2);
     assert!(v["refusal"].as_str().unwrap().contains("[8e-5, 1.66e-3] J"));
-    let nodes: Vec<String> = v["nodes"].as_array().unwrap().iter().map(|n| n[1].as_str().unwrap().to_string()).collect();
+    let nodes: Vec<String> = v["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n[1].as_str().unwrap().to_string())
+        .collect();
     for n in ["laser", "droplet_generator", "target", "clock"] {
-        assert!(nodes.iter().any(|x| x == n), "node {n} missing from {nodes:?}");
+        assert!(
+            nodes.iter().any(|x| x == n),
+            "node {n} missing from {nodes:?}"
+        );
     }
 }

@@ -9,7 +9,8 @@
 //!   `/rig/target/axial_profile` (AxialProfile), `/rig/target/status`
 //!   (TargetStatus), `/clock` (rosgraph_msgs/Clock, sim time).
 //!
-//! QoS: reliable, volatile, keep-last 10 on every topic and service.
+//! QoS: reliable, volatile, keep-last 10 on every topic; keep-last 1024 on
+//! the service request and reply topics, so bursts are answered, not lost.
 //! Shots run one at a time on a worker thread; triggers wait in a bounded
 //! queue, and a trigger that finds it full is refused with the reason.
 
@@ -71,6 +72,13 @@ fn qos() -> ros2_client::QosProfile {
         .reliability_reliable(WhenFull::DEFAULT)
         .durability(Durability::Volatile)
         .history(History::KeepLast { depth: 10 })
+}
+
+/// Services keep up to 1024 requests and replies (reliable): a burst of
+/// triggers is queued by DDS, not dropped, and each gets its answer.
+fn service_qos() -> ros2_client::QosProfile {
+    use ros2_client::qos::History;
+    qos().history(History::KeepLast { depth: 1024 })
 }
 
 fn header(t_s: f64, frame: &str) -> Header {
@@ -276,8 +284,8 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         opts.service_mapping,
         &Name::new("/rig/laser", "fire")?,
         &ServiceTypeName::new(pkg, "Fire"),
-        qos(),
-        qos(),
+        service_qos(),
+        service_qos(),
     )?;
     for node in [
         &mut laser_node,

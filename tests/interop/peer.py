@@ -114,6 +114,35 @@ def wait_for(reader, pred, timeout_s):
     return None
 
 
+def burst(req, rep, result, n=1000):
+    """Send n service requests as fast as possible; every one must be
+    answered, accepted or refused with a reason."""
+    guid = 0xB0B
+    sent = {}
+    t0 = time.time()
+    for k in range(n):
+        sent[k] = time.time()
+        req.write(FireRequest(client_guid=guid, seq=k, energy_j=1.0e-3))
+    answers, latency, accepted, refused = {}, [], 0, 0
+    end = time.time() + 60
+    while len(answers) < n and time.time() < end:
+        for s in rep.take(N=500):
+            if s.client_guid == guid and s.seq not in answers:
+                answers[s.seq] = s
+                latency.append(time.time() - sent[s.seq])
+                if s.accepted:
+                    accepted += 1
+                elif "queue is full" in s.message:
+                    refused += 1
+        time.sleep(0.005)
+    if len(answers) < n:
+        fail("not every request of the burst was answered", answered=len(answers))
+    latency.sort()
+    result["burst"] = {"requests": n, "answered": len(answers), "accepted": accepted, "refused_queue_full": refused,
+                       "latency_median_s": latency[len(latency) // 2], "latency_max_s": latency[-1],
+                       "wall_s": time.time() - t0}
+
+
 def main():
     domain = int(os.environ.get("ROS_DOMAIN_ID", "0"))
     qos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(10))
@@ -121,8 +150,9 @@ def main():
     trig = DataWriter(dp, Topic(dp, "rt/rig/laser/trigger", FireTrigger, qos=qos), qos=qos)
     pulses = DataReader(dp, Topic(dp, "rt/rig/laser/pulse", LaserPulse, qos=qos), qos=qos)
     shells = DataReader(dp, Topic(dp, "rt/rig/target/shells", ShellVelocities, qos=qos), qos=qos)
-    req = DataWriter(dp, Topic(dp, "rq/rig/laser/fireRequest", FireRequest, qos=qos), qos=qos)
-    rep = DataReader(dp, Topic(dp, "rr/rig/laser/fireReply", FireResponse, qos=qos), qos=qos)
+    sqos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(1024))
+    req = DataWriter(dp, Topic(dp, "rq/rig/laser/fireRequest", FireRequest, qos=sqos), qos=sqos)
+    rep = DataReader(dp, Topic(dp, "rr/rig/laser/fireReply", FireResponse, qos=sqos), qos=sqos)
     # Wait until the rig's endpoints have matched ours (samples sent before are lost).
     end = time.time() + 20
     while time.time() < end:
@@ -133,6 +163,17 @@ def main():
         fail("rig endpoints did not match within 20 s")
 
     result = {}
+    mode = sys.argv[1] if len(sys.argv) > 1 else "check"
+    if mode == "leave":
+        # Trigger and vanish mid-shot: the rig must keep running.
+        trig.write(FireTrigger(energy_j=1.2e-3))
+        wait_for(pulses, lambda s: True, 30)
+        print(json.dumps({"ok": True, "left": True}))
+        os._exit(0)
+    if mode == "burst":
+        burst(req, rep, result)
+        print(json.dumps({"ok": True, **result}))
+        return
     # 1. Trigger by topic.
     trig.write(FireTrigger(energy_j=1.0e-3))
     p = wait_for(pulses, lambda s: True, 30)
