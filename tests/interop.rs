@@ -89,7 +89,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         "every request accepted or refused for a full queue"
     );
     assert!(
-        acc >= 1 && acc <= 10,
+        (1..=10).contains(&acc),
         "the bounded queue (8) accepts only a few of a burst: {acc}"
     );
     // Memory stays bounded: the rig's peak resident set after the burst.
