@@ -43,18 +43,20 @@ enum Command {
     /// target and clock nodes under /rig, DDS on loopback only unless
     /// --all-networks. Stops on Ctrl-C or after --duration-s.
     Launch {
-        /// DDS domain id (default: ROS_DOMAIN_ID, else 0).
+        /// Launch config (launch_configs/*.yaml, ROS 2 ros__parameters layout).
+        file: Option<PathBuf>,
+        /// DDS domain id (default: the file, then ROS_DOMAIN_ID, else 0).
         #[arg(long)]
         domain_id: Option<u16>,
         /// Service mapping: enhanced (Fast DDS, the Jazzy default) or cyclone (rmw_cyclonedds).
-        #[arg(long, default_value = "enhanced", value_parser = ["enhanced", "cyclone"])]
-        service_mapping: String,
-        /// Shot resolution.
-        #[arg(long, value_enum, default_value = "preview")]
-        fidelity: droplet_rig::shot::Fidelity,
-        /// Each shot runs to t* = c0 t / R.
-        #[arg(long, default_value_t = 3.0)]
-        end_t_star: f64,
+        #[arg(long, value_parser = ["enhanced", "cyclone"])]
+        service_mapping: Option<String>,
+        /// Shot resolution (default: the file's, else preview).
+        #[arg(long, value_enum)]
+        fidelity: Option<droplet_rig::shot::Fidelity>,
+        /// Each shot runs to t* = c0 t / R (default: the file's, else 3).
+        #[arg(long)]
+        end_t_star: Option<f64>,
         /// Stop after this many seconds (default: run until interrupted).
         #[arg(long)]
         duration_s: Option<f64>,
@@ -132,21 +134,17 @@ fn run() -> Result<()> {
             spacing_scale,
         } => cli::sim::run(&scene, &out, spacing_scale),
         Command::Shot(args) => cli::shot::run(args),
-        Command::Launch {
-            domain_id,
-            service_mapping,
-            fidelity,
-            end_t_star,
-            duration_s,
-            all_networks,
-        } => cli::launch::run(
-            domain_id,
-            &service_mapping,
-            fidelity,
-            end_t_star,
-            duration_s,
-            all_networks,
-        ),
+        Command::Launch { file, domain_id, service_mapping, fidelity, end_t_star, duration_s, all_networks } => {
+            cli::launch::run(cli::launch::LaunchArgs {
+                file: file.as_deref(),
+                domain_id,
+                service_mapping: service_mapping.as_deref(),
+                fidelity,
+                end_t_star,
+                duration_s,
+                all_networks,
+            })
+        }
         Command::Validate {
             fidelity,
             intensities_w_cm2,

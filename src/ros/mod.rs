@@ -3,5 +3,6 @@
 //! to the `.msg` files, so CDR serialisation matches); the nodes arrive
 //! with the rest of the ROS 2 issue.
 
+pub mod launch_config;
 pub mod msgs;
 pub mod rig;

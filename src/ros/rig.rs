@@ -17,7 +17,9 @@
 use super::msgs::*;
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
+use crate::rig::sequencer::{ScanPlan, Sequencer};
 use crate::rig::target::shot_spec;
+use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use crate::shot::{Fidelity, run_shot};
 use anyhow::{Context as _, Result};
 use ros2_client::dds::rustdds::DomainParticipantBuilder;
@@ -47,6 +49,40 @@ pub struct RigOptions {
     pub seed: u64,
     /// Triggers that may wait for the target.
     pub queue_capacity: usize,
+    /// Node namespace.
+    pub namespace: String,
+    /// Laser parameters.
+    pub laser: LaserSettings,
+    /// Droplet generator parameters.
+    pub droplet_generator: DropletGeneratorSettings,
+    /// A scan the rig runs by itself, publishing per-setting statistics.
+    pub sequencer: Option<ScanPlan>,
+    /// Pace droplet arrivals to wall time.
+    pub wall_clock: bool,
+}
+
+impl RigOptions {
+    /// Options from a launch file (flags may override them afterwards).
+    pub fn from_launch(cfg: &LaunchConfig) -> Self {
+        let l = &cfg.launch;
+        RigOptions {
+            domain_id: l.domain_id.unwrap_or(RigOptions::default().domain_id),
+            loopback_only: l.loopback_only,
+            service_mapping: match l.service_mapping {
+                Mapping::Enhanced => ServiceMapping::Enhanced,
+                Mapping::Cyclone => ServiceMapping::Cyclone,
+            },
+            fidelity: l.fidelity,
+            end_t_star: l.end_t_star,
+            seed: l.seed,
+            queue_capacity: l.queue_capacity,
+            namespace: l.namespace.trim_end_matches('/').to_string(),
+            laser: cfg.laser.clone(),
+            droplet_generator: cfg.droplet_generator.clone(),
+            sequencer: cfg.sequencer.clone(),
+            wall_clock: l.clock == ClockMode::Wall,
+        }
+    }
 }
 
 impl Default for RigOptions {
@@ -62,6 +98,11 @@ impl Default for RigOptions {
             end_t_star: 3.0,
             seed: 1,
             queue_capacity: 8,
+            namespace: "/rig".into(),
+            laser: LaserSettings::default(),
+            droplet_generator: DropletGeneratorSettings::default(),
+            sequencer: None,
+            wall_clock: false,
         }
     }
 }
@@ -96,6 +137,7 @@ struct Outputs {
     profile: Publisher<AxialProfile>,
     status: Publisher<TargetStatus>,
     clock: Publisher<Clock>,
+    statistics: Publisher<SettingStatistics>,
 }
 
 fn publisher<M: ros2_client::Message>(
@@ -128,14 +170,14 @@ struct Bench {
 }
 
 /// Run one queued shot and publish everything it produces.
-fn process(bench: &Mutex<Bench>, out: &Outputs, opts: &RigOptions, energy_j: f64) {
+fn process(bench: &Mutex<Bench>, out: &Outputs, opts: &RigOptions, energy_j: f64, wall_start: std::time::Instant) -> Option<(f64, f64)> {
     let (droplet, pulse) = {
         let mut b = bench.lock().expect("bench lock");
         let t = b.time_s;
         let d = b.generator.next_droplet_after(t);
         let shot_id = match b.laser.arm(energy_j) {
             Ok(id) => id,
-            Err(_) => return, // validated when queued
+            Err(_) => return None, // validated when queued
         };
         let p = b.laser.fire_on(&d).expect("armed");
         b.time_s = d.arrival_time_s;
@@ -143,6 +185,11 @@ fn process(bench: &Mutex<Bench>, out: &Outputs, opts: &RigOptions, energy_j: f64
         (d, p)
     };
     let t = droplet.arrival_time_s;
+    if opts.wall_clock {
+        // Hardware-in-the-loop: the droplet arrives at its wall time.
+        let due = wall_start + Duration::from_secs_f64(t);
+        std::thread::sleep(due.saturating_duration_since(std::time::Instant::now()));
+    }
     let _ = out.clock.publish(Clock {
         clock: Time::from_secs_f64(t),
     });
@@ -154,7 +201,7 @@ fn process(bench: &Mutex<Bench>, out: &Outputs, opts: &RigOptions, energy_j: f64
         offset_x_m: droplet.offset_m.0,
         offset_y_m: droplet.offset_m.1,
     });
-    let s = crate::rig::laser::LaserSettings::default();
+    let s = &opts.laser;
     let _ = out.pulse.publish(LaserPulse {
         header: header(t, "focus"),
         shot_id: pulse.shot_id,
@@ -209,22 +256,32 @@ fn process(bench: &Mutex<Bench>, out: &Outputs, opts: &RigOptions, energy_j: f64
                 });
             }
             let _ = out.status.publish(status("done", 1.0, String::new()));
+            Some((r.front_transverse_m_s, r.rear_longitudinal_m_s))
         }
         Err(e) => {
             let _ = out.status.publish(status("failed", last, e.to_string()));
+            None
         }
     }
 }
 
+/// Work for the target.
+enum Job {
+    /// An external trigger (topic or service).
+    Trigger(f64),
+    /// A shot of the sequencer's scan.
+    Scan(crate::rig::sequencer::ScanShot),
+}
+
 /// Validate a trigger and queue it; the answer says why a trigger was refused.
-fn enqueue(queue: &SyncSender<f64>, energy_j: f64) -> Result<(), String> {
+fn enqueue(queue: &SyncSender<Job>, energy_j: f64) -> Result<(), String> {
     let (lo, hi) = crate::rig::laser::ENERGY_RANGE_J;
     if !(energy_j >= lo && energy_j <= hi) {
         return Err(format!(
             "energy_j must be in [{lo:e}, {hi:e}] J (got {energy_j:e})"
         ));
     }
-    match queue.try_send(energy_j) {
+    match queue.try_send(Job::Trigger(energy_j)) {
         Ok(()) => Ok(()),
         Err(TrySendError::Full(_)) => Err("the target is busy and the trigger queue is full; try again after the next TargetStatus 'done'".into()),
         Err(TrySendError::Disconnected(_)) => Err("the target has stopped".into()),
@@ -237,78 +294,89 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     if opts.loopback_only {
         dp = dp.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
     }
-    let ctx =
-        Context::from_domain_participant(dp.build().context("creating the DDS participant")?)?;
-    let ns = "/rig";
-    let mut laser_node = ctx.new_node(NodeName::new(ns, "laser")?, NodeOptions::new())?;
-    let mut generator_node =
-        ctx.new_node(NodeName::new(ns, "droplet_generator")?, NodeOptions::new())?;
-    let mut target_node = ctx.new_node(NodeName::new(ns, "target")?, NodeOptions::new())?;
-    let mut clock_node = ctx.new_node(NodeName::new(ns, "clock")?, NodeOptions::new())?;
+    let ctx = Context::from_domain_participant(dp.build().context("creating the DDS participant")?)?;
+    let ns = opts.namespace.as_str();
+    let sub = |node: &str| format!("{ns}/{node}");
+    let node = |name: &str| ctx.new_node(NodeName::new(ns, name).map_err(|e| anyhow::anyhow!("node name: {e:?}"))?, NodeOptions::new()).map_err(anyhow::Error::from);
+    let (mut laser_node, mut generator_node, mut target_node, mut clock_node, mut sequencer_node) =
+        (node("laser")?, node("droplet_generator")?, node("target")?, node("clock")?, node("sequencer")?);
     let pkg = "droplet_rig_msgs";
     let out = Outputs {
-        droplet: publisher(
-            &mut generator_node,
-            "/rig/droplet_generator",
-            "droplet",
-            (pkg, "Droplet"),
-        )?,
-        pulse: publisher(&mut laser_node, "/rig/laser", "pulse", (pkg, "LaserPulse"))?,
-        shells: publisher(
-            &mut target_node,
-            "/rig/target",
-            "shells",
-            (pkg, "ShellVelocities"),
-        )?,
-        profile: publisher(
-            &mut target_node,
-            "/rig/target",
-            "axial_profile",
-            (pkg, "AxialProfile"),
-        )?,
-        status: publisher(
-            &mut target_node,
-            "/rig/target",
-            "status",
-            (pkg, "TargetStatus"),
-        )?,
+        droplet: publisher(&mut generator_node, &sub("droplet_generator"), "droplet", (pkg, "Droplet"))?,
+        pulse: publisher(&mut laser_node, &sub("laser"), "pulse", (pkg, "LaserPulse"))?,
+        shells: publisher(&mut target_node, &sub("target"), "shells", (pkg, "ShellVelocities"))?,
+        profile: publisher(&mut target_node, &sub("target"), "axial_profile", (pkg, "AxialProfile"))?,
+        status: publisher(&mut target_node, &sub("target"), "status", (pkg, "TargetStatus"))?,
         clock: publisher(&mut clock_node, "/", "clock", ("rosgraph_msgs", "Clock"))?,
+        statistics: publisher(&mut sequencer_node, &sub("sequencer"), "statistics", (pkg, "SettingStatistics"))?,
     };
-    let trigger_topic = laser_node.create_topic(
-        &Name::new("/rig/laser", "trigger")?,
-        MessageTypeName::new(pkg, "FireTrigger"),
-        &qos(),
-    )?;
+    let trigger_topic =
+        laser_node.create_topic(&Name::new(&sub("laser"), "trigger")?, MessageTypeName::new(pkg, "FireTrigger"), &qos())?;
     let triggers = laser_node.create_subscription::<FireTrigger>(&trigger_topic, None)?;
     let server = laser_node.create_server::<FireRequest, FireResponse>(
         opts.service_mapping,
-        &Name::new("/rig/laser", "fire")?,
+        &Name::new(&sub("laser"), "fire")?,
         &ServiceTypeName::new(pkg, "Fire"),
         service_qos(),
         service_qos(),
     )?;
-    for node in [
-        &mut laser_node,
-        &mut generator_node,
-        &mut target_node,
-        &mut clock_node,
-    ] {
-        spin(node)?;
+    for n in [&mut laser_node, &mut generator_node, &mut target_node, &mut clock_node, &mut sequencer_node] {
+        spin(n)?;
     }
     let bench = Arc::new(Mutex::new(Bench {
-        generator: DropletGenerator::new(DropletGeneratorSettings::default(), opts.seed)?,
-        laser: Laser::new(LaserSettings::default(), opts.seed.wrapping_add(1))?,
+        generator: DropletGenerator::new(opts.droplet_generator.clone(), opts.seed)?,
+        laser: Laser::new(opts.laser.clone(), opts.seed.wrapping_add(1))?,
         time_s: 0.0,
     }));
-    let (queue, jobs) = sync_channel::<f64>(opts.queue_capacity);
+    let (queue, jobs) = sync_channel::<Job>(opts.queue_capacity);
+    let mut sequencer = match &opts.sequencer {
+        Some(plan) => Some(Sequencer::new(plan.clone())?),
+        None => None,
+    };
     let worker = {
         let (bench, opts) = (bench.clone(), opts.clone());
+        let wall_start = std::time::Instant::now();
         std::thread::spawn(move || {
-            while let Ok(energy) = jobs.recv() {
-                process(&bench, &out, &opts, energy);
+            while let Ok(job) = jobs.recv() {
+                match job {
+                    Job::Trigger(energy) => {
+                        process(&bench, &out, &opts, energy, wall_start);
+                    }
+                    Job::Scan(shot) => {
+                        let result = process(&bench, &out, &opts, shot.energy_j, wall_start);
+                        if let (Some(seq), Some((front, rear))) = (sequencer.as_mut(), result) {
+                            let st = seq.record(&shot, front, rear);
+                            if st.front.count() == seq.plan().repetitions {
+                                let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
+                                let _ = out.statistics.publish(SettingStatistics {
+                                    header: header(t, "sequencer"),
+                                    energy_j: st.energy_j,
+                                    delay_s: st.delay_s,
+                                    samples: st.front.count(),
+                                    front_transverse_mean_m_s: st.front.mean(),
+                                    front_transverse_std_m_s: st.front.std(),
+                                    rear_longitudinal_mean_m_s: st.rear.mean(),
+                                    rear_longitudinal_std_m_s: st.rear.std(),
+                                });
+                            }
+                        }
+                    }
+                }
             }
         })
     };
+    if let Some(plan) = opts.sequencer.clone() {
+        // The sequencer drives the rig: every shot of the plan, waiting for
+        // room in the queue (its own shots are never refused).
+        let q = queue.clone();
+        std::thread::spawn(move || {
+            for shot in plan.shots() {
+                if q.send(Job::Scan(shot)).is_err() {
+                    break;
+                }
+            }
+        });
+    }
     let mut next_shot_id = 0u64;
     while !stop.load(Ordering::Relaxed) {
         let mut idle = true;
@@ -324,17 +392,9 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
             let resp = match enqueue(&queue, req.energy_j) {
                 Ok(()) => {
                     next_shot_id += 1;
-                    FireResponse {
-                        accepted: true,
-                        shot_id: next_shot_id - 1,
-                        message: "armed: fires on the next droplet".into(),
-                    }
+                    FireResponse { accepted: true, shot_id: next_shot_id - 1, message: "armed: fires on the next droplet".into() }
                 }
-                Err(m) => FireResponse {
-                    accepted: false,
-                    shot_id: 0,
-                    message: m,
-                },
+                Err(m) => FireResponse { accepted: false, shot_id: 0, message: m },
             };
             let _ = server.send_response(id, resp);
         }

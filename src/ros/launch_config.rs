@@ -1,0 +1,200 @@
+//! Launch configurations (`launch_configs/*.yaml`) in the ROS 2 parameter
+//! file layout: one `launch:` block for the process, then one entry per
+//! node, `<namespace>/<node>: {ros__parameters: {...}}`.
+//!
+//! ```yaml
+//! launch:
+//!   namespace: /rig          # node namespace
+//!   domain_id: 0             # omitted: ROS_DOMAIN_ID, else 0
+//!   loopback_only: true      # DDS on 127.0.0.1 only
+//!   clock: sim               # sim (as fast as possible, /clock) | wall (paced)
+//!   service_mapping: enhanced  # enhanced (Fast DDS) | cyclone (rmw_cyclonedds)
+//!   fidelity: preview        # preview | standard | fine
+//!   end_t_star: 3.0          # each shot runs to t* = c0 t / R
+//!   queue_capacity: 8        # triggers that may wait
+//!   seed: 1
+//!   record: []               # topics to record (MCAP, a later issue)
+//! /rig/laser:
+//!   ros__parameters: {head_energy_j: 1.66e-3, energy_jitter_rel: 0.03, ...}
+//! /rig/droplet_generator:
+//!   ros__parameters: {frequency_hz: 10.0, ...}
+//! /rig/sequencer:            # optional: the rig runs this scan by itself
+//!   ros__parameters: {energies_j: [...], delays_s: [...], repetitions: 100}
+//! ```
+
+use crate::rig::droplet_generator::DropletGeneratorSettings;
+use crate::rig::laser::LaserSettings;
+use crate::rig::sequencer::ScanPlan;
+use crate::shot::Fidelity;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// Clock mode of the rig.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ClockMode {
+    /// Simulated time, as fast as possible, published on /clock.
+    Sim,
+    /// Droplet arrivals paced to wall time (hardware-in-the-loop).
+    Wall,
+}
+
+/// Service wire mapping.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mapping {
+    /// Fast DDS style (rmw_fastrtps, the Jazzy default).
+    Enhanced,
+    /// rmw_cyclonedds style.
+    Cyclone,
+}
+
+/// The `launch:` block.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LaunchSettings {
+    /// Node namespace.
+    pub namespace: String,
+    /// DDS domain; None: ROS_DOMAIN_ID or 0.
+    pub domain_id: Option<u16>,
+    /// Restrict DDS to loopback.
+    pub loopback_only: bool,
+    /// Clock mode.
+    pub clock: ClockMode,
+    /// Service mapping.
+    pub service_mapping: Mapping,
+    /// Shot resolution.
+    pub fidelity: Fidelity,
+    /// Shot length, t*.
+    pub end_t_star: f64,
+    /// Trigger queue length.
+    pub queue_capacity: usize,
+    /// Random seed of the instruments.
+    pub seed: u64,
+    /// Topics to record (used by the recording issue).
+    pub record: Vec<String>,
+}
+
+impl Default for LaunchSettings {
+    fn default() -> Self {
+        LaunchSettings {
+            namespace: "/rig".into(),
+            domain_id: None,
+            loopback_only: true,
+            clock: ClockMode::Sim,
+            service_mapping: Mapping::Enhanced,
+            fidelity: Fidelity::Preview,
+            end_t_star: 3.0,
+            queue_capacity: 8,
+            seed: 1,
+            record: Vec::new(),
+        }
+    }
+}
+
+/// A parsed launch file.
+#[derive(Clone, Debug, Default)]
+pub struct LaunchConfig {
+    /// Process settings.
+    pub launch: LaunchSettings,
+    /// Laser parameters.
+    pub laser: LaserSettings,
+    /// Droplet generator parameters.
+    pub droplet_generator: DropletGeneratorSettings,
+    /// Optional scan the rig runs by itself.
+    pub sequencer: Option<ScanPlan>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Params<T> {
+    #[serde(rename = "ros__parameters")]
+    ros_parameters: T,
+}
+
+fn err(field: impl Into<String>, message: impl std::fmt::Display) -> String {
+    format!("launch config `{}`: {message}", field.into())
+}
+
+fn typed<T: serde::de::DeserializeOwned>(key: &str, v: serde_norway::Value) -> Result<T, String> {
+    serde_norway::from_value::<Params<T>>(v).map(|p| p.ros_parameters).map_err(|e| err(format!("{key}.ros__parameters"), e))
+}
+
+impl LaunchConfig {
+    /// Parse and validate a launch file; errors name the field and the range.
+    pub fn from_yaml(text: &str) -> Result<LaunchConfig, String> {
+        let map: BTreeMap<String, serde_norway::Value> = serde_norway::from_str(text).map_err(|e| err("(root)", e))?;
+        let mut cfg = LaunchConfig::default();
+        if let Some(v) = map.get("launch") {
+            cfg.launch = serde_norway::from_value(v.clone()).map_err(|e| err("launch", e))?;
+        }
+        let ns = cfg.launch.namespace.trim_end_matches('/').to_string();
+        if !ns.starts_with('/') {
+            return Err(err("launch.namespace", format!("must start with '/' (got {ns:?})")));
+        }
+        for (key, v) in map {
+            if key == "launch" {
+                continue;
+            }
+            let node = key.strip_prefix(&format!("{ns}/")).unwrap_or("");
+            match node {
+                "laser" => cfg.laser = typed(&key, v)?,
+                "droplet_generator" => cfg.droplet_generator = typed(&key, v)?,
+                "sequencer" => cfg.sequencer = Some(typed(&key, v)?),
+                _ => {
+                    return Err(err(
+                        &key,
+                        format!("unknown node; expected one of {ns}/laser, {ns}/droplet_generator, {ns}/sequencer"),
+                    ));
+                }
+            }
+        }
+        cfg.laser.validate().map_err(|e| err(format!("{ns}/laser.ros__parameters.{}", e.field), e))?;
+        cfg.droplet_generator.validate().map_err(|e| err(format!("{ns}/droplet_generator.ros__parameters.{}", e.field), e))?;
+        if let Some(p) = &cfg.sequencer {
+            p.validate().map_err(|e| err(format!("{ns}/sequencer.ros__parameters.{}", e.field), e))?;
+        }
+        let l = &cfg.launch;
+        if !(l.end_t_star > 0.0 && l.end_t_star <= 50.0) {
+            return Err(err("launch.end_t_star", format!("must be in (0, 50] (got {})", l.end_t_star)));
+        }
+        if !(1..=10_000).contains(&l.queue_capacity) {
+            return Err(err("launch.queue_capacity", format!("must be in [1, 10000] (got {})", l.queue_capacity)));
+        }
+        Ok(cfg)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shipped_configs_parse() {
+        for (name, text) in [
+            ("default_rig", include_str!("../../launch_configs/default_rig.yaml")),
+            ("high_intensity_shot", include_str!("../../launch_configs/high_intensity_shot.yaml")),
+            ("energy_scan_spall_threshold", include_str!("../../launch_configs/energy_scan_spall_threshold.yaml")),
+            ("delay_scan", include_str!("../../launch_configs/delay_scan.yaml")),
+        ] {
+            LaunchConfig::from_yaml(text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        }
+        let scan = LaunchConfig::from_yaml(include_str!("../../launch_configs/energy_scan_spall_threshold.yaml")).unwrap();
+        let plan = scan.sequencer.unwrap();
+        // 1.1e13 .. 1.5e13 W/cm^2 through I = 4E/(tau pi D^2).
+        let i = |e: f64| crate::physics::laser::intensity_w_m2(e, 800e-15, 60e-6) / 1e4;
+        assert!((i(plan.energies_j[0]) - 1.1e13).abs() < 0.02e13 && (i(*plan.energies_j.last().unwrap()) - 1.5e13).abs() < 0.02e13);
+    }
+
+    #[test]
+    fn bad_configs_name_the_field() {
+        let e = LaunchConfig::from_yaml("/rig/laser:\n  ros__parameters: {wavelength_m: 1.064e-6}\n").unwrap_err();
+        assert!(e.contains("/rig/laser.ros__parameters.wavelength_m") && e.contains("[7.8e-7, 8.2e-7]"), "{e}");
+        let e = LaunchConfig::from_yaml("/rig/camera9:\n  ros__parameters: {}\n").unwrap_err();
+        assert!(e.contains("/rig/camera9") && e.contains("unknown node"), "{e}");
+        let e = LaunchConfig::from_yaml("launch: {clock: lunar}\n").unwrap_err();
+        assert!(e.contains("launch") && e.contains("lunar"), "{e}");
+        let e = LaunchConfig::from_yaml("/rig/sequencer:\n  ros__parameters: {energies_j: [5.0e-3], delays_s: [1.0e-6], repetitions: 10}\n").unwrap_err();
+        assert!(e.contains("sequencer.ros__parameters.energies_j"), "{e}");
+    }
+}
