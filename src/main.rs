@@ -134,17 +134,23 @@ fn run() -> Result<()> {
             spacing_scale,
         } => cli::sim::run(&scene, &out, spacing_scale),
         Command::Shot(args) => cli::shot::run(args),
-        Command::Launch { file, domain_id, service_mapping, fidelity, end_t_star, duration_s, all_networks } => {
-            cli::launch::run(cli::launch::LaunchArgs {
-                file: file.as_deref(),
-                domain_id,
-                service_mapping: service_mapping.as_deref(),
-                fidelity,
-                end_t_star,
-                duration_s,
-                all_networks,
-            })
-        }
+        Command::Launch {
+            file,
+            domain_id,
+            service_mapping,
+            fidelity,
+            end_t_star,
+            duration_s,
+            all_networks,
+        } => cli::launch::run(cli::launch::LaunchArgs {
+            file: file.as_deref(),
+            domain_id,
+            service_mapping: service_mapping.as_deref(),
+            fidelity,
+            end_t_star,
+            duration_s,
+            all_networks,
+        }),
         Command::Validate {
             fidelity,
             intensities_w_cm2,

@@ -120,3 +120,56 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         );
     }
 }
+
+/// A launch config with a sequencer drives the rig by itself and publishes
+/// one SettingStatistics per setting (here 2 energies x 1 delay x 3 shots).
+#[test]
+fn launch_config_scan_publishes_setting_statistics() {
+    ensure_cyclonedds();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let rig = env!("CARGO_BIN_EXE_droplet-rig");
+    let peer = root.join("tests/interop/peer.py");
+    let dir = std::env::temp_dir().join(format!("droplet-rig-scan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cfg = dir.join("scan.yaml");
+    std::fs::write(
+        &cfg,
+        "launch: {fidelity: preview, end_t_star: 0.3, domain_id: 43}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.5e-3, 1.0e-3], delays_s: [1.0e-6], repetitions: 3}\n",
+    )
+    .unwrap();
+    // The peer subscribes first; the rig starts its scan a moment later.
+    let script = format!(
+        "ip link set lo up 2>/dev/null; ROS_DOMAIN_ID=43 timeout 100 python3 {peer} scan 2 > {out} & P=$!; sleep 2; \
+         {rig} launch {cfg} --duration-s 95 > /dev/null 2>&1 & RIG=$!; wait $P; S=$?; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; cat {out}; exit $S",
+        peer = peer.display(),
+        cfg = cfg.display(),
+        out = dir.join("peer.out").display()
+    );
+    let out = if netns_available() {
+        Command::new("unshare")
+            .args(["-n", "sh", "-c", &script])
+            .output()
+            .unwrap()
+    } else {
+        Command::new("sh").args(["-c", &script]).output().unwrap()
+    };
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(stdout.lines().rev().find(|l| l.starts_with('{')).unwrap()).unwrap();
+    let stats = v["statistics"].as_array().unwrap();
+    assert_eq!(stats.len(), 2, "{stdout}");
+    for (s, e) in stats.iter().zip([0.5e-3, 1.0e-3]) {
+        assert_eq!(s["samples"], 3);
+        assert_eq!(s["energy_j"].as_f64().unwrap(), e);
+        assert_eq!(s["delay_s"].as_f64().unwrap(), 1.0e-6);
+        assert!(
+            s["front_std"].as_f64().unwrap() >= 0.0
+                && s["front_mean"].as_f64().unwrap().is_finite()
+        );
+    }
+}

@@ -24,7 +24,8 @@ pub struct LaunchArgs<'a> {
 pub fn run(a: LaunchArgs) -> Result<()> {
     let mut opts = match a.file {
         Some(f) => {
-            let text = std::fs::read_to_string(f).with_context(|| format!("reading {}", f.display()))?;
+            let text =
+                std::fs::read_to_string(f).with_context(|| format!("reading {}", f.display()))?;
             RigOptions::from_launch(&LaunchConfig::from_yaml(&text).map_err(anyhow::Error::msg)?)
         }
         None => RigOptions::default(),
@@ -33,7 +34,11 @@ pub fn run(a: LaunchArgs) -> Result<()> {
         opts.domain_id = d;
     }
     if let Some(m) = a.service_mapping {
-        opts.service_mapping = if m == "cyclone" { ServiceMapping::Cyclone } else { ServiceMapping::Enhanced };
+        opts.service_mapping = if m == "cyclone" {
+            ServiceMapping::Cyclone
+        } else {
+            ServiceMapping::Enhanced
+        };
     }
     if let Some(f) = a.fidelity {
         opts.fidelity = f;
@@ -59,7 +64,11 @@ pub fn run(a: LaunchArgs) -> Result<()> {
         "droplet-rig: rig up under {} on DDS domain {} ({}), service mapping {:?}",
         opts.namespace,
         opts.domain_id,
-        if opts.loopback_only { "loopback only" } else { "all networks" },
+        if opts.loopback_only {
+            "loopback only"
+        } else {
+            "all networks"
+        },
         opts.service_mapping
     );
     run_rig(opts, stop)

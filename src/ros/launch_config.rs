@@ -117,20 +117,26 @@ fn err(field: impl Into<String>, message: impl std::fmt::Display) -> String {
 }
 
 fn typed<T: serde::de::DeserializeOwned>(key: &str, v: serde_norway::Value) -> Result<T, String> {
-    serde_norway::from_value::<Params<T>>(v).map(|p| p.ros_parameters).map_err(|e| err(format!("{key}.ros__parameters"), e))
+    serde_norway::from_value::<Params<T>>(v)
+        .map(|p| p.ros_parameters)
+        .map_err(|e| err(format!("{key}.ros__parameters"), e))
 }
 
 impl LaunchConfig {
     /// Parse and validate a launch file; errors name the field and the range.
     pub fn from_yaml(text: &str) -> Result<LaunchConfig, String> {
-        let map: BTreeMap<String, serde_norway::Value> = serde_norway::from_str(text).map_err(|e| err("(root)", e))?;
+        let map: BTreeMap<String, serde_norway::Value> =
+            serde_norway::from_str(text).map_err(|e| err("(root)", e))?;
         let mut cfg = LaunchConfig::default();
         if let Some(v) = map.get("launch") {
             cfg.launch = serde_norway::from_value(v.clone()).map_err(|e| err("launch", e))?;
         }
         let ns = cfg.launch.namespace.trim_end_matches('/').to_string();
         if !ns.starts_with('/') {
-            return Err(err("launch.namespace", format!("must start with '/' (got {ns:?})")));
+            return Err(err(
+                "launch.namespace",
+                format!("must start with '/' (got {ns:?})"),
+            ));
         }
         for (key, v) in map {
             if key == "launch" {
@@ -144,22 +150,38 @@ impl LaunchConfig {
                 _ => {
                     return Err(err(
                         &key,
-                        format!("unknown node; expected one of {ns}/laser, {ns}/droplet_generator, {ns}/sequencer"),
+                        format!(
+                            "unknown node; expected one of {ns}/laser, {ns}/droplet_generator, {ns}/sequencer"
+                        ),
                     ));
                 }
             }
         }
-        cfg.laser.validate().map_err(|e| err(format!("{ns}/laser.ros__parameters.{}", e.field), e))?;
-        cfg.droplet_generator.validate().map_err(|e| err(format!("{ns}/droplet_generator.ros__parameters.{}", e.field), e))?;
+        cfg.laser
+            .validate()
+            .map_err(|e| err(format!("{ns}/laser.ros__parameters.{}", e.field), e))?;
+        cfg.droplet_generator.validate().map_err(|e| {
+            err(
+                format!("{ns}/droplet_generator.ros__parameters.{}", e.field),
+                e,
+            )
+        })?;
         if let Some(p) = &cfg.sequencer {
-            p.validate().map_err(|e| err(format!("{ns}/sequencer.ros__parameters.{}", e.field), e))?;
+            p.validate()
+                .map_err(|e| err(format!("{ns}/sequencer.ros__parameters.{}", e.field), e))?;
         }
         let l = &cfg.launch;
         if !(l.end_t_star > 0.0 && l.end_t_star <= 50.0) {
-            return Err(err("launch.end_t_star", format!("must be in (0, 50] (got {})", l.end_t_star)));
+            return Err(err(
+                "launch.end_t_star",
+                format!("must be in (0, 50] (got {})", l.end_t_star),
+            ));
         }
         if !(1..=10_000).contains(&l.queue_capacity) {
-            return Err(err("launch.queue_capacity", format!("must be in [1, 10000] (got {})", l.queue_capacity)));
+            return Err(err(
+                "launch.queue_capacity",
+                format!("must be in [1, 10000] (got {})", l.queue_capacity),
+            ));
         }
         Ok(cfg)
     }
@@ -172,26 +194,52 @@ mod tests {
     #[test]
     fn shipped_configs_parse() {
         for (name, text) in [
-            ("default_rig", include_str!("../../launch_configs/default_rig.yaml")),
-            ("high_intensity_shot", include_str!("../../launch_configs/high_intensity_shot.yaml")),
-            ("energy_scan_spall_threshold", include_str!("../../launch_configs/energy_scan_spall_threshold.yaml")),
-            ("delay_scan", include_str!("../../launch_configs/delay_scan.yaml")),
+            (
+                "default_rig",
+                include_str!("../../launch_configs/default_rig.yaml"),
+            ),
+            (
+                "high_intensity_shot",
+                include_str!("../../launch_configs/high_intensity_shot.yaml"),
+            ),
+            (
+                "energy_scan_spall_threshold",
+                include_str!("../../launch_configs/energy_scan_spall_threshold.yaml"),
+            ),
+            (
+                "delay_scan",
+                include_str!("../../launch_configs/delay_scan.yaml"),
+            ),
         ] {
             LaunchConfig::from_yaml(text).unwrap_or_else(|e| panic!("{name}: {e}"));
         }
-        let scan = LaunchConfig::from_yaml(include_str!("../../launch_configs/energy_scan_spall_threshold.yaml")).unwrap();
+        let scan = LaunchConfig::from_yaml(include_str!(
+            "../../launch_configs/energy_scan_spall_threshold.yaml"
+        ))
+        .unwrap();
         let plan = scan.sequencer.unwrap();
         // 1.1e13 .. 1.5e13 W/cm^2 through I = 4E/(tau pi D^2).
         let i = |e: f64| crate::physics::laser::intensity_w_m2(e, 800e-15, 60e-6) / 1e4;
-        assert!((i(plan.energies_j[0]) - 1.1e13).abs() < 0.02e13 && (i(*plan.energies_j.last().unwrap()) - 1.5e13).abs() < 0.02e13);
+        assert!(
+            (i(plan.energies_j[0]) - 1.1e13).abs() < 0.02e13
+                && (i(*plan.energies_j.last().unwrap()) - 1.5e13).abs() < 0.02e13
+        );
     }
 
     #[test]
     fn bad_configs_name_the_field() {
-        let e = LaunchConfig::from_yaml("/rig/laser:\n  ros__parameters: {wavelength_m: 1.064e-6}\n").unwrap_err();
-        assert!(e.contains("/rig/laser.ros__parameters.wavelength_m") && e.contains("[7.8e-7, 8.2e-7]"), "{e}");
+        let e =
+            LaunchConfig::from_yaml("/rig/laser:\n  ros__parameters: {wavelength_m: 1.064e-6}\n")
+                .unwrap_err();
+        assert!(
+            e.contains("/rig/laser.ros__parameters.wavelength_m") && e.contains("[7.8e-7, 8.2e-7]"),
+            "{e}"
+        );
         let e = LaunchConfig::from_yaml("/rig/camera9:\n  ros__parameters: {}\n").unwrap_err();
-        assert!(e.contains("/rig/camera9") && e.contains("unknown node"), "{e}");
+        assert!(
+            e.contains("/rig/camera9") && e.contains("unknown node"),
+            "{e}"
+        );
         let e = LaunchConfig::from_yaml("launch: {clock: lunar}\n").unwrap_err();
         assert!(e.contains("launch") && e.contains("lunar"), "{e}");
         let e = LaunchConfig::from_yaml("/rig/sequencer:\n  ros__parameters: {energies_j: [5.0e-3], delays_s: [1.0e-6], repetitions: 10}\n").unwrap_err();

@@ -14,12 +14,12 @@
 //! Shots run one at a time on a worker thread; triggers wait in a bounded
 //! queue, and a trigger that finds it full is refused with the reason.
 
+use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use super::msgs::*;
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
 use crate::rig::sequencer::{ScanPlan, Sequencer};
 use crate::rig::target::shot_spec;
-use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use crate::shot::{Fidelity, run_shot};
 use anyhow::{Context as _, Result};
 use ros2_client::dds::rustdds::DomainParticipantBuilder;
@@ -170,7 +170,13 @@ struct Bench {
 }
 
 /// Run one queued shot and publish everything it produces.
-fn process(bench: &Mutex<Bench>, out: &Outputs, opts: &RigOptions, energy_j: f64, wall_start: std::time::Instant) -> Option<(f64, f64)> {
+fn process(
+    bench: &Mutex<Bench>,
+    out: &Outputs,
+    opts: &RigOptions,
+    energy_j: f64,
+    wall_start: std::time::Instant,
+) -> Option<(f64, f64)> {
     let (droplet, pulse) = {
         let mut b = bench.lock().expect("bench lock");
         let t = b.time_s;
@@ -294,24 +300,64 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     if opts.loopback_only {
         dp = dp.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
     }
-    let ctx = Context::from_domain_participant(dp.build().context("creating the DDS participant")?)?;
+    let ctx =
+        Context::from_domain_participant(dp.build().context("creating the DDS participant")?)?;
     let ns = opts.namespace.as_str();
     let sub = |node: &str| format!("{ns}/{node}");
-    let node = |name: &str| ctx.new_node(NodeName::new(ns, name).map_err(|e| anyhow::anyhow!("node name: {e:?}"))?, NodeOptions::new()).map_err(anyhow::Error::from);
-    let (mut laser_node, mut generator_node, mut target_node, mut clock_node, mut sequencer_node) =
-        (node("laser")?, node("droplet_generator")?, node("target")?, node("clock")?, node("sequencer")?);
+    let node = |name: &str| {
+        ctx.new_node(
+            NodeName::new(ns, name).map_err(|e| anyhow::anyhow!("node name: {e:?}"))?,
+            NodeOptions::new(),
+        )
+        .map_err(anyhow::Error::from)
+    };
+    let (mut laser_node, mut generator_node, mut target_node, mut clock_node, mut sequencer_node) = (
+        node("laser")?,
+        node("droplet_generator")?,
+        node("target")?,
+        node("clock")?,
+        node("sequencer")?,
+    );
     let pkg = "droplet_rig_msgs";
     let out = Outputs {
-        droplet: publisher(&mut generator_node, &sub("droplet_generator"), "droplet", (pkg, "Droplet"))?,
+        droplet: publisher(
+            &mut generator_node,
+            &sub("droplet_generator"),
+            "droplet",
+            (pkg, "Droplet"),
+        )?,
         pulse: publisher(&mut laser_node, &sub("laser"), "pulse", (pkg, "LaserPulse"))?,
-        shells: publisher(&mut target_node, &sub("target"), "shells", (pkg, "ShellVelocities"))?,
-        profile: publisher(&mut target_node, &sub("target"), "axial_profile", (pkg, "AxialProfile"))?,
-        status: publisher(&mut target_node, &sub("target"), "status", (pkg, "TargetStatus"))?,
+        shells: publisher(
+            &mut target_node,
+            &sub("target"),
+            "shells",
+            (pkg, "ShellVelocities"),
+        )?,
+        profile: publisher(
+            &mut target_node,
+            &sub("target"),
+            "axial_profile",
+            (pkg, "AxialProfile"),
+        )?,
+        status: publisher(
+            &mut target_node,
+            &sub("target"),
+            "status",
+            (pkg, "TargetStatus"),
+        )?,
         clock: publisher(&mut clock_node, "/", "clock", ("rosgraph_msgs", "Clock"))?,
-        statistics: publisher(&mut sequencer_node, &sub("sequencer"), "statistics", (pkg, "SettingStatistics"))?,
+        statistics: publisher(
+            &mut sequencer_node,
+            &sub("sequencer"),
+            "statistics",
+            (pkg, "SettingStatistics"),
+        )?,
     };
-    let trigger_topic =
-        laser_node.create_topic(&Name::new(&sub("laser"), "trigger")?, MessageTypeName::new(pkg, "FireTrigger"), &qos())?;
+    let trigger_topic = laser_node.create_topic(
+        &Name::new(&sub("laser"), "trigger")?,
+        MessageTypeName::new(pkg, "FireTrigger"),
+        &qos(),
+    )?;
     let triggers = laser_node.create_subscription::<FireTrigger>(&trigger_topic, None)?;
     let server = laser_node.create_server::<FireRequest, FireResponse>(
         opts.service_mapping,
@@ -320,7 +366,13 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         service_qos(),
         service_qos(),
     )?;
-    for n in [&mut laser_node, &mut generator_node, &mut target_node, &mut clock_node, &mut sequencer_node] {
+    for n in [
+        &mut laser_node,
+        &mut generator_node,
+        &mut target_node,
+        &mut clock_node,
+        &mut sequencer_node,
+    ] {
         spin(n)?;
     }
     let bench = Arc::new(Mutex::new(Bench {
@@ -392,9 +444,17 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
             let resp = match enqueue(&queue, req.energy_j) {
                 Ok(()) => {
                     next_shot_id += 1;
-                    FireResponse { accepted: true, shot_id: next_shot_id - 1, message: "armed: fires on the next droplet".into() }
+                    FireResponse {
+                        accepted: true,
+                        shot_id: next_shot_id - 1,
+                        message: "armed: fires on the next droplet".into(),
+                    }
                 }
-                Err(m) => FireResponse { accepted: false, shot_id: 0, message: m },
+                Err(m) => FireResponse {
+                    accepted: false,
+                    shot_id: 0,
+                    message: m,
+                },
             };
             let _ = server.send_response(id, resp);
         }

@@ -65,6 +65,18 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
 
 
 @dataclass
+class SettingStatistics(IdlStruct, typename="droplet_rig_msgs::msg::dds_::SettingStatistics_"):
+    header: Header
+    energy_j: float64
+    delay_s: float64
+    samples: uint32
+    front_transverse_mean_m_s: float64
+    front_transverse_std_m_s: float64
+    rear_longitudinal_mean_m_s: float64
+    rear_longitudinal_std_m_s: float64
+
+
+@dataclass
 class Gid(IdlStruct, typename="rmw_dds_common::msg::dds_::Gid_"):
     data: array[uint8, 16]
 
@@ -170,6 +182,18 @@ def main():
         wait_for(pulses, lambda s: True, 30)
         print(json.dumps({"ok": True, "left": True}))
         os._exit(0)
+    if mode == "scan":
+        # A launch config with a sequencer: collect its per-setting statistics.
+        stats = DataReader(dp, Topic(dp, "rt/rig/sequencer/statistics", SettingStatistics, qos=qos), qos=qos)
+        got = []
+        end = time.time() + 90
+        while len(got) < int(sys.argv[2]) and time.time() < end:
+            got += [{"energy_j": s.energy_j, "delay_s": s.delay_s, "samples": s.samples,
+                     "front_mean": s.front_transverse_mean_m_s, "front_std": s.front_transverse_std_m_s,
+                     "rear_mean": s.rear_longitudinal_mean_m_s} for s in stats.take(N=10)]
+            time.sleep(0.05)
+        print(json.dumps({"ok": len(got) == int(sys.argv[2]), "statistics": got}))
+        return
     if mode == "burst":
         burst(req, rep, result)
         print(json.dumps({"ok": True, **result}))
