@@ -196,6 +196,11 @@ pub struct ShotResult {
     pub ablated_energy_j: f64,
     /// Axial profiles at the profile times.
     pub profiles: Vec<AxialProfile>,
+    /// Particle positions at the end, mirrored to the whole droplet and
+    /// scaled to the experimental droplet (m, droplet centre at the origin,
+    /// laser along +x), with each particle's scaled radius (m).
+    #[serde(skip)]
+    pub final_state: Vec<(DVec3, f64)>,
     /// Pressure slices through the axis at the profile times.
     #[serde(skip)]
     pub slices: Vec<SliceMap>,
@@ -392,9 +397,30 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
         ablated_mass_fraction: ablated_mass / total_mass,
         ablated_energy_j: ablated_energy,
         profiles,
+        final_state: full_droplet_state(&sim, spec.symmetry, r_exp / r),
         slices,
         energy_drift_rel: (e_end - e0).abs() / e0,
     })
+}
+
+/// The end state as the whole droplet at the experimental scale: quarter
+/// domains are mirrored across y = 0 and z = 0; each particle carries the
+/// radius of a sphere of its volume, (3m/(4πρ))^(1/3).
+fn full_droplet_state(sim: &Simulation, symmetry: Symmetry, scale: f64) -> Vec<(DVec3, f64)> {
+    let p = &sim.particles;
+    let signs: &[(f64, f64)] = match symmetry {
+        Symmetry::Quarter => &[(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)],
+        Symmetry::Full => &[(1.0, 1.0)],
+    };
+    let mut out = Vec::with_capacity(p.len() * signs.len());
+    for i in 0..p.len() {
+        let radius = (3.0 * p.mass[i] / (4.0 * std::f64::consts::PI * p.density[i])).cbrt() * scale;
+        let x = p.position[i] * scale;
+        for (sy, sz) in signs {
+            out.push((DVec3::new(x.x, sy * x.y, sz * x.z), radius));
+        }
+    }
+    out
 }
 
 /// Remove ablated particles (see [`ABLATION_ENERGY_J_KG`]); returns their

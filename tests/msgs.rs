@@ -26,6 +26,12 @@ fn ros_to_format(t: &str) -> Format {
     if let Some(inner) = t.strip_suffix("[]") {
         return Format::Seq(Box::new(ros_to_format(inner)));
     }
+    if let Some((inner, n)) = t.strip_suffix(']').and_then(|x| x.split_once('[')) {
+        return Format::TupleArray {
+            content: Box::new(ros_to_format(inner)),
+            size: n.parse().unwrap(),
+        };
+    }
     match t {
         "float64" => Format::F64,
         "float32" => Format::F32,
@@ -58,6 +64,9 @@ fn registry() -> Registry {
         SettingStatistics,
         FireTrigger,
         Clock,
+        Image,
+        CameraInfo,
+        RegionOfInterest,
         FireRequest,
         FireResponse
     );

@@ -3,6 +3,7 @@
 //! The ROS 2 nodes (`ros`) are thin adapters over these.
 
 pub mod attenuator;
+pub mod camera;
 pub mod droplet_generator;
 pub mod laser;
 pub mod sequencer;

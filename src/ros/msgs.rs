@@ -165,6 +165,67 @@ pub struct Clock {
     pub clock: Time,
 }
 
+/// `sensor_msgs/Image`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Image {
+    /// Header.
+    pub header: Header,
+    /// Rows.
+    pub height: u32,
+    /// Columns.
+    pub width: u32,
+    /// Pixel encoding, e.g. `mono8`.
+    pub encoding: String,
+    /// Byte order of multi-byte pixels.
+    pub is_bigendian: u8,
+    /// Bytes per row.
+    pub step: u32,
+    /// Pixels, row-major.
+    pub data: Vec<u8>,
+}
+
+/// `sensor_msgs/RegionOfInterest`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RegionOfInterest {
+    /// Left column.
+    pub x_offset: u32,
+    /// Top row.
+    pub y_offset: u32,
+    /// Rows.
+    pub height: u32,
+    /// Columns.
+    pub width: u32,
+    /// Rectify the region.
+    pub do_rectify: bool,
+}
+
+/// `sensor_msgs/CameraInfo`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct CameraInfo {
+    /// Header.
+    pub header: Header,
+    /// Rows.
+    pub height: u32,
+    /// Columns.
+    pub width: u32,
+    /// Distortion model name.
+    pub distortion_model: String,
+    /// Distortion coefficients.
+    pub d: Vec<f64>,
+    /// Intrinsics, row-major 3×3.
+    pub k: [f64; 9],
+    /// Rectification, row-major 3×3.
+    pub r: [f64; 9],
+    /// Projection, row-major 3×4.
+    pub p: [f64; 12],
+    /// Binning.
+    pub binning_x: u32,
+    /// Binning.
+    pub binning_y: u32,
+    /// Region of interest.
+    pub roi: RegionOfInterest,
+}
+
 /// `droplet_rig_msgs/srv/Fire` request.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FireRequest {
@@ -187,6 +248,9 @@ macro_rules! ros_message {
     ($($t:ty),*) => { $( impl ros2_client::Message for $t {} )* };
 }
 ros_message!(
+    Image,
+    CameraInfo,
+    RegionOfInterest,
     Time,
     Header,
     Droplet,

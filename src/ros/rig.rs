@@ -16,6 +16,7 @@
 
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use super::msgs::*;
+use crate::rig::camera::{CameraSettings, silhouette};
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
 use crate::rig::sequencer::{ScanPlan, Sequencer};
@@ -59,6 +60,8 @@ pub struct RigOptions {
     pub sequencer: Option<ScanPlan>,
     /// Pace droplet arrivals to wall time.
     pub wall_clock: bool,
+    /// Cameras.
+    pub cameras: Vec<CameraSettings>,
 }
 
 impl RigOptions {
@@ -81,6 +84,7 @@ impl RigOptions {
             droplet_generator: cfg.droplet_generator.clone(),
             sequencer: cfg.sequencer.clone(),
             wall_clock: l.clock == ClockMode::Wall,
+            cameras: vec![CameraSettings::side(), CameraSettings::rear()],
         }
     }
 }
@@ -103,6 +107,7 @@ impl Default for RigOptions {
             droplet_generator: DropletGeneratorSettings::default(),
             sequencer: None,
             wall_clock: false,
+            cameras: vec![CameraSettings::side(), CameraSettings::rear()],
         }
     }
 }
@@ -138,6 +143,7 @@ struct Outputs {
     status: Publisher<TargetStatus>,
     clock: Publisher<Clock>,
     statistics: Publisher<SettingStatistics>,
+    cameras: Vec<(CameraSettings, Publisher<Image>, Publisher<CameraInfo>)>,
 }
 
 fn publisher<M: ros2_client::Message>(
@@ -261,6 +267,7 @@ fn process(
                     density_kg_m3: p.density_kg_m3.clone(),
                 });
             }
+            publish_images(out, t, &r);
             let _ = out.status.publish(status("done", 1.0, String::new()));
             Some((r.front_transverse_m_s, r.rear_longitudinal_m_s))
         }
@@ -268,6 +275,40 @@ fn process(
             let _ = out.status.publish(status("failed", last, e.to_string()));
             None
         }
+    }
+}
+
+/// Each camera's silhouette of the shot's last simulated state, stamped at
+/// the pulse time plus the camera delay, capped at the simulated window.
+fn publish_images(out: &Outputs, t_pulse: f64, r: &crate::shot::ShotResult) {
+    for (cam, image_pub, info_pub) in &out.cameras {
+        let stamp = t_pulse + cam.delay_s.min(r.t_end_experiment_s);
+        let frame = format!("{}_silhouette", cam.name);
+        let _ = image_pub.publish(Image {
+            header: header(stamp, &frame),
+            height: cam.height,
+            width: cam.width,
+            encoding: "mono8".into(),
+            is_bigendian: 0,
+            step: cam.width,
+            data: silhouette(cam, &r.final_state),
+        });
+        let k = cam.intrinsics();
+        let _ = info_pub.publish(CameraInfo {
+            header: header(stamp, &frame),
+            height: cam.height,
+            width: cam.width,
+            distortion_model: "plumb_bob".into(),
+            d: vec![0.0; 5],
+            k,
+            r: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            p: [
+                k[0], 0.0, k[2], 0.0, 0.0, k[4], k[5], 0.0, 0.0, 0.0, 1.0, 0.0,
+            ],
+            binning_x: 0,
+            binning_y: 0,
+            roi: RegionOfInterest::default(),
+        });
     }
 }
 
@@ -318,6 +359,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         node("clock")?,
         node("sequencer")?,
     );
+    let mut cameras_node = node("cameras")?;
     let pkg = "droplet_rig_msgs";
     let out = Outputs {
         droplet: publisher(
@@ -352,6 +394,28 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
             "statistics",
             (pkg, "SettingStatistics"),
         )?,
+        cameras: opts
+            .cameras
+            .iter()
+            .map(|c| -> Result<_> {
+                let ns_cam = format!("{ns}/camera/{}", c.name);
+                Ok((
+                    c.clone(),
+                    publisher(
+                        &mut cameras_node,
+                        &ns_cam,
+                        "image_raw",
+                        ("sensor_msgs", "Image"),
+                    )?,
+                    publisher(
+                        &mut cameras_node,
+                        &ns_cam,
+                        "camera_info",
+                        ("sensor_msgs", "CameraInfo"),
+                    )?,
+                ))
+            })
+            .collect::<Result<Vec<_>>>()?,
     };
     let trigger_topic = laser_node.create_topic(
         &Name::new(&sub("laser"), "trigger")?,
@@ -372,6 +436,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         &mut target_node,
         &mut clock_node,
         &mut sequencer_node,
+        &mut cameras_node,
     ] {
         spin(n)?;
     }

@@ -65,6 +65,17 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
 
 
 @dataclass
+class Image(IdlStruct, typename="sensor_msgs::msg::dds_::Image_"):
+    header: Header
+    height: uint32
+    width: uint32
+    encoding: str
+    is_bigendian: uint8
+    step: uint32
+    data: sequence[uint8]
+
+
+@dataclass
 class SettingStatistics(IdlStruct, typename="droplet_rig_msgs::msg::dds_::SettingStatistics_"):
     header: Header
     energy_j: float64
@@ -162,6 +173,7 @@ def main():
     trig = DataWriter(dp, Topic(dp, "rt/rig/laser/trigger", FireTrigger, qos=qos), qos=qos)
     pulses = DataReader(dp, Topic(dp, "rt/rig/laser/pulse", LaserPulse, qos=qos), qos=qos)
     shells = DataReader(dp, Topic(dp, "rt/rig/target/shells", ShellVelocities, qos=qos), qos=qos)
+    images = DataReader(dp, Topic(dp, "rt/rig/camera/side/image_raw", Image, qos=qos), qos=qos)
     sqos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(1024))
     req = DataWriter(dp, Topic(dp, "rq/rig/laser/fireRequest", FireRequest, qos=sqos), qos=sqos)
     rep = DataReader(dp, Topic(dp, "rr/rig/laser/fireReply", FireResponse, qos=sqos), qos=sqos)
@@ -213,6 +225,14 @@ def main():
         fail("no ShellVelocities for the topic-triggered shot")
     if not all(math.isfinite(v) for v in (sv.front_transverse_m_s, sv.rear_longitudinal_m_s)):
         fail("non-finite shell velocities")
+    img = wait_for(images, lambda s: True, 30)
+    if img is None:
+        fail("no side-camera Image for the shot")
+    data = bytes(img.data)
+    dark = sum(1 for b in data if b == 0)
+    if img.encoding != "mono8" or img.step != img.width or len(data) != img.width * img.height or not (0 < dark < len(data)):
+        fail("bad Image", encoding=img.encoding, width=img.width, height=img.height, n=len(data), dark=dark)
+    result["image"] = {"frame_id": img.header.frame_id, "width": img.width, "height": img.height, "dark_fraction": dark / len(data)}
     result["topic_shot"] = {"shot_id": p.shot_id, "energy_j": p.energy_j, "intensity_w_m2": p.intensity_w_m2,
                             "front_m_s": sv.front_transverse_m_s, "rear_m_s": sv.rear_longitudinal_m_s}
     # 2. Trigger by service (Cyclone mapping), then an out-of-range request.

@@ -1,0 +1,206 @@
+//! Shadowgraph cameras (plain silhouettes until the shadowgraph issue).
+//!
+//! Geometry (DESIGN.md, seed "Experimental setup"): droplet centre at the
+//! origin, laser along +x (horizontal), fall along −z. The side camera looks
+//! horizontally at 30° to the laser's horizontal projection; the rear camera
+//! looks back along the laser from behind the droplet. Back-lit: a pixel is
+//! dark (0) where any particle's disc covers it, bright (255) elsewhere — a
+//! binary silhouette, labelled `frame_id = "<name>_silhouette"`, not yet the
+//! Beer–Lambert, blur and noise model of the shadowgraph issue. It shows
+//! the simulated state at its last time (the scaled SPH window), not yet the
+//! requested delay.
+
+use super::{RangeError, in_range};
+use glam::DVec3;
+
+/// Which camera.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum View {
+    /// Horizontal, 30° to the laser's horizontal projection.
+    Side,
+    /// Along the laser, from behind.
+    Rear,
+}
+
+/// Camera settings (SI).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraSettings {
+    /// Name (topic `<ns>/camera/<name>/image_raw`).
+    pub name: String,
+    /// View.
+    pub view: View,
+    /// Delay after the pulse (s).
+    pub delay_s: f64,
+    /// Exposure: the back-light pulse (s).
+    pub exposure_s: f64,
+    /// Pixel size at the object (m).
+    pub pixel_m: f64,
+    /// Sensor width and height (pixels).
+    pub width: u32,
+    /// Sensor height (pixels).
+    pub height: u32,
+}
+
+impl CameraSettings {
+    /// The rig's side camera: 30 ns exposure, 0.5 µm pixels at the object, 256×256.
+    pub fn side() -> Self {
+        CameraSettings {
+            name: "side".into(),
+            view: View::Side,
+            delay_s: 1e-6,
+            exposure_s: 30e-9,
+            pixel_m: 0.5e-6,
+            width: 256,
+            height: 256,
+        }
+    }
+    /// The rear camera, same optics.
+    pub fn rear() -> Self {
+        CameraSettings {
+            name: "rear".into(),
+            view: View::Rear,
+            ..CameraSettings::side()
+        }
+    }
+    /// Check the ranges.
+    pub fn validate(&self) -> Result<(), RangeError> {
+        in_range("delay_s", self.delay_s, 0.0, 100e-6, "s")?;
+        in_range("exposure_s", self.exposure_s, 1e-12, 1e-3, "s")?;
+        in_range("pixel_m", self.pixel_m, 1e-8, 1e-4, "m")?;
+        in_range("width", self.width as f64, 8.0, 8192.0, "px")?;
+        in_range("height", self.height as f64, 8.0, 8192.0, "px")?;
+        Ok(())
+    }
+
+    /// Image-plane axes (u to the right, v up) and the viewing direction.
+    fn axes(&self) -> (DVec3, DVec3) {
+        let up = DVec3::Z;
+        let look = match self.view {
+            View::Side => DVec3::new(30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0),
+            View::Rear => DVec3::NEG_X,
+        };
+        (look.cross(up).normalize(), up)
+    }
+
+    /// Pinhole intrinsics K (row-major) for the object-side pixel size:
+    /// f = 1 px per pixel_m at unit distance, centre at the image centre.
+    pub fn intrinsics(&self) -> [f64; 9] {
+        let (cx, cy) = (0.5 * self.width as f64, 0.5 * self.height as f64);
+        [
+            1.0 / self.pixel_m,
+            0.0,
+            cx,
+            0.0,
+            1.0 / self.pixel_m,
+            cy,
+            0.0,
+            0.0,
+            1.0,
+        ]
+    }
+}
+
+/// A mono8 silhouette, row-major from the top row.
+pub fn silhouette(cam: &CameraSettings, particles: &[(DVec3, f64)]) -> Vec<u8> {
+    let (w, h) = (cam.width as usize, cam.height as usize);
+    let mut img = vec![255u8; w * h];
+    let (u_axis, v_axis) = cam.axes();
+    let px = cam.pixel_m;
+    for &(x, radius) in particles {
+        let (u, v) = (
+            x.dot(u_axis) / px + 0.5 * w as f64,
+            0.5 * h as f64 - x.dot(v_axis) / px,
+        );
+        let r = (radius / px).max(0.5);
+        let (u0, u1) = (
+            (u - r).floor().max(0.0) as usize,
+            ((u + r).ceil() as usize).min(w),
+        );
+        let (v0, v1) = (
+            (v - r).floor().max(0.0) as usize,
+            ((v + r).ceil() as usize).min(h),
+        );
+        for row in v0..v1 {
+            for col in u0..u1 {
+                let (du, dv) = (col as f64 + 0.5 - u, row as f64 + 0.5 - v);
+                if du * du + dv * dv <= r * r {
+                    img[row * w + col] = 0;
+                }
+            }
+        }
+    }
+    img
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A sphere of radius 24.5 um made of small discs projects to a dark
+    /// disc of the same radius in both views.
+    #[test]
+    fn a_sphere_projects_to_a_disc_of_its_radius() {
+        let mut pts = Vec::new();
+        let r = 24.5e-6;
+        let n = 60;
+        for i in -n..=n {
+            for j in -n..=n {
+                for k in -n..=n {
+                    let x = DVec3::new(i as f64, j as f64, k as f64) * (r / n as f64);
+                    if x.length() <= r {
+                        pts.push((x, 0.6 * r / n as f64));
+                    }
+                }
+            }
+        }
+        for cam in [CameraSettings::side(), CameraSettings::rear()] {
+            let img = silhouette(&cam, &pts);
+            let dark = img.iter().filter(|p| **p == 0).count() as f64 * cam.pixel_m * cam.pixel_m;
+            let area = std::f64::consts::PI * r * r;
+            assert!(
+                (dark - area).abs() / area < 0.05,
+                "{:?}: {dark:e} vs {area:e}",
+                cam.view
+            );
+            // Centred: the central pixel is dark, the corners are bright.
+            assert_eq!(
+                img[(cam.height as usize / 2) * cam.width as usize + cam.width as usize / 2],
+                0
+            );
+            assert_eq!(img[0], 255);
+        }
+    }
+
+    #[test]
+    fn side_view_sees_the_laser_axis_foreshortened() {
+        // A thin rod along the laser axis, 40 um long: the rear camera sees
+        // a dot, the side camera (30° off the axis) a bar 40 sin 30° = 20 um.
+        let rod: Vec<(DVec3, f64)> = (0..=80)
+            .map(|k| (DVec3::new(-20e-6 + k as f64 * 0.5e-6, 0.0, 0.0), 0.5e-6))
+            .collect();
+        let width_of = |cam: &CameraSettings| {
+            let img = silhouette(cam, &rod);
+            let row = cam.height as usize / 2;
+            img[row * cam.width as usize..(row + 1) * cam.width as usize]
+                .iter()
+                .filter(|p| **p == 0)
+                .count() as f64
+                * cam.pixel_m
+        };
+        let side = width_of(&CameraSettings::side());
+        let rear = width_of(&CameraSettings::rear());
+        // The side camera looks 30° off the axis: the rod spans 40 um * sin(30°) = 20 um (+ its thickness).
+        assert!((side - 20e-6).abs() < 2.5e-6, "{side:e}");
+        assert!(rear < 3e-6, "{rear:e}");
+        assert!(
+            CameraSettings {
+                delay_s: -1.0,
+                ..CameraSettings::side()
+            }
+            .validate()
+            .is_err()
+        );
+    }
+}
