@@ -107,6 +107,11 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     assert_eq!(v["topic_shot"]["shot_id"], 1);
     assert_eq!(v["service_shot"]["shot_id"], 2);
     assert!(v["refusal"].as_str().unwrap().contains("[8e-5, 1.66e-3] J"));
+    assert!(
+        v["topic_refusal"].as_str().unwrap().contains("got -1e0"),
+        "{}",
+        v["topic_refusal"]
+    );
     assert_eq!(v["image"]["frame_id"], "side_silhouette");
     let dark = v["image"]["dark_fraction"].as_f64().unwrap();
     // A 49 um droplet on a 256 x 128 um field: about pi 24.5^2 / 128^2 = 11 % dark.

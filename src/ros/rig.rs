@@ -423,6 +423,13 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         &qos(),
     )?;
     let triggers = laser_node.create_subscription::<FireTrigger>(&trigger_topic, None)?;
+    // Refusals of topic triggers (which have no reply) go to the status topic.
+    let refusals: Publisher<TargetStatus> = publisher(
+        &mut laser_node,
+        &sub("target"),
+        "status",
+        (pkg, "TargetStatus"),
+    )?;
     let server = laser_node.create_server::<FireRequest, FireResponse>(
         opts.service_mapping,
         &Name::new(&sub("laser"), "fire")?,
@@ -499,9 +506,19 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         let mut idle = true;
         while let Ok(Some((t, _))) = triggers.take() {
             idle = false;
-            // A topic has no answer: refusals are dropped, accepted triggers get the next shot id.
-            if enqueue(&queue, t.energy_j).is_ok() {
-                next_shot_id += 1;
+            // A topic has no answer: accepted triggers get the next shot id,
+            // refusals are reported on the status topic with the reason.
+            match enqueue(&queue, t.energy_j) {
+                Ok(()) => next_shot_id += 1,
+                Err(m) => {
+                    let _ = refusals.publish(TargetStatus {
+                        header: header(0.0, "laser"),
+                        shot_id: 0,
+                        state: "refused".into(),
+                        progress: 0.0,
+                        message: m,
+                    });
+                }
             }
         }
         while let Ok(Some((id, req))) = server.receive_request() {

@@ -65,6 +65,15 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
 
 
 @dataclass
+class TargetStatus(IdlStruct, typename="droplet_rig_msgs::msg::dds_::TargetStatus_"):
+    header: Header
+    shot_id: uint64
+    state: str
+    progress: float64
+    message: str
+
+
+@dataclass
 class Image(IdlStruct, typename="sensor_msgs::msg::dds_::Image_"):
     header: Header
     height: uint32
@@ -249,6 +258,14 @@ def main():
     if bad is None or bad.accepted or "energy_j" not in bad.message or "1.66e-3" not in bad.message:
         fail("out-of-range request not refused with the range", reply=str(bad))
     result["service_shot"] = {"shot_id": r.shot_id, "energy_j": p2.energy_j}
+    # A topic trigger out of range is reported on the status topic.
+    status = DataReader(dp, Topic(dp, "rt/rig/target/status", TargetStatus, qos=qos), qos=qos)
+    time.sleep(0.5)
+    trig.write(FireTrigger(energy_j=-1.0))
+    ref = wait_for(status, lambda s: s.state == "refused", 20)
+    if ref is None or "energy_j" not in ref.message:
+        fail("out-of-range topic trigger not reported", status=str(ref))
+    result["topic_refusal"] = ref.message
     result["refusal"] = bad.message
     # 3. What `ros2 node list` reads: ros_discovery_info (transient local).
     # Topic and type names are already proven: the samples above only
