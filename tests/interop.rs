@@ -112,6 +112,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         "{}",
         v["topic_refusal"]
     );
+    assert_eq!(v["parameter_service"], "rr/rig/laser/get_parametersReply");
     assert_eq!(v["image"]["frame_id"], "side_silhouette");
     let dark = v["image"]["dark_fraction"].as_f64().unwrap();
     // A 49 um droplet on a 256 x 128 um field: about pi 24.5^2 / 128^2 = 11 % dark.

@@ -108,6 +108,13 @@ impl DropletGenerator {
         &self.settings
     }
 
+    /// Replace the settings (validated); the stream keeps its position.
+    pub fn set_settings(&mut self, settings: DropletGeneratorSettings) -> Result<(), RangeError> {
+        settings.validate()?;
+        self.settings = settings;
+        Ok(())
+    }
+
     /// Time of the sync pulse of droplet k (s): its arrival at the focus.
     pub fn sync_time_s(&self, k: u64) -> f64 {
         self.settings.phase_s + k as f64 / self.settings.frequency_hz

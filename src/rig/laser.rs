@@ -118,6 +118,13 @@ impl Laser {
         &self.settings
     }
 
+    /// Replace the settings (validated); the attenuator keeps its angle.
+    pub fn set_settings(&mut self, settings: LaserSettings) -> Result<(), RangeError> {
+        settings.validate()?;
+        self.settings = settings;
+        Ok(())
+    }
+
     /// The attenuator.
     pub fn attenuator(&self) -> Attenuator {
         self.attenuator

@@ -5,4 +5,5 @@
 
 pub mod launch_config;
 pub mod msgs;
+pub mod parameters;
 pub mod rig;

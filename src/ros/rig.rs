@@ -16,6 +16,7 @@
 
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use super::msgs::*;
+use super::parameters::{declared, with_parameter};
 use crate::rig::camera::{CameraSettings, silhouette};
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
@@ -183,7 +184,7 @@ fn process(
     energy_j: f64,
     wall_start: std::time::Instant,
 ) -> Option<(f64, f64)> {
-    let (droplet, pulse) = {
+    let (droplet, pulse, laser_settings) = {
         let mut b = bench.lock().expect("bench lock");
         let t = b.time_s;
         let d = b.generator.next_droplet_after(t);
@@ -194,7 +195,7 @@ fn process(
         let p = b.laser.fire_on(&d).expect("armed");
         b.time_s = d.arrival_time_s;
         let _ = shot_id;
-        (d, p)
+        (d, p, b.laser.settings().clone())
     };
     let t = droplet.arrival_time_s;
     if opts.wall_clock {
@@ -213,7 +214,7 @@ fn process(
         offset_x_m: droplet.offset_m.0,
         offset_y_m: droplet.offset_m.1,
     });
-    let s = &opts.laser;
+    let s = &laser_settings;
     let _ = out.pulse.publish(LaserPulse {
         header: header(t, "focus"),
         shot_id: pulse.shot_id,
@@ -276,6 +277,54 @@ fn process(
             None
         }
     }
+}
+
+/// The laser node's options: its settings as live parameters, checked
+/// against the laser's ranges and applied to the running instrument.
+fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+    let mut o = NodeOptions::new();
+    for (name, value) in declared(&opts.laser) {
+        o = o.declare_parameter(&name, value);
+    }
+    let (b1, b2) = (bench.clone(), bench.clone());
+    o.parameter_validator(Box::new(move |name, value| {
+        let b = b1.lock().map_err(|_| "rig stopped".to_string())?;
+        with_parameter(b.laser.settings(), name, value, LaserSettings::validate).map(|_| ())
+    }))
+    .parameter_set_action(Box::new(move |name, value| {
+        let mut b = b2.lock().map_err(|_| "rig stopped".to_string())?;
+        let new = with_parameter(b.laser.settings(), name, value, LaserSettings::validate)?;
+        b.laser.set_settings(new).map_err(|e| e.to_string())
+    }))
+}
+
+/// The droplet generator node's options: its settings as live parameters.
+fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+    let mut o = NodeOptions::new();
+    for (name, value) in declared(&opts.droplet_generator) {
+        o = o.declare_parameter(&name, value);
+    }
+    let (b1, b2) = (bench.clone(), bench.clone());
+    o.parameter_validator(Box::new(move |name, value| {
+        let b = b1.lock().map_err(|_| "rig stopped".to_string())?;
+        with_parameter(
+            b.generator.settings(),
+            name,
+            value,
+            DropletGeneratorSettings::validate,
+        )
+        .map(|_| ())
+    }))
+    .parameter_set_action(Box::new(move |name, value| {
+        let mut b = b2.lock().map_err(|_| "rig stopped".to_string())?;
+        let new = with_parameter(
+            b.generator.settings(),
+            name,
+            value,
+            DropletGeneratorSettings::validate,
+        )?;
+        b.generator.set_settings(new).map_err(|e| e.to_string())
+    }))
 }
 
 /// Each camera's silhouette of the shot's last simulated state, stamped at
@@ -352,9 +401,17 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         )
         .map_err(anyhow::Error::from)
     };
+    let bench = Arc::new(Mutex::new(Bench {
+        generator: DropletGenerator::new(opts.droplet_generator.clone(), opts.seed)?,
+        laser: Laser::new(opts.laser.clone(), opts.seed.wrapping_add(1))?,
+        time_s: 0.0,
+    }));
     let (mut laser_node, mut generator_node, mut target_node, mut clock_node, mut sequencer_node) = (
-        node("laser")?,
-        node("droplet_generator")?,
+        ctx.new_node(NodeName::new(ns, "laser")?, laser_parameters(&opts, &bench))?,
+        ctx.new_node(
+            NodeName::new(ns, "droplet_generator")?,
+            generator_parameters(&opts, &bench),
+        )?,
         node("target")?,
         node("clock")?,
         node("sequencer")?,
@@ -447,11 +504,6 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     ] {
         spin(n)?;
     }
-    let bench = Arc::new(Mutex::new(Bench {
-        generator: DropletGenerator::new(opts.droplet_generator.clone(), opts.seed)?,
-        laser: Laser::new(opts.laser.clone(), opts.seed.wrapping_add(1))?,
-        time_s: 0.0,
-    }));
     let (queue, jobs) = sync_channel::<Job>(opts.queue_capacity);
     let mut sequencer = match &opts.sequencer {
         Some(plan) => Some(Sequencer::new(plan.clone())?),

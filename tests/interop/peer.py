@@ -74,6 +74,25 @@ class TargetStatus(IdlStruct, typename="droplet_rig_msgs::msg::dds_::TargetStatu
 
 
 @dataclass
+class ParameterValue(IdlStruct, typename="rcl_interfaces::msg::dds_::ParameterValue_"):
+    type: uint8
+    bool_value: bool
+    integer_value: int64
+    double_value: float64
+    string_value: str
+    byte_array_value: sequence[uint8]
+    bool_array_value: sequence[bool]
+    integer_array_value: sequence[int64]
+    double_array_value: sequence[float64]
+    string_array_value: sequence[str]
+
+
+@dataclass
+class GetParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_::GetParameters_Response_"):
+    values: sequence[ParameterValue]
+
+
+@dataclass
 class Image(IdlStruct, typename="sensor_msgs::msg::dds_::Image_"):
     header: Header
     height: uint32
@@ -284,6 +303,14 @@ def main():
     if not want <= names:
         fail("nodes not seen in ros_discovery_info", seen=sorted(names))
     result["nodes"] = sorted(nodes)
+    # The laser's settings are ROS 2 parameters: its get_parameters service answers on this topic.
+    params = DataReader(dp, Topic(dp, "rr/rig/laser/get_parametersReply", GetParametersResponse, qos=sqos), qos=sqos)
+    end = time.time() + 10
+    while time.time() < end and not params.get_matched_publications():
+        time.sleep(0.05)
+    if not params.get_matched_publications():
+        fail("no /rig/laser/get_parameters service")
+    result["parameter_service"] = "rr/rig/laser/get_parametersReply"
     result["topics_matched"] = ["rt/rig/laser/trigger", "rt/rig/laser/pulse", "rt/rig/target/shells",
                                 "rq/rig/laser/fireRequest", "rr/rig/laser/fireReply"]
     time.sleep(0.5)  # linger so the last acks complete (INTEROP.md)

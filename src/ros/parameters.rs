@@ -1,0 +1,136 @@
+//! Instrument settings as live ROS 2 parameters: every numeric field of an
+//! instrument's settings struct is declared as a parameter of its node; a
+//! `ros2 param set` is checked against the instrument's ranges before it is
+//! applied, and a refusal carries the field and the allowed range.
+
+use ros2_client::ParameterValue;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+/// The numeric fields of `settings` as (name, value) parameters.
+pub fn declared<S: Serialize>(settings: &S) -> Vec<(String, ParameterValue)> {
+    let v = serde_json::to_value(settings).expect("settings serialise");
+    v.as_object()
+        .map(|m| {
+            m.iter()
+                .filter_map(|(k, v)| v.as_f64().map(|x| (k.clone(), ParameterValue::Double(x))))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// `settings` with parameter `name` set to `value`, validated by `validate`.
+pub fn with_parameter<S, E>(
+    settings: &S,
+    name: &str,
+    value: &ParameterValue,
+    validate: impl Fn(&S) -> Result<(), E>,
+) -> Result<S, String>
+where
+    S: Serialize + DeserializeOwned,
+    E: std::fmt::Display,
+{
+    let x = match value {
+        ParameterValue::Double(x) => *x,
+        ParameterValue::Integer(i) => *i as f64,
+        other => {
+            return Err(format!(
+                "parameter `{name}` must be a number (got {other:?})"
+            ));
+        }
+    };
+    let mut v = serde_json::to_value(settings).map_err(|e| e.to_string())?;
+    let obj = v.as_object_mut().ok_or("settings are not a struct")?;
+    match obj.get(name) {
+        Some(old) if old.is_number() => {}
+        _ => {
+            return Err(format!(
+                "unknown parameter `{name}`; known: {}",
+                obj.keys().cloned().collect::<Vec<_>>().join(", ")
+            ));
+        }
+    }
+    let num = serde_json::Number::from_f64(x)
+        .ok_or_else(|| format!("parameter `{name}` must be finite (got {x})"))?;
+    obj.insert(name.to_string(), serde_json::Value::Number(num));
+    let new: S = serde_json::from_value(v).map_err(|e| format!("parameter `{name}`: {e}"))?;
+    validate(&new).map_err(|e| e.to_string())?;
+    Ok(new)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rig::droplet_generator::DropletGeneratorSettings;
+    use crate::rig::laser::LaserSettings;
+
+    #[test]
+    fn laser_parameters_are_declared_and_range_checked() {
+        let s = LaserSettings::default();
+        let names: Vec<String> = declared(&s).into_iter().map(|(n, _)| n).collect();
+        assert!(
+            names.contains(&"wavelength_m".to_string())
+                && names.contains(&"energy_jitter_rel".to_string())
+        );
+        let ok = with_parameter(
+            &s,
+            "energy_jitter_rel",
+            &ParameterValue::Double(0.05),
+            LaserSettings::validate,
+        )
+        .unwrap();
+        assert_eq!(ok.energy_jitter_rel, 0.05);
+        let e = with_parameter(
+            &s,
+            "wavelength_m",
+            &ParameterValue::Double(1.064e-6),
+            LaserSettings::validate,
+        )
+        .unwrap_err();
+        assert!(
+            e.contains("wavelength_m") && e.contains("[7.8e-7, 8.2e-7]"),
+            "{e}"
+        );
+        let e = with_parameter(
+            &s,
+            "colour",
+            &ParameterValue::Double(1.0),
+            LaserSettings::validate,
+        )
+        .unwrap_err();
+        assert!(
+            e.contains("unknown parameter") && e.contains("wavelength_m"),
+            "{e}"
+        );
+        let e = with_parameter(
+            &s,
+            "wavelength_m",
+            &ParameterValue::String("red".into()),
+            LaserSettings::validate,
+        )
+        .unwrap_err();
+        assert!(e.contains("must be a number"), "{e}");
+    }
+
+    #[test]
+    fn generator_integer_parameters_are_accepted() {
+        let s = DropletGeneratorSettings::default();
+        let ok = with_parameter(
+            &s,
+            "frequency_hz",
+            &ParameterValue::Integer(20),
+            DropletGeneratorSettings::validate,
+        )
+        .unwrap();
+        assert_eq!(ok.frequency_hz, 20.0);
+        assert!(
+            with_parameter(
+                &s,
+                "frequency_hz",
+                &ParameterValue::Double(0.0),
+                DropletGeneratorSettings::validate
+            )
+            .is_err()
+        );
+    }
+}
