@@ -34,6 +34,19 @@ fn netns_available() -> bool {
         .unwrap_or(false)
 }
 
+/// Run a shell script in a fresh network namespace (only `lo`) where the
+/// machine allows it, else directly (both DDS sides are loopback-only anyway).
+fn run_isolated(script: &str) -> std::process::Output {
+    if netns_available() {
+        Command::new("unshare")
+            .args(["-n", "sh", "-c", script])
+            .output()
+            .unwrap()
+    } else {
+        Command::new("sh").args(["-c", script]).output().unwrap()
+    }
+}
+
 #[test]
 fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     ensure_cyclonedds();
@@ -51,14 +64,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         log = log.display(),
         peer = peer.display()
     );
-    let out = if netns_available() {
-        Command::new("unshare")
-            .args(["-n", "sh", "-c", &script])
-            .output()
-            .unwrap()
-    } else {
-        Command::new("sh").args(["-c", &script]).output().unwrap()
-    };
+    let out = run_isolated(&script);
     let stdout = String::from_utf8_lossy(&out.stdout);
     let rig_log = std::fs::read_to_string(&log).unwrap_or_default();
     assert!(
@@ -155,14 +161,7 @@ fn launch_config_scan_publishes_setting_statistics() {
         cfg = cfg.display(),
         out = dir.join("peer.out").display()
     );
-    let out = if netns_available() {
-        Command::new("unshare")
-            .args(["-n", "sh", "-c", &script])
-            .output()
-            .unwrap()
-    } else {
-        Command::new("sh").args(["-c", &script]).output().unwrap()
-    };
+    let out = run_isolated(&script);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         out.status.success(),

@@ -279,52 +279,55 @@ fn process(
     }
 }
 
-/// The laser node's options: its settings as live parameters, checked
-/// against the laser's ranges and applied to the running instrument.
-fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+/// Node options that declare every numeric field of an instrument's
+/// settings as a live parameter, check a new value against the
+/// instrument's ranges (`validate`) and apply it to the running instrument.
+fn parameter_options<S>(
+    initial: &S,
+    bench: &Arc<Mutex<Bench>>,
+    get: fn(&Bench) -> &S,
+    set: fn(&mut Bench, S) -> Result<(), crate::rig::RangeError>,
+    validate: fn(&S) -> Result<(), crate::rig::RangeError>,
+) -> NodeOptions
+where
+    S: serde::Serialize + serde::de::DeserializeOwned + 'static,
+{
     let mut o = NodeOptions::new();
-    for (name, value) in declared(&opts.laser) {
+    for (name, value) in declared(initial) {
         o = o.declare_parameter(&name, value);
     }
     let (b1, b2) = (bench.clone(), bench.clone());
     o.parameter_validator(Box::new(move |name, value| {
         let b = b1.lock().map_err(|_| "rig stopped".to_string())?;
-        with_parameter(b.laser.settings(), name, value, LaserSettings::validate).map(|_| ())
+        with_parameter(get(&b), name, value, validate).map(|_| ())
     }))
     .parameter_set_action(Box::new(move |name, value| {
         let mut b = b2.lock().map_err(|_| "rig stopped".to_string())?;
-        let new = with_parameter(b.laser.settings(), name, value, LaserSettings::validate)?;
-        b.laser.set_settings(new).map_err(|e| e.to_string())
+        let new = with_parameter(get(&b), name, value, validate)?;
+        set(&mut b, new).map_err(|e| e.to_string())
     }))
 }
 
-/// The droplet generator node's options: its settings as live parameters.
+/// The laser node's options (its settings as live parameters).
+fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+    parameter_options(
+        &opts.laser,
+        bench,
+        |b| b.laser.settings(),
+        |b, s| b.laser.set_settings(s),
+        LaserSettings::validate,
+    )
+}
+
+/// The droplet generator node's options (its settings as live parameters).
 fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
-    let mut o = NodeOptions::new();
-    for (name, value) in declared(&opts.droplet_generator) {
-        o = o.declare_parameter(&name, value);
-    }
-    let (b1, b2) = (bench.clone(), bench.clone());
-    o.parameter_validator(Box::new(move |name, value| {
-        let b = b1.lock().map_err(|_| "rig stopped".to_string())?;
-        with_parameter(
-            b.generator.settings(),
-            name,
-            value,
-            DropletGeneratorSettings::validate,
-        )
-        .map(|_| ())
-    }))
-    .parameter_set_action(Box::new(move |name, value| {
-        let mut b = b2.lock().map_err(|_| "rig stopped".to_string())?;
-        let new = with_parameter(
-            b.generator.settings(),
-            name,
-            value,
-            DropletGeneratorSettings::validate,
-        )?;
-        b.generator.set_settings(new).map_err(|e| e.to_string())
-    }))
+    parameter_options(
+        &opts.droplet_generator,
+        bench,
+        |b| b.generator.settings(),
+        |b, s| b.generator.set_settings(s),
+        DropletGeneratorSettings::validate,
+    )
 }
 
 /// Each camera's silhouette of the shot's last simulated state, stamped at
