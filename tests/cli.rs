@@ -7,6 +7,23 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_droplet-rig"))
 }
 
+/// Run the binary with `args`; it must succeed.
+fn run_ok(args: &[&str]) -> std::process::Output {
+    let st = bin().args(args).output().unwrap();
+    assert!(
+        st.status.success(),
+        "{:?}: {}",
+        args,
+        String::from_utf8_lossy(&st.stderr)
+    );
+    st
+}
+
+/// Parse a JSON file.
+fn read_json(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("droplet-rig-test-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -42,22 +59,13 @@ fn sim_writes_summary_and_particle_csvs() {
     let scene = dir.join("scene.yaml");
     std::fs::write(&scene, SMALL_SCENE).unwrap();
     let out = dir.join("out");
-    let st = bin()
-        .args([
-            "sim",
-            scene.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    run_ok(&[
+        "sim",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let summary = read_json(&out.join("summary.json"));
     assert_eq!(summary["particles"], 40);
     assert!(summary["steps"].as_u64().unwrap() > 10);
     assert!((summary["t_end_s"].as_f64().unwrap() - 1e-9).abs() < 1e-21);
@@ -221,25 +229,16 @@ fn every_shipped_scene_parses_and_builds() {
 fn shot_writes_shot_json_and_profiles() {
     let dir = tmp("shot");
     let out = dir.join("out");
-    let st = bin()
-        .args([
-            "shot",
-            "--fidelity",
-            "preview",
-            "--end-t-star",
-            "1.0",
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
-    let shot: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("shot.json")).unwrap()).unwrap();
+    run_ok(&[
+        "shot",
+        "--fidelity",
+        "preview",
+        "--end-t-star",
+        "1.0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let shot = read_json(&out.join("shot.json"));
     for key in [
         "front_transverse_m_s",
         "rear_longitudinal_m_s",
