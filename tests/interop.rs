@@ -138,7 +138,8 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
 }
 
 /// A launch config with a sequencer drives the rig by itself and publishes
-/// one SettingStatistics per setting (here 2 energies x 1 delay x 3 shots).
+/// one SettingStatistics per setting (here 2 energies x 1 delay x 3 shots),
+/// on the topic its `remap` names.
 #[test]
 fn launch_config_scan_publishes_setting_statistics() {
     ensure_cyclonedds();
@@ -150,12 +151,12 @@ fn launch_config_scan_publishes_setting_statistics() {
     let cfg = dir.join("scan.yaml");
     std::fs::write(
         &cfg,
-        "launch: {fidelity: preview, end_t_star: 0.3, domain_id: 43}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.5e-3, 1.0e-3], delays_s: [1.0e-6], repetitions: 3}\n",
+        "launch: {fidelity: preview, end_t_star: 0.3, domain_id: 43, remap: {/rig/sequencer/statistics: /lab/scan_statistics}}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.5e-3, 1.0e-3], delays_s: [1.0e-6], repetitions: 3}\n",
     )
     .unwrap();
     // The peer subscribes first; the rig starts its scan a moment later.
     let script = format!(
-        "ip link set lo up 2>/dev/null; ROS_DOMAIN_ID=43 timeout 100 python3 {peer} scan 2 > {out} & P=$!; sleep 2; \
+        "ip link set lo up 2>/dev/null; ROS_DOMAIN_ID=43 timeout 100 python3 {peer} scan 2 rt/lab/scan_statistics > {out} & P=$!; sleep 2; \
          {rig} launch {cfg} --duration-s 95 > /dev/null 2>&1 & RIG=$!; wait $P; S=$?; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; cat {out}; exit $S",
         peer = peer.display(),
         cfg = cfg.display(),

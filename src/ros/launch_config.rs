@@ -14,6 +14,7 @@
 //!   queue_capacity: 8        # triggers that may wait
 //!   seed: 1
 //!   record: []               # topics to record (MCAP, a later issue)
+//!   remap: {/rig/laser/pulse: /lab/laser/pulse}   # full name -> full name
 //! /rig/laser:
 //!   ros__parameters: {head_energy_j: 1.66e-3, energy_jitter_rel: 0.03, ...}
 //! /rig/droplet_generator:
@@ -73,6 +74,8 @@ pub struct LaunchSettings {
     pub seed: u64,
     /// Topics to record (used by the recording issue).
     pub record: Vec<String>,
+    /// Topic and service remaps, full name → full name.
+    pub remap: BTreeMap<String, String>,
 }
 
 impl Default for LaunchSettings {
@@ -88,6 +91,7 @@ impl Default for LaunchSettings {
             queue_capacity: 8,
             seed: 1,
             record: Vec::new(),
+            remap: BTreeMap::new(),
         }
     }
 }
@@ -177,6 +181,14 @@ impl LaunchConfig {
                 format!("must be in (0, 50] (got {})", l.end_t_star),
             ));
         }
+        for (from, to) in &l.remap {
+            if !from.starts_with('/') || !to.starts_with('/') || to.ends_with('/') {
+                return Err(err(
+                    format!("launch.remap.{from}"),
+                    format!("names must be absolute ROS names (got {from:?} -> {to:?})"),
+                ));
+            }
+        }
         if !(1..=10_000).contains(&l.queue_capacity) {
             return Err(err(
                 "launch.queue_capacity",
@@ -240,6 +252,8 @@ mod tests {
             e.contains("/rig/camera9") && e.contains("unknown node"),
             "{e}"
         );
+        let e = LaunchConfig::from_yaml("launch: {remap: {/rig/laser/pulse: relative/name}}\n").unwrap_err();
+        assert!(e.contains("launch.remap./rig/laser/pulse") && e.contains("absolute"), "{e}");
         let e = LaunchConfig::from_yaml("launch: {clock: lunar}\n").unwrap_err();
         assert!(e.contains("launch") && e.contains("lunar"), "{e}");
         let e = LaunchConfig::from_yaml("/rig/sequencer:\n  ros__parameters: {energies_j: [5.0e-3], delays_s: [1.0e-6], repetitions: 10}\n").unwrap_err();

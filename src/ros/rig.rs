@@ -63,6 +63,8 @@ pub struct RigOptions {
     pub wall_clock: bool,
     /// Cameras.
     pub cameras: Vec<CameraSettings>,
+    /// Topic and service remaps (full name → full name).
+    pub remaps: Remaps,
 }
 
 impl RigOptions {
@@ -86,6 +88,7 @@ impl RigOptions {
             sequencer: cfg.sequencer.clone(),
             wall_clock: l.clock == ClockMode::Wall,
             cameras: vec![CameraSettings::side(), CameraSettings::rear()],
+            remaps: l.remap.clone(),
         }
     }
 }
@@ -109,6 +112,7 @@ impl Default for RigOptions {
             sequencer: None,
             wall_clock: false,
             cameras: vec![CameraSettings::side(), CameraSettings::rear()],
+            remaps: Remaps::new(),
         }
     }
 }
@@ -147,14 +151,32 @@ struct Outputs {
     cameras: Vec<(CameraSettings, Publisher<Image>, Publisher<CameraInfo>)>,
 }
 
+/// Topic and service remaps: full name → full name.
+pub type Remaps = std::collections::BTreeMap<String, String>;
+
+/// The ROS name `ns/name`, or its remapped replacement.
+fn remapped(remaps: &Remaps, ns: &str, name: &str) -> Result<Name> {
+    let full = format!("{}/{name}", ns.trim_end_matches('/'));
+    match remaps.get(&full) {
+        Some(to) => {
+            let (ns2, base) = to
+                .rsplit_once('/')
+                .ok_or_else(|| anyhow::anyhow!("remap target {to:?} is not an absolute name"))?;
+            Ok(Name::new(if ns2.is_empty() { "/" } else { ns2 }, base)?)
+        }
+        None => Ok(Name::new(ns, name)?),
+    }
+}
+
 fn publisher<M: ros2_client::Message>(
+    remaps: &Remaps,
     node: &mut Node,
     ns: &str,
     name: &str,
     ty: (&str, &str),
 ) -> Result<Publisher<M>> {
     let topic = node.create_topic(
-        &Name::new(ns, name)?,
+        &remapped(remaps, ns, name)?,
         MessageTypeName::new(ty.0, ty.1),
         &qos(),
     )?;
@@ -423,32 +445,49 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     let pkg = "droplet_rig_msgs";
     let out = Outputs {
         droplet: publisher(
+            &opts.remaps,
             &mut generator_node,
             &sub("droplet_generator"),
             "droplet",
             (pkg, "Droplet"),
         )?,
-        pulse: publisher(&mut laser_node, &sub("laser"), "pulse", (pkg, "LaserPulse"))?,
+        pulse: publisher(
+            &opts.remaps,
+            &mut laser_node,
+            &sub("laser"),
+            "pulse",
+            (pkg, "LaserPulse"),
+        )?,
         shells: publisher(
+            &opts.remaps,
             &mut target_node,
             &sub("target"),
             "shells",
             (pkg, "ShellVelocities"),
         )?,
         profile: publisher(
+            &opts.remaps,
             &mut target_node,
             &sub("target"),
             "axial_profile",
             (pkg, "AxialProfile"),
         )?,
         status: publisher(
+            &opts.remaps,
             &mut target_node,
             &sub("target"),
             "status",
             (pkg, "TargetStatus"),
         )?,
-        clock: publisher(&mut clock_node, "/", "clock", ("rosgraph_msgs", "Clock"))?,
+        clock: publisher(
+            &opts.remaps,
+            &mut clock_node,
+            "/",
+            "clock",
+            ("rosgraph_msgs", "Clock"),
+        )?,
         statistics: publisher(
+            &opts.remaps,
             &mut sequencer_node,
             &sub("sequencer"),
             "statistics",
@@ -462,12 +501,14 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
                 Ok((
                     c.clone(),
                     publisher(
+                        &opts.remaps,
                         &mut cameras_node,
                         &ns_cam,
                         "image_raw",
                         ("sensor_msgs", "Image"),
                     )?,
                     publisher(
+                        &opts.remaps,
                         &mut cameras_node,
                         &ns_cam,
                         "camera_info",
@@ -478,13 +519,14 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
             .collect::<Result<Vec<_>>>()?,
     };
     let trigger_topic = laser_node.create_topic(
-        &Name::new(&sub("laser"), "trigger")?,
+        &remapped(&opts.remaps, &sub("laser"), "trigger")?,
         MessageTypeName::new(pkg, "FireTrigger"),
         &qos(),
     )?;
     let triggers = laser_node.create_subscription::<FireTrigger>(&trigger_topic, None)?;
     // Refusals of topic triggers (which have no reply) go to the status topic.
     let refusals: Publisher<TargetStatus> = publisher(
+        &opts.remaps,
         &mut laser_node,
         &sub("target"),
         "status",
@@ -492,7 +534,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     )?;
     let server = laser_node.create_server::<FireRequest, FireResponse>(
         opts.service_mapping,
-        &Name::new(&sub("laser"), "fire")?,
+        &remapped(&opts.remaps, &sub("laser"), "fire")?,
         &ServiceTypeName::new(pkg, "Fire"),
         service_qos(),
         service_qos(),

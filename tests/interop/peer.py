@@ -224,7 +224,8 @@ def main():
         os._exit(0)
     if mode == "scan":
         # A launch config with a sequencer: collect its per-setting statistics.
-        stats = DataReader(dp, Topic(dp, "rt/rig/sequencer/statistics", SettingStatistics, qos=qos), qos=qos)
+        topic = sys.argv[3] if len(sys.argv) > 3 else "rt/rig/sequencer/statistics"
+        stats = DataReader(dp, Topic(dp, topic, SettingStatistics, qos=qos), qos=qos)
         got = []
         end = time.time() + 90
         while len(got) < int(sys.argv[2]) and time.time() < end:
