@@ -28,3 +28,9 @@ launch:
     velocity_m_s: 10.0
     velocity_std_m_s: 0.1
     position_jitter_m: 2.0e-6
+/rig/cameras:
+  ros__parameters:
+    side_delay_s: 1.0e-6
+    side_exposure_s: 3.0e-8
+    rear_delay_s: 1.0e-6
+    rear_exposure_s: 3.0e-8

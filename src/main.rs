@@ -19,6 +19,43 @@ struct Cli {
     command: Command,
 }
 
+/// DDS and shot settings shared by `launch` and `node` (each overrides the file).
+#[derive(clap::Args)]
+struct RigFlags {
+    /// DDS domain id (default: the file, then ROS_DOMAIN_ID, else 0).
+    #[arg(long)]
+    domain_id: Option<u16>,
+    /// Service mapping: enhanced (Fast DDS, the Jazzy default) or cyclone (rmw_cyclonedds).
+    #[arg(long, value_parser = ["enhanced", "cyclone"])]
+    service_mapping: Option<String>,
+    /// Shot resolution (default: the file's, else preview).
+    #[arg(long, value_enum)]
+    fidelity: Option<droplet_rig::shot::Fidelity>,
+    /// Each shot runs to t* = c0 t / R (default: the file's, else 3).
+    #[arg(long)]
+    end_t_star: Option<f64>,
+    /// Stop after this many seconds (default: run until interrupted).
+    #[arg(long)]
+    duration_s: Option<f64>,
+    /// Let DDS discovery use every network interface, not just 127.0.0.1.
+    #[arg(long)]
+    all_networks: bool,
+}
+
+impl RigFlags {
+    fn args<'a>(&'a self, file: Option<&'a std::path::Path>) -> cli::launch::LaunchArgs<'a> {
+        cli::launch::LaunchArgs {
+            file,
+            domain_id: self.domain_id,
+            service_mapping: self.service_mapping.as_deref(),
+            fidelity: self.fidelity,
+            end_t_star: self.end_t_star,
+            duration_s: self.duration_s,
+            all_networks: self.all_networks,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Run a solver scene described in YAML and write summary.json and
@@ -40,29 +77,27 @@ enum Command {
     /// Default: the seed's high-intensity setting (1.66 mJ, 7.3e13 W/cm^2).
     Shot(cli::shot::ShotArgs),
     /// Run the rig on ROS 2 in one process: droplet generator, laser,
-    /// target and clock nodes under /rig, DDS on loopback only unless
-    /// --all-networks. Stops on Ctrl-C or after --duration-s.
+    /// target, cameras, clock and sequencer nodes under /rig, DDS on
+    /// loopback only unless --all-networks. Stops on Ctrl-C or after
+    /// --duration-s.
     Launch {
         /// Launch config (launch_configs/*.yaml, ROS 2 ros__parameters layout).
         file: Option<PathBuf>,
-        /// DDS domain id (default: the file, then ROS_DOMAIN_ID, else 0).
+        #[command(flatten)]
+        rig: RigFlags,
+    },
+    /// Run one instrument as its own ROS 2 process (wall time), talking to
+    /// the other nodes over topics and services; the params file is a
+    /// launch config or a plain ROS 2 parameters file.
+    Node {
+        /// The instrument.
+        #[arg(value_enum)]
+        name: droplet_rig::ros::nodes::NodeKind,
+        /// Parameters (ROS 2 ros__parameters layout, optionally with a `launch:` block).
         #[arg(long)]
-        domain_id: Option<u16>,
-        /// Service mapping: enhanced (Fast DDS, the Jazzy default) or cyclone (rmw_cyclonedds).
-        #[arg(long, value_parser = ["enhanced", "cyclone"])]
-        service_mapping: Option<String>,
-        /// Shot resolution (default: the file's, else preview).
-        #[arg(long, value_enum)]
-        fidelity: Option<droplet_rig::shot::Fidelity>,
-        /// Each shot runs to t* = c0 t / R (default: the file's, else 3).
-        #[arg(long)]
-        end_t_star: Option<f64>,
-        /// Stop after this many seconds (default: run until interrupted).
-        #[arg(long)]
-        duration_s: Option<f64>,
-        /// Let DDS discovery use every network interface, not just 127.0.0.1.
-        #[arg(long)]
-        all_networks: bool,
+        params: Option<PathBuf>,
+        #[command(flatten)]
+        rig: RigFlags,
     },
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
@@ -134,23 +169,10 @@ fn run() -> Result<()> {
             spacing_scale,
         } => cli::sim::run(&scene, &out, spacing_scale),
         Command::Shot(args) => cli::shot::run(args),
-        Command::Launch {
-            file,
-            domain_id,
-            service_mapping,
-            fidelity,
-            end_t_star,
-            duration_s,
-            all_networks,
-        } => cli::launch::run(cli::launch::LaunchArgs {
-            file: file.as_deref(),
-            domain_id,
-            service_mapping: service_mapping.as_deref(),
-            fidelity,
-            end_t_star,
-            duration_s,
-            all_networks,
-        }),
+        Command::Launch { file, rig } => cli::launch::run(rig.args(file.as_deref())),
+        Command::Node { name, params, rig } => {
+            cli::launch::run_one(name, rig.args(params.as_deref()))
+        }
         Command::Validate {
             fidelity,
             intensities_w_cm2,

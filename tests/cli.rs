@@ -177,7 +177,9 @@ fn bad_scenes_are_rejected_naming_field_and_range() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["sim", "shot", "verify", "bench"] {
+    for sub in [
+        "sim", "shot", "verify", "bench", "launch", "node", "validate",
+    ] {
         let o = bin().args([sub, "--help"]).output().unwrap();
         assert!(o.status.success());
         let text = String::from_utf8_lossy(&o.stdout);
@@ -302,4 +304,33 @@ fn shot_rejects_energies_outside_the_laser_range_unless_allowed() {
         .unwrap();
     let e = String::from_utf8_lossy(&st.stderr);
     assert!(!st.status.success() && e.contains("sim_radius_m"), "{e}");
+}
+
+/// `node NAME --params FILE`: a bad params file or a sequencer without a
+/// scan is refused before any DDS traffic, naming the field.
+#[test]
+fn node_refuses_bad_params_naming_the_field() {
+    let dir = tmp("node_params");
+    let bad = dir.join("bad.yaml");
+    std::fs::write(&bad, "/rig/laser:\n  ros__parameters: {duration_s: 1.0}\n").unwrap();
+    let o = bin()
+        .args(["node", "laser", "--params", bad.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(
+        err.contains("/rig/laser.ros__parameters.duration_s") && err.contains("[1e-14, 1e-10]"),
+        "{err}"
+    );
+    let o = bin()
+        .args(["node", "sequencer", "--duration-s", "5"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(
+        err.contains("node sequencer needs a scan") && err.contains("/rig/sequencer"),
+        "{err}"
+    );
 }

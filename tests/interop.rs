@@ -183,3 +183,99 @@ fn launch_config_scan_publishes_setting_statistics() {
         );
     }
 }
+
+/// `droplet-rig node NAME`: five instruments as five processes (five DDS
+/// participants) form a rig that the independent peer cannot tell from the
+/// one-process rig: the same checks pass. Then a sequencer node, given a
+/// plain ROS 2 parameters file, runs its scan through the laser's Fire
+/// service and publishes its statistics.
+#[test]
+fn standalone_nodes_form_a_rig() {
+    ensure_cyclonedds();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let rig = env!("CARGO_BIN_EXE_droplet-rig");
+    let peer = root.join("tests/interop/peer.py");
+    let dir = std::env::temp_dir().join(format!("droplet-rig-nodes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let params = dir.join("sequencer.yaml");
+    std::fs::write(
+        &params,
+        "/rig/sequencer:\n  ros__parameters: {energies_j: [0.6e-3, 1.2e-3], delays_s: [2.0e-6], repetitions: 2}\n",
+    )
+    .unwrap();
+    let node = |name: &str| {
+        format!(
+            "{rig} node {name} --service-mapping cyclone --end-t-star 0.3 --duration-s 150 > {log} 2>&1 & PIDS=\"$PIDS $!\"; ",
+            log = dir.join(format!("{name}.log")).display()
+        )
+    };
+    let script = format!(
+        "ip link set lo up 2>/dev/null; export ROS_DOMAIN_ID=45; PIDS=; {nodes} \
+         timeout 100 python3 {peer} > {check}; S=$?; \
+         if [ $S -eq 0 ]; then timeout 100 python3 {peer} scan 2 > {scan} & P=$!; sleep 2; \
+           {rig} node sequencer --params {params} --service-mapping cyclone --duration-s 95 > {seqlog} 2>&1 & SEQ=$!; \
+           wait $P; S=$?; fi; \
+         for p in $PIDS; do kill -0 $p 2>/dev/null || echo \"node $p died\"; done; kill $PIDS $SEQ 2>/dev/null; wait; \
+         cat {check} {scan}; exit $S",
+        nodes = ["droplet_generator", "laser", "target", "cameras", "clock"]
+            .map(node)
+            .concat(),
+        peer = peer.display(),
+        params = params.display(),
+        check = dir.join("check.out").display(),
+        scan = dir.join("scan.out").display(),
+        seqlog = dir.join("sequencer.log").display(),
+    );
+    let out = run_isolated(&script);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let logs: String = [
+        "droplet_generator",
+        "laser",
+        "target",
+        "cameras",
+        "clock",
+        "sequencer",
+    ]
+    .iter()
+    .map(|n| {
+        format!(
+            "--- {n}:\n{}",
+            std::fs::read_to_string(dir.join(format!("{n}.log"))).unwrap_or_default()
+        )
+    })
+    .collect();
+    assert!(out.status.success(), "{stdout}\n{logs}");
+    let lines: Vec<serde_json::Value> = stdout
+        .lines()
+        .filter(|l| l.starts_with('{'))
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2, "{stdout}");
+    let (check, scan) = (&lines[0], &lines[1]);
+    // Every node was still running when the peers finished.
+    assert!(!stdout.contains("died"), "{stdout}\n{logs}");
+    assert_eq!(check["ok"], true);
+    assert_eq!(check["topic_shot"]["shot_id"], 0);
+    assert_eq!(check["service_shot"]["shot_id"], 1);
+    assert!(
+        check["refusal"]
+            .as_str()
+            .unwrap()
+            .contains("[8e-5, 1.66e-3] J")
+    );
+    assert_eq!(check["image"]["frame_id"], "side_silhouette");
+    let dark = check["image"]["dark_fraction"].as_f64().unwrap();
+    assert!(dark > 0.05 && dark < 0.5, "dark fraction {dark}");
+    let stats = scan["statistics"].as_array().unwrap();
+    assert_eq!(stats.len(), 2, "{scan}\n{logs}");
+    for (s, e) in stats.iter().zip([0.6e-3, 1.2e-3]) {
+        assert_eq!(s["samples"], 2);
+        assert_eq!(s["energy_j"].as_f64().unwrap(), e);
+        assert_eq!(s["delay_s"].as_f64().unwrap(), 2.0e-6);
+    }
+    // More energy, faster front shell (both settings well above threshold).
+    assert!(
+        stats[1]["front_mean"].as_f64().unwrap() > stats[0]["front_mean"].as_f64().unwrap(),
+        "{scan}"
+    );
+}

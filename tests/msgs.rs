@@ -67,6 +67,8 @@ fn registry() -> Registry {
         Image,
         CameraInfo,
         RegionOfInterest,
+        PointField,
+        PointCloud2,
         FireRequest,
         FireResponse
     );
@@ -155,6 +157,31 @@ fn rust_types_mirror_every_msg_and_srv_file() {
         "builtin_interfaces/Time clock",
         "rosgraph_msgs/Clock",
     );
+    // sensor_msgs, as in common_interfaces (jazzy), constants left out.
+    for (name, def) in [
+        (
+            "Image",
+            "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\nuint8 is_bigendian\nuint32 step\nuint8[] data",
+        ),
+        (
+            "RegionOfInterest",
+            "uint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\nbool do_rectify",
+        ),
+        (
+            "CameraInfo",
+            "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\nfloat64[] d\nfloat64[9] k\nfloat64[9] r\nfloat64[12] p\nuint32 binning_x\nuint32 binning_y\nRegionOfInterest roi",
+        ),
+        (
+            "PointField",
+            "uint8 INT8 = 1\nstring name\nuint32 offset\nuint8 datatype\nuint32 count",
+        ),
+        (
+            "PointCloud2",
+            "std_msgs/Header header\nuint32 height\nuint32 width\nPointField[] fields\nbool is_bigendian\nuint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense",
+        ),
+    ] {
+        assert_mirrors(&reg, name, def, &format!("sensor_msgs/{name}"));
+    }
 }
 
 #[test]

@@ -1,7 +1,9 @@
-//! `droplet-rig launch [FILE]`: the rig on ROS 2 in one process.
+//! `droplet-rig launch [FILE]`: the rig on ROS 2 in one process;
+//! `droplet-rig node NAME --params FILE`: one instrument as its own process.
 
 use anyhow::{Context, Result};
 use droplet_rig::ros::launch_config::LaunchConfig;
+use droplet_rig::ros::nodes::{NodeKind, run_node};
 use droplet_rig::ros::rig::{RigOptions, run as run_rig};
 use droplet_rig::shot::Fidelity;
 use ros2_client::dds::ServiceMapping;
@@ -20,13 +22,17 @@ pub struct LaunchArgs<'a> {
     pub all_networks: bool,
 }
 
-/// Start the rig; stop on SIGINT/SIGTERM or after `duration_s`.
-pub fn run(a: LaunchArgs) -> Result<()> {
+/// The rig's options: the launch or params file, then the flags.
+fn options(a: &LaunchArgs) -> Result<RigOptions> {
     let mut opts = match a.file {
         Some(f) => {
             let text =
                 std::fs::read_to_string(f).with_context(|| format!("reading {}", f.display()))?;
-            RigOptions::from_launch(&LaunchConfig::from_yaml(&text).map_err(anyhow::Error::msg)?)
+            RigOptions::from_launch(
+                &LaunchConfig::from_yaml(&text)
+                    .map_err(anyhow::Error::msg)
+                    .with_context(|| format!("in {}", f.display()))?,
+            )
         }
         None => RigOptions::default(),
     };
@@ -49,19 +55,28 @@ pub fn run(a: LaunchArgs) -> Result<()> {
     if a.all_networks {
         opts.loopback_only = false;
     }
+    Ok(opts)
+}
+
+/// A flag set by SIGINT/SIGTERM or after `duration_s`.
+fn stop_flag(duration_s: Option<f64>) -> Result<Arc<AtomicBool>> {
     let stop = Arc::new(AtomicBool::new(false));
     for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
         signal_hook::flag::register(sig, stop.clone())?;
     }
-    if let Some(d) = a.duration_s {
+    if let Some(d) = duration_s {
         let s = stop.clone();
         std::thread::spawn(move || {
             std::thread::sleep(std::time::Duration::from_secs_f64(d));
             s.store(true, Ordering::Relaxed);
         });
     }
+    Ok(stop)
+}
+
+fn announce(what: &str, opts: &RigOptions) {
     eprintln!(
-        "droplet-rig: rig up under {} on DDS domain {} ({}), service mapping {:?}",
+        "droplet-rig: {what} up under {} on DDS domain {} ({}), service mapping {:?}",
         opts.namespace,
         opts.domain_id,
         if opts.loopback_only {
@@ -71,5 +86,20 @@ pub fn run(a: LaunchArgs) -> Result<()> {
         },
         opts.service_mapping
     );
+}
+
+/// Start the rig; stop on SIGINT/SIGTERM or after `duration_s`.
+pub fn run(a: LaunchArgs) -> Result<()> {
+    let opts = options(&a)?;
+    let stop = stop_flag(a.duration_s)?;
+    announce("rig", &opts);
     run_rig(opts, stop)
+}
+
+/// Start one node; stop on SIGINT/SIGTERM or after `duration_s`.
+pub fn run_one(kind: NodeKind, a: LaunchArgs) -> Result<()> {
+    let opts = options(&a)?;
+    let stop = stop_flag(a.duration_s)?;
+    announce(&format!("node {}", kind.node_name()), &opts);
+    run_node(kind, opts, stop)
 }

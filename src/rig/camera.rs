@@ -102,6 +102,61 @@ impl CameraSettings {
     }
 }
 
+/// The cameras' live settings: each camera's delay after the pulse and its
+/// exposure (the node `cameras` declares them as ROS 2 parameters).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CameraTimings {
+    /// Side camera delay after the pulse (s), 0 – 100 µs.
+    pub side_delay_s: f64,
+    /// Side camera exposure (s), 1 ps – 1 ms.
+    pub side_exposure_s: f64,
+    /// Rear camera delay after the pulse (s), 0 – 100 µs.
+    pub rear_delay_s: f64,
+    /// Rear camera exposure (s), 1 ps – 1 ms.
+    pub rear_exposure_s: f64,
+}
+
+impl Default for CameraTimings {
+    /// Both cameras at [`CameraSettings::side`]'s 1 µs delay, 30 ns exposure.
+    fn default() -> Self {
+        let s = CameraSettings::side();
+        CameraTimings {
+            side_delay_s: s.delay_s,
+            side_exposure_s: s.exposure_s,
+            rear_delay_s: s.delay_s,
+            rear_exposure_s: s.exposure_s,
+        }
+    }
+}
+
+impl CameraTimings {
+    /// Check the ranges (those of [`CameraSettings::validate`]).
+    pub fn validate(&self) -> Result<(), RangeError> {
+        in_range("side_delay_s", self.side_delay_s, 0.0, 100e-6, "s")?;
+        in_range("side_exposure_s", self.side_exposure_s, 1e-12, 1e-3, "s")?;
+        in_range("rear_delay_s", self.rear_delay_s, 0.0, 100e-6, "s")?;
+        in_range("rear_exposure_s", self.rear_exposure_s, 1e-12, 1e-3, "s")?;
+        Ok(())
+    }
+
+    /// The side and rear cameras with these timings.
+    pub fn cameras(&self) -> Vec<CameraSettings> {
+        vec![
+            CameraSettings {
+                delay_s: self.side_delay_s,
+                exposure_s: self.side_exposure_s,
+                ..CameraSettings::side()
+            },
+            CameraSettings {
+                delay_s: self.rear_delay_s,
+                exposure_s: self.rear_exposure_s,
+                ..CameraSettings::rear()
+            },
+        ]
+    }
+}
+
 /// A mono8 silhouette, row-major from the top row.
 pub fn silhouette(cam: &CameraSettings, particles: &[(DVec3, f64)]) -> Vec<u8> {
     let (w, h) = (cam.width as usize, cam.height as usize);

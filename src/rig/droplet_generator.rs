@@ -85,6 +85,19 @@ pub struct DropletEvent {
     pub offset_m: (f64, f64),
 }
 
+impl DropletEvent {
+    /// A droplet of diameter `diameter_m` at 10 m/s, centred on the focus.
+    pub fn centred(droplet_id: u64, arrival_time_s: f64, diameter_m: f64) -> Self {
+        DropletEvent {
+            droplet_id,
+            arrival_time_s,
+            diameter_m,
+            velocity_m_s: 10.0,
+            offset_m: (0.0, 0.0),
+        }
+    }
+}
+
 /// The generator: settings plus a seeded random stream.
 pub struct DropletGenerator {
     settings: DropletGeneratorSettings,

@@ -89,6 +89,12 @@ pub struct PulseEvent {
     pub intensity_on_droplet_w_m2: f64,
 }
 
+/// The Gaussian focus at `offset_m` from the beam axis, relative to the
+/// peak: exp(−4 ln 2 (r/D_L)²), D_L the FWHM diameter.
+pub fn beam_profile(offset_m: f64, focal_diameter_m: f64) -> f64 {
+    (-4.0 * std::f64::consts::LN_2 * (offset_m / focal_diameter_m).powi(2)).exp()
+}
+
 /// The laser.
 pub struct Laser {
     settings: LaserSettings,
@@ -177,7 +183,7 @@ impl Laser {
         let offset =
             ((droplet.offset_m.0 - beam.0).powi(2) + (droplet.offset_m.1 - beam.1).powi(2)).sqrt();
         let d = s.focal_diameter_m;
-        let profile = (-4.0 * std::f64::consts::LN_2 * (offset / d).powi(2)).exp();
+        let profile = beam_profile(offset, d);
         let intensity = intensity_w_m2(energy, s.duration_s, d);
         Some(PulseEvent {
             shot_id,
@@ -257,13 +263,7 @@ mod tests {
     #[test]
     fn jitter_has_the_set_spread_and_is_seeded() {
         let mut a = Laser::new(LaserSettings::default(), 7).unwrap();
-        let d = DropletEvent {
-            droplet_id: 0,
-            arrival_time_s: 0.0,
-            diameter_m: 49e-6,
-            velocity_m_s: 10.0,
-            offset_m: (0.0, 0.0),
-        };
+        let d = DropletEvent::centred(0, 0.0, 49e-6);
         let energies: Vec<f64> = (0..4000)
             .map(|_| {
                 a.arm(1e-3).unwrap();

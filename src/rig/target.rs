@@ -27,13 +27,7 @@ mod tests {
 
     #[test]
     fn the_offset_and_droplet_enter_the_shot() {
-        let d = DropletEvent {
-            droplet_id: 3,
-            arrival_time_s: 0.3,
-            diameter_m: 50e-6,
-            velocity_m_s: 10.0,
-            offset_m: (0.0, 0.0),
-        };
+        let d = DropletEvent::centred(3, 0.3, 50e-6);
         let p = PulseEvent {
             shot_id: 1,
             droplet_id: 3,

@@ -19,10 +19,13 @@
 //!   ros__parameters: {head_energy_j: 1.66e-3, energy_jitter_rel: 0.03, ...}
 //! /rig/droplet_generator:
 //!   ros__parameters: {frequency_hz: 10.0, ...}
+//! /rig/cameras:
+//!   ros__parameters: {side_delay_s: 1.0e-6, side_exposure_s: 3.0e-8, rear_delay_s: ..., rear_exposure_s: ...}
 //! /rig/sequencer:            # optional: the rig runs this scan by itself
 //!   ros__parameters: {energies_j: [...], delays_s: [...], repetitions: 100}
 //! ```
 
+use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::DropletGeneratorSettings;
 use crate::rig::laser::LaserSettings;
 use crate::rig::sequencer::ScanPlan;
@@ -105,6 +108,8 @@ pub struct LaunchConfig {
     pub laser: LaserSettings,
     /// Droplet generator parameters.
     pub droplet_generator: DropletGeneratorSettings,
+    /// Camera delays and exposures.
+    pub cameras: CameraTimings,
     /// Optional scan the rig runs by itself.
     pub sequencer: Option<ScanPlan>,
 }
@@ -150,12 +155,13 @@ impl LaunchConfig {
             match node {
                 "laser" => cfg.laser = typed(&key, v)?,
                 "droplet_generator" => cfg.droplet_generator = typed(&key, v)?,
+                "cameras" => cfg.cameras = typed(&key, v)?,
                 "sequencer" => cfg.sequencer = Some(typed(&key, v)?),
                 _ => {
                     return Err(err(
                         &key,
                         format!(
-                            "unknown node; expected one of {ns}/laser, {ns}/droplet_generator, {ns}/sequencer"
+                            "unknown node; expected one of {ns}/laser, {ns}/droplet_generator, {ns}/cameras, {ns}/sequencer"
                         ),
                     ));
                 }
@@ -170,6 +176,9 @@ impl LaunchConfig {
                 e,
             )
         })?;
+        cfg.cameras
+            .validate()
+            .map_err(|e| err(format!("{ns}/cameras.ros__parameters.{}", e.field), e))?;
         if let Some(p) = &cfg.sequencer {
             p.validate()
                 .map_err(|e| err(format!("{ns}/sequencer.ros__parameters.{}", e.field), e))?;
@@ -252,8 +261,18 @@ mod tests {
             e.contains("/rig/camera9") && e.contains("unknown node"),
             "{e}"
         );
-        let e = LaunchConfig::from_yaml("launch: {remap: {/rig/laser/pulse: relative/name}}\n").unwrap_err();
-        assert!(e.contains("launch.remap./rig/laser/pulse") && e.contains("absolute"), "{e}");
+        let e = LaunchConfig::from_yaml("launch: {remap: {/rig/laser/pulse: relative/name}}\n")
+            .unwrap_err();
+        assert!(
+            e.contains("launch.remap./rig/laser/pulse") && e.contains("absolute"),
+            "{e}"
+        );
+        let e = LaunchConfig::from_yaml("/rig/cameras:\n  ros__parameters: {rear_delay_s: 1.0}\n")
+            .unwrap_err();
+        assert!(
+            e.contains("/rig/cameras.ros__parameters.rear_delay_s") && e.contains("[0e0, 1e-4]"),
+            "{e}"
+        );
         let e = LaunchConfig::from_yaml("launch: {clock: lunar}\n").unwrap_err();
         assert!(e.contains("launch") && e.contains("lunar"), "{e}");
         let e = LaunchConfig::from_yaml("/rig/sequencer:\n  ros__parameters: {energies_j: [5.0e-3], delays_s: [1.0e-6], repetitions: 10}\n").unwrap_err();

@@ -1,9 +1,16 @@
-//! ROS 2 adapters. Today: the message and service types of the interface
-//! package `msgs/droplet_rig_msgs` (plain serde mirrors, field order equal
-//! to the `.msg` files, so CDR serialisation matches); the nodes arrive
-//! with the rest of the ROS 2 issue.
+//! ROS 2 adapters over the instruments of `rig`: the message and service
+//! types of the interface package `msgs/droplet_rig_msgs` (serde mirrors,
+//! field order equal to the `.msg` files, so CDR serialisation matches),
+//! conversions from instrument events, the one-process rig (`launch`) and
+//! the standalone nodes (`node NAME`).
 
+/// Instrument events to and from ROS 2 messages.
+pub mod convert;
 pub mod launch_config;
 pub mod msgs;
+/// Each instrument as its own ROS 2 process (`droplet-rig node`).
+pub mod nodes;
 pub mod parameters;
 pub mod rig;
+/// Participant, QoS, names, spinner.
+pub mod wire;

@@ -24,6 +24,10 @@ impl Time {
             nanosec: ((t - sec) * 1e9).round().min(999_999_999.0) as u32,
         }
     }
+    /// As seconds.
+    pub fn as_secs_f64(&self) -> f64 {
+        self.sec as f64 + 1e-9 * self.nanosec as f64
+    }
 }
 
 /// `std_msgs/Header`.
@@ -226,6 +230,42 @@ pub struct CameraInfo {
     pub roi: RegionOfInterest,
 }
 
+/// `sensor_msgs/PointField`: one field of a point cloud's points.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PointField {
+    /// Field name (`x`, `y`, `z`, `radius`).
+    pub name: String,
+    /// Byte offset in the point.
+    pub offset: u32,
+    /// Data type: 7 is FLOAT32.
+    pub datatype: u8,
+    /// Elements in the field.
+    pub count: u32,
+}
+
+/// `sensor_msgs/PointCloud2`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PointCloud2 {
+    /// Header.
+    pub header: Header,
+    /// Rows (1 for an unordered cloud).
+    pub height: u32,
+    /// Points per row.
+    pub width: u32,
+    /// Layout of a point.
+    pub fields: Vec<PointField>,
+    /// Byte order.
+    pub is_bigendian: bool,
+    /// Bytes per point.
+    pub point_step: u32,
+    /// Bytes per row.
+    pub row_step: u32,
+    /// Points.
+    pub data: Vec<u8>,
+    /// No invalid points.
+    pub is_dense: bool,
+}
+
 /// `droplet_rig_msgs/srv/Fire` request.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FireRequest {
@@ -251,6 +291,8 @@ ros_message!(
     Image,
     CameraInfo,
     RegionOfInterest,
+    PointField,
+    PointCloud2,
     Time,
     Header,
     Droplet,

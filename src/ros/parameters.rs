@@ -3,9 +3,41 @@
 //! `ros2 param set` is checked against the instrument's ranges before it is
 //! applied, and a refusal carries the field and the allowed range.
 
-use ros2_client::ParameterValue;
+use ros2_client::{NodeOptions, ParameterValue};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
+use std::sync::{Arc, Mutex};
+
+/// Node options that declare every numeric field of the settings `initial`
+/// as a live parameter. A `ros2 param set` is checked with `validate`
+/// against the settings read from the running instrument (`get`) and, if it
+/// passes, applied with `set`; a refusal names the field and the range.
+pub fn live_parameters<T, S>(
+    initial: &S,
+    state: &Arc<Mutex<T>>,
+    get: fn(&T) -> &S,
+    set: fn(&mut T, S) -> Result<(), crate::rig::RangeError>,
+    validate: fn(&S) -> Result<(), crate::rig::RangeError>,
+) -> NodeOptions
+where
+    T: Send + 'static,
+    S: Serialize + DeserializeOwned + 'static,
+{
+    let mut o = NodeOptions::new();
+    for (name, value) in declared(initial) {
+        o = o.declare_parameter(&name, value);
+    }
+    let (b1, b2) = (state.clone(), state.clone());
+    o.parameter_validator(Box::new(move |name, value| {
+        let b = b1.lock().map_err(|_| "instrument stopped".to_string())?;
+        with_parameter(get(&b), name, value, validate).map(|_| ())
+    }))
+    .parameter_set_action(Box::new(move |name, value| {
+        let mut b = b2.lock().map_err(|_| "instrument stopped".to_string())?;
+        let new = with_parameter(get(&b), name, value, validate)?;
+        set(&mut b, new).map_err(|e| e.to_string())
+    }))
+}
 
 /// The numeric fields of `settings` as (name, value) parameters.
 pub fn declared<S: Serialize>(settings: &S) -> Vec<(String, ParameterValue)> {
@@ -131,6 +163,42 @@ mod tests {
                 DropletGeneratorSettings::validate
             )
             .is_err()
+        );
+    }
+
+    #[test]
+    fn camera_delays_and_exposures_are_live_and_range_checked() {
+        use crate::rig::camera::CameraTimings;
+        let t = CameraTimings::default();
+        let names: Vec<String> = declared(&t).into_iter().map(|(n, _)| n).collect();
+        assert_eq!(
+            names,
+            [
+                "rear_delay_s",
+                "rear_exposure_s",
+                "side_delay_s",
+                "side_exposure_s"
+            ]
+        );
+        let ok = with_parameter(
+            &t,
+            "side_delay_s",
+            &ParameterValue::Double(5e-6),
+            CameraTimings::validate,
+        )
+        .unwrap();
+        assert_eq!(ok.cameras()[0].delay_s, 5e-6);
+        assert_eq!(ok.cameras()[1].delay_s, t.rear_delay_s);
+        let e = with_parameter(
+            &t,
+            "rear_delay_s",
+            &ParameterValue::Double(1.0),
+            CameraTimings::validate,
+        )
+        .unwrap_err();
+        assert!(
+            e.contains("rear_delay_s") && e.contains("[0e0, 1e-4]"),
+            "{e}"
         );
     }
 }

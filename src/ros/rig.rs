@@ -7,27 +7,31 @@
 //! - `/rig/droplet_generator/droplet` (Droplet), `/rig/laser/pulse`
 //!   (LaserPulse), `/rig/target/shells` (ShellVelocities),
 //!   `/rig/target/axial_profile` (AxialProfile), `/rig/target/status`
-//!   (TargetStatus), `/clock` (rosgraph_msgs/Clock, sim time).
+//!   (TargetStatus), `/rig/target/particles` (sensor_msgs/PointCloud2: the
+//!   droplet at the end of the simulated window), `/rig/camera/<side|rear>/
+//!   {image_raw, camera_info}` (sensor_msgs), `/clock` (rosgraph_msgs/Clock,
+//!   sim time).
 //!
 //! QoS: reliable, volatile, keep-last 10 on every topic; keep-last 1024 on
 //! the service request and reply topics, so bursts are answered, not lost.
 //! Shots run one at a time on a worker thread; triggers wait in a bounded
 //! queue, and a trigger that finds it full is refused with the reason.
 
+use super::convert::*;
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use super::msgs::*;
-use super::parameters::{declared, with_parameter};
-use crate::rig::camera::{CameraSettings, silhouette};
+use super::parameters::live_parameters;
+pub use super::wire::Remaps;
+use super::wire::{context, fire_server, header, publisher, spin, subscription};
+use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
 use crate::rig::sequencer::{ScanPlan, Sequencer};
 use crate::rig::target::shot_spec;
-use crate::shot::{Fidelity, run_shot};
-use anyhow::{Context as _, Result};
-use ros2_client::dds::rustdds::DomainParticipantBuilder;
-use ros2_client::dds::{Context, Node, Publisher, ServiceMapping};
-use ros2_client::{MessageTypeName, Name, NodeName, NodeOptions, ServiceTypeName};
-use std::net::{IpAddr, Ipv4Addr};
+use crate::shot::{Fidelity, ShotResult, run_shot};
+use anyhow::Result;
+use ros2_client::dds::{Publisher, ServiceMapping};
+use ros2_client::{NodeName, NodeOptions};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{SyncSender, TrySendError, sync_channel};
 use std::sync::{Arc, Mutex};
@@ -61,8 +65,8 @@ pub struct RigOptions {
     pub sequencer: Option<ScanPlan>,
     /// Pace droplet arrivals to wall time.
     pub wall_clock: bool,
-    /// Cameras.
-    pub cameras: Vec<CameraSettings>,
+    /// Camera delays and exposures (live parameters of `cameras`).
+    pub cameras: CameraTimings,
     /// Topic and service remaps (full name → full name).
     pub remaps: Remaps,
 }
@@ -87,7 +91,7 @@ impl RigOptions {
             droplet_generator: cfg.droplet_generator.clone(),
             sequencer: cfg.sequencer.clone(),
             wall_clock: l.clock == ClockMode::Wall,
-            cameras: vec![CameraSettings::side(), CameraSettings::rear()],
+            cameras: cfg.cameras.clone(),
             remaps: l.remap.clone(),
         }
     }
@@ -111,31 +115,9 @@ impl Default for RigOptions {
             droplet_generator: DropletGeneratorSettings::default(),
             sequencer: None,
             wall_clock: false,
-            cameras: vec![CameraSettings::side(), CameraSettings::rear()],
+            cameras: CameraTimings::default(),
             remaps: Remaps::new(),
         }
-    }
-}
-
-fn qos() -> ros2_client::QosProfile {
-    use ros2_client::qos::{Durability, History, WhenFull};
-    ros2_client::QosProfile::publisher_default()
-        .reliability_reliable(WhenFull::DEFAULT)
-        .durability(Durability::Volatile)
-        .history(History::KeepLast { depth: 10 })
-}
-
-/// Services keep up to 1024 requests and replies (reliable): a burst of
-/// triggers is queued by DDS, not dropped, and each gets its answer.
-fn service_qos() -> ros2_client::QosProfile {
-    use ros2_client::qos::History;
-    qos().history(History::KeepLast { depth: 1024 })
-}
-
-fn header(t_s: f64, frame: &str) -> Header {
-    Header {
-        stamp: Time::from_secs_f64(t_s),
-        frame_id: frame.into(),
     }
 }
 
@@ -146,56 +128,125 @@ struct Outputs {
     shells: Publisher<ShellVelocities>,
     profile: Publisher<AxialProfile>,
     status: Publisher<TargetStatus>,
+    particles: Publisher<PointCloud2>,
     clock: Publisher<Clock>,
     statistics: Publisher<SettingStatistics>,
-    cameras: Vec<(CameraSettings, Publisher<Image>, Publisher<CameraInfo>)>,
+    cameras: CameraPublishers,
 }
 
-/// Topic and service remaps: full name → full name.
-pub type Remaps = std::collections::BTreeMap<String, String>;
-
-/// The ROS name `ns/name`, or its remapped replacement.
-fn remapped(remaps: &Remaps, ns: &str, name: &str) -> Result<Name> {
-    let full = format!("{}/{name}", ns.trim_end_matches('/'));
-    match remaps.get(&full) {
-        Some(to) => {
-            let (ns2, base) = to
-                .rsplit_once('/')
-                .ok_or_else(|| anyhow::anyhow!("remap target {to:?} is not an absolute name"))?;
-            Ok(Name::new(if ns2.is_empty() { "/" } else { ns2 }, base)?)
-        }
-        None => Ok(Name::new(ns, name)?),
-    }
-}
-
-fn publisher<M: ros2_client::Message>(
-    remaps: &Remaps,
-    node: &mut Node,
-    ns: &str,
-    name: &str,
-    ty: (&str, &str),
-) -> Result<Publisher<M>> {
-    let topic = node.create_topic(
-        &remapped(remaps, ns, name)?,
-        MessageTypeName::new(ty.0, ty.1),
-        &qos(),
-    )?;
-    Ok(node.create_publisher::<M>(&topic, None)?)
-}
-
-fn spin(node: &mut Node) -> Result<()> {
-    let spinner = node.spinner()?;
-    std::thread::spawn(move || {
-        let _ = futures::executor::block_on(spinner.spin());
-    });
-    Ok(())
-}
+/// Each camera's image and camera-info publishers (side, then rear).
+pub(crate) type CameraPublishers = Vec<(Publisher<Image>, Publisher<CameraInfo>)>;
 
 /// The physics side of the rig: instruments and the simulated clock.
 struct Bench {
     generator: DropletGenerator,
     laser: Laser,
+    cameras: CameraTimings,
     time_s: f64,
+}
+
+/// A status message of shot `shot_id`.
+pub(crate) fn target_status(
+    t_s: f64,
+    shot_id: u64,
+    state: &str,
+    progress: f64,
+    message: String,
+) -> TargetStatus {
+    TargetStatus {
+        header: header(t_s, "target"),
+        shot_id,
+        state: state.into(),
+        progress,
+        message,
+    }
+}
+
+/// Run the shot of `pulse` on `droplet`, reporting progress on `status`
+/// every 10 %; a failure is reported there too.
+pub(crate) fn run_target(
+    pulse: &crate::rig::laser::PulseEvent,
+    droplet: &crate::rig::droplet_generator::DropletEvent,
+    fidelity: Fidelity,
+    end_t_star: f64,
+    status: &Publisher<TargetStatus>,
+) -> Option<ShotResult> {
+    let t = pulse.time_s;
+    let _ = status.publish(target_status(
+        t,
+        pulse.shot_id,
+        "running",
+        0.0,
+        String::new(),
+    ));
+    let spec = crate::shot::ShotSpec {
+        end_t_star,
+        ..shot_spec(pulse, droplet, fidelity)
+    };
+    let mut last = 0.0;
+    let result = run_shot(&spec, &mut |f| {
+        if f - last >= 0.1 {
+            last = f;
+            let _ = status.publish(target_status(t, pulse.shot_id, "running", f, String::new()));
+        }
+    });
+    match result {
+        Ok(r) => Some(r),
+        Err(e) => {
+            let _ = status.publish(target_status(
+                t,
+                pulse.shot_id,
+                "failed",
+                last,
+                e.to_string(),
+            ));
+            None
+        }
+    }
+}
+
+/// Publish a finished shot: shell velocities, the axial profile, the
+/// final particles, then `done`.
+pub(crate) fn publish_shot(
+    shot_id: u64,
+    t_pulse_s: f64,
+    r: &ShotResult,
+    shells: &Publisher<ShellVelocities>,
+    profile: &Publisher<AxialProfile>,
+    particles: &Publisher<PointCloud2>,
+    status: &Publisher<TargetStatus>,
+) {
+    let _ = shells.publish(shells_msg(t_pulse_s, shot_id, r));
+    if let Some(p) = profile_msg(t_pulse_s, shot_id, r) {
+        let _ = profile.publish(p);
+    }
+    let _ = particles.publish(particles_msg(
+        t_pulse_s + r.t_end_experiment_s,
+        &r.final_state,
+    ));
+    let _ = status.publish(target_status(
+        t_pulse_s,
+        shot_id,
+        "done",
+        1.0,
+        String::new(),
+    ));
+}
+
+/// Each camera's silhouette of `state` (the droplet at `t_state_s`),
+/// stamped at the pulse plus the camera delay, capped at `t_state_s`.
+pub(crate) fn publish_images(
+    cameras: &CameraPublishers,
+    timings: &CameraTimings,
+    t_pulse_s: f64,
+    t_state_s: f64,
+    state: &[(glam::DVec3, f64)],
+) {
+    for (cam, (image, info)) in timings.cameras().iter().zip(cameras) {
+        let (img, ci) = camera_frame(cam, camera_stamp(t_pulse_s, cam.delay_s, t_state_s), state);
+        let _ = image.publish(img);
+        let _ = info.publish(ci);
+    }
 }
 
 /// Run one queued shot and publish everything it produces.
@@ -210,13 +261,10 @@ fn process(
         let mut b = bench.lock().expect("bench lock");
         let t = b.time_s;
         let d = b.generator.next_droplet_after(t);
-        let shot_id = match b.laser.arm(energy_j) {
-            Ok(id) => id,
-            Err(_) => return None, // validated when queued
-        };
+        // Validated when queued; a live parameter change cannot unarm it.
+        b.laser.arm(energy_j).ok()?;
         let p = b.laser.fire_on(&d).expect("armed");
         b.time_s = d.arrival_time_s;
-        let _ = shot_id;
         (d, p, b.laser.settings().clone())
     };
     let t = droplet.arrival_time_s;
@@ -228,111 +276,33 @@ fn process(
     let _ = out.clock.publish(Clock {
         clock: Time::from_secs_f64(t),
     });
-    let _ = out.droplet.publish(Droplet {
-        header: header(t, "focus"),
-        droplet_id: droplet.droplet_id,
-        diameter_m: droplet.diameter_m,
-        velocity_m_s: droplet.velocity_m_s,
-        offset_x_m: droplet.offset_m.0,
-        offset_y_m: droplet.offset_m.1,
-    });
-    let s = &laser_settings;
-    let _ = out.pulse.publish(LaserPulse {
-        header: header(t, "focus"),
-        shot_id: pulse.shot_id,
-        droplet_id: pulse.droplet_id,
-        energy_j: pulse.energy_j,
-        wavelength_m: s.wavelength_m,
-        duration_s: s.duration_s,
-        focal_diameter_m: s.focal_diameter_m,
-        intensity_w_m2: pulse.intensity_w_m2,
-        fluence_on_droplet_j_m2: pulse.fluence_on_droplet_j_m2,
-        pointing_offset_m: pulse.pointing_offset_m,
-    });
-    let status = |state: &str, progress: f64, message: String| TargetStatus {
-        header: header(t, "target"),
-        shot_id: pulse.shot_id,
-        state: state.into(),
-        progress,
-        message,
-    };
-    let _ = out.status.publish(status("running", 0.0, String::new()));
-    let spec = crate::shot::ShotSpec {
-        end_t_star: opts.end_t_star,
-        ..shot_spec(&pulse, &droplet, opts.fidelity)
-    };
-    let mut last = 0.0;
-    let result = run_shot(&spec, &mut |f| {
-        if f - last >= 0.1 {
-            last = f;
-            let _ = out.status.publish(status("running", f, String::new()));
-        }
-    });
-    match result {
-        Ok(r) => {
-            let _ = out.shells.publish(ShellVelocities {
-                header: header(t, "droplet"),
-                shot_id: pulse.shot_id,
-                front_transverse_m_s: r.front_transverse_m_s,
-                rear_longitudinal_m_s: r.rear_longitudinal_m_s,
-                converged: r.velocities_converged,
-                cavitation: r.cavitation.present,
-                spall: r.spall.detected,
-            });
-            if let Some(p) = r.profiles.last() {
-                let _ = out.profile.publish(AxialProfile {
-                    header: header(t, "droplet"),
-                    shot_id: pulse.shot_id,
-                    t_star: p.t_star,
-                    x_over_r: p.x_over_r.clone(),
-                    pressure_pa: p.pressure_pa.clone(),
-                    velocity_m_s: p.velocity_m_s.clone(),
-                    density_kg_m3: p.density_kg_m3.clone(),
-                });
-            }
-            publish_images(out, t, &r);
-            let _ = out.status.publish(status("done", 1.0, String::new()));
-            Some((r.front_transverse_m_s, r.rear_longitudinal_m_s))
-        }
-        Err(e) => {
-            let _ = out.status.publish(status("failed", last, e.to_string()));
-            None
-        }
-    }
+    let _ = out.droplet.publish(droplet_msg(&droplet));
+    let _ = out.pulse.publish(pulse_msg(&pulse, &laser_settings));
+    let r = run_target(
+        &pulse,
+        &droplet,
+        opts.fidelity,
+        opts.end_t_star,
+        &out.status,
+    )?;
+    let timings = bench.lock().expect("bench lock").cameras.clone();
+    let t_state = t + r.t_end_experiment_s;
+    publish_shot(
+        pulse.shot_id,
+        t,
+        &r,
+        &out.shells,
+        &out.profile,
+        &out.particles,
+        &out.status,
+    );
+    publish_images(&out.cameras, &timings, t, t_state, &r.final_state);
+    Some((r.front_transverse_m_s, r.rear_longitudinal_m_s))
 }
 
-/// Node options that declare every numeric field of an instrument's
-/// settings as a live parameter, check a new value against the
-/// instrument's ranges (`validate`) and apply it to the running instrument.
-fn parameter_options<S>(
-    initial: &S,
-    bench: &Arc<Mutex<Bench>>,
-    get: fn(&Bench) -> &S,
-    set: fn(&mut Bench, S) -> Result<(), crate::rig::RangeError>,
-    validate: fn(&S) -> Result<(), crate::rig::RangeError>,
-) -> NodeOptions
-where
-    S: serde::Serialize + serde::de::DeserializeOwned + 'static,
-{
-    let mut o = NodeOptions::new();
-    for (name, value) in declared(initial) {
-        o = o.declare_parameter(&name, value);
-    }
-    let (b1, b2) = (bench.clone(), bench.clone());
-    o.parameter_validator(Box::new(move |name, value| {
-        let b = b1.lock().map_err(|_| "rig stopped".to_string())?;
-        with_parameter(get(&b), name, value, validate).map(|_| ())
-    }))
-    .parameter_set_action(Box::new(move |name, value| {
-        let mut b = b2.lock().map_err(|_| "rig stopped".to_string())?;
-        let new = with_parameter(get(&b), name, value, validate)?;
-        set(&mut b, new).map_err(|e| e.to_string())
-    }))
-}
-
-/// The laser node's options (its settings as live parameters).
+/// The live parameters of the laser node.
 fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
-    parameter_options(
+    live_parameters(
         &opts.laser,
         bench,
         |b| b.laser.settings(),
@@ -341,9 +311,9 @@ fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions
     )
 }
 
-/// The droplet generator node's options (its settings as live parameters).
+/// The live parameters of the droplet generator node.
 fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
-    parameter_options(
+    live_parameters(
         &opts.droplet_generator,
         bench,
         |b| b.generator.settings(),
@@ -352,38 +322,43 @@ fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOpt
     )
 }
 
-/// Each camera's silhouette of the shot's last simulated state, stamped at
-/// the pulse time plus the camera delay, capped at the simulated window.
-fn publish_images(out: &Outputs, t_pulse: f64, r: &crate::shot::ShotResult) {
-    for (cam, image_pub, info_pub) in &out.cameras {
-        let stamp = t_pulse + cam.delay_s.min(r.t_end_experiment_s);
-        let frame = format!("{}_silhouette", cam.name);
-        let _ = image_pub.publish(Image {
-            header: header(stamp, &frame),
-            height: cam.height,
-            width: cam.width,
-            encoding: "mono8".into(),
-            is_bigendian: 0,
-            step: cam.width,
-            data: silhouette(cam, &r.final_state),
-        });
-        let k = cam.intrinsics();
-        let _ = info_pub.publish(CameraInfo {
-            header: header(stamp, &frame),
-            height: cam.height,
-            width: cam.width,
-            distortion_model: "plumb_bob".into(),
-            d: vec![0.0; 5],
-            k,
-            r: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
-            p: [
-                k[0], 0.0, k[2], 0.0, 0.0, k[4], k[5], 0.0, 0.0, 0.0, 1.0, 0.0,
-            ],
-            binning_x: 0,
-            binning_y: 0,
-            roi: RegionOfInterest::default(),
-        });
-    }
+/// The live parameters of the cameras node.
+fn camera_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+    live_parameters(
+        &opts.cameras,
+        bench,
+        |b| &b.cameras,
+        |b, s| {
+            s.validate()?;
+            b.cameras = s;
+            Ok(())
+        },
+        CameraTimings::validate,
+    )
+}
+
+/// Image and camera-info publishers of the side and rear cameras.
+pub(crate) fn camera_publishers(
+    remaps: &Remaps,
+    node: &mut ros2_client::dds::Node,
+    ns: &str,
+) -> Result<CameraPublishers> {
+    ["side", "rear"]
+        .iter()
+        .map(|name| {
+            let ns_cam = format!("{ns}/camera/{name}");
+            Ok((
+                publisher(remaps, node, &ns_cam, "image_raw", ("sensor_msgs", "Image"))?,
+                publisher(
+                    remaps,
+                    node,
+                    &ns_cam,
+                    "camera_info",
+                    ("sensor_msgs", "CameraInfo"),
+                )?,
+            ))
+        })
+        .collect()
 }
 
 /// Work for the target.
@@ -394,151 +369,138 @@ enum Job {
     Scan(crate::rig::sequencer::ScanShot),
 }
 
+/// Check a trigger's energy against the laser's range.
+pub(crate) fn check_trigger_energy(energy_j: f64) -> Result<(), String> {
+    let (lo, hi) = crate::rig::laser::ENERGY_RANGE_J;
+    if energy_j >= lo && energy_j <= hi {
+        Ok(())
+    } else {
+        Err(format!(
+            "energy_j must be in [{lo:e}, {hi:e}] J (got {energy_j:e})"
+        ))
+    }
+}
+
+/// Why a trigger that found the queue full was refused.
+pub(crate) const QUEUE_FULL: &str = "the target is busy and the trigger queue is full; try again after the next TargetStatus 'done'";
+
 /// Validate a trigger and queue it; the answer says why a trigger was refused.
 fn enqueue(queue: &SyncSender<Job>, energy_j: f64) -> Result<(), String> {
-    let (lo, hi) = crate::rig::laser::ENERGY_RANGE_J;
-    if !(energy_j >= lo && energy_j <= hi) {
-        return Err(format!(
-            "energy_j must be in [{lo:e}, {hi:e}] J (got {energy_j:e})"
-        ));
-    }
+    check_trigger_energy(energy_j)?;
     match queue.try_send(Job::Trigger(energy_j)) {
         Ok(()) => Ok(()),
-        Err(TrySendError::Full(_)) => Err("the target is busy and the trigger queue is full; try again after the next TargetStatus 'done'".into()),
+        Err(TrySendError::Full(_)) => Err(QUEUE_FULL.into()),
         Err(TrySendError::Disconnected(_)) => Err("the target has stopped".into()),
+    }
+}
+
+/// The answer to a Fire request: accepted with the shot id, or refused with the reason.
+pub(crate) fn fire_response(result: Result<u64, String>) -> FireResponse {
+    match result {
+        Ok(shot_id) => FireResponse {
+            accepted: true,
+            shot_id,
+            message: "armed: fires on the next droplet".into(),
+        },
+        Err(message) => FireResponse {
+            accepted: false,
+            shot_id: 0,
+            message,
+        },
     }
 }
 
 /// Run the rig until `stop` is set.
 pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
-    let mut dp = DomainParticipantBuilder::new(opts.domain_id);
-    if opts.loopback_only {
-        dp = dp.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
-    }
-    let ctx =
-        Context::from_domain_participant(dp.build().context("creating the DDS participant")?)?;
+    let ctx = context(opts.domain_id, opts.loopback_only)?;
     let ns = opts.namespace.as_str();
     let sub = |node: &str| format!("{ns}/{node}");
-    let node = |name: &str| {
-        ctx.new_node(
-            NodeName::new(ns, name).map_err(|e| anyhow::anyhow!("node name: {e:?}"))?,
-            NodeOptions::new(),
-        )
-        .map_err(anyhow::Error::from)
-    };
     let bench = Arc::new(Mutex::new(Bench {
         generator: DropletGenerator::new(opts.droplet_generator.clone(), opts.seed)?,
         laser: Laser::new(opts.laser.clone(), opts.seed.wrapping_add(1))?,
+        cameras: opts.cameras.clone(),
         time_s: 0.0,
     }));
-    let (mut laser_node, mut generator_node, mut target_node, mut clock_node, mut sequencer_node) = (
-        ctx.new_node(NodeName::new(ns, "laser")?, laser_parameters(&opts, &bench))?,
-        ctx.new_node(
-            NodeName::new(ns, "droplet_generator")?,
-            generator_parameters(&opts, &bench),
-        )?,
-        node("target")?,
-        node("clock")?,
-        node("sequencer")?,
-    );
-    let mut cameras_node = node("cameras")?;
+    let new_node = |name: &str, o: NodeOptions| -> Result<ros2_client::dds::Node> {
+        Ok(ctx.new_node(NodeName::new(ns, name)?, o)?)
+    };
+    let mut laser_node = new_node("laser", laser_parameters(&opts, &bench))?;
+    let mut generator_node = new_node("droplet_generator", generator_parameters(&opts, &bench))?;
+    let mut target_node = new_node("target", NodeOptions::new())?;
+    let mut clock_node = new_node("clock", NodeOptions::new())?;
+    let mut sequencer_node = new_node("sequencer", NodeOptions::new())?;
+    let mut cameras_node = new_node("cameras", camera_parameters(&opts, &bench))?;
     let pkg = "droplet_rig_msgs";
+    let r = &opts.remaps;
     let out = Outputs {
         droplet: publisher(
-            &opts.remaps,
+            r,
             &mut generator_node,
             &sub("droplet_generator"),
             "droplet",
             (pkg, "Droplet"),
         )?,
         pulse: publisher(
-            &opts.remaps,
+            r,
             &mut laser_node,
             &sub("laser"),
             "pulse",
             (pkg, "LaserPulse"),
         )?,
         shells: publisher(
-            &opts.remaps,
+            r,
             &mut target_node,
             &sub("target"),
             "shells",
             (pkg, "ShellVelocities"),
         )?,
         profile: publisher(
-            &opts.remaps,
+            r,
             &mut target_node,
             &sub("target"),
             "axial_profile",
             (pkg, "AxialProfile"),
         )?,
         status: publisher(
-            &opts.remaps,
+            r,
             &mut target_node,
             &sub("target"),
             "status",
             (pkg, "TargetStatus"),
         )?,
-        clock: publisher(
-            &opts.remaps,
-            &mut clock_node,
-            "/",
-            "clock",
-            ("rosgraph_msgs", "Clock"),
+        particles: publisher(
+            r,
+            &mut target_node,
+            &sub("target"),
+            "particles",
+            ("sensor_msgs", "PointCloud2"),
         )?,
+        clock: publisher(r, &mut clock_node, "/", "clock", ("rosgraph_msgs", "Clock"))?,
         statistics: publisher(
-            &opts.remaps,
+            r,
             &mut sequencer_node,
             &sub("sequencer"),
             "statistics",
             (pkg, "SettingStatistics"),
         )?,
-        cameras: opts
-            .cameras
-            .iter()
-            .map(|c| -> Result<_> {
-                let ns_cam = format!("{ns}/camera/{}", c.name);
-                Ok((
-                    c.clone(),
-                    publisher(
-                        &opts.remaps,
-                        &mut cameras_node,
-                        &ns_cam,
-                        "image_raw",
-                        ("sensor_msgs", "Image"),
-                    )?,
-                    publisher(
-                        &opts.remaps,
-                        &mut cameras_node,
-                        &ns_cam,
-                        "camera_info",
-                        ("sensor_msgs", "CameraInfo"),
-                    )?,
-                ))
-            })
-            .collect::<Result<Vec<_>>>()?,
+        cameras: camera_publishers(r, &mut cameras_node, ns)?,
     };
-    let trigger_topic = laser_node.create_topic(
-        &remapped(&opts.remaps, &sub("laser"), "trigger")?,
-        MessageTypeName::new(pkg, "FireTrigger"),
-        &qos(),
+    let triggers: ros2_client::dds::Subscription<FireTrigger> = subscription(
+        r,
+        &mut laser_node,
+        &sub("laser"),
+        "trigger",
+        (pkg, "FireTrigger"),
     )?;
-    let triggers = laser_node.create_subscription::<FireTrigger>(&trigger_topic, None)?;
     // Refusals of topic triggers (which have no reply) go to the status topic.
     let refusals: Publisher<TargetStatus> = publisher(
-        &opts.remaps,
+        r,
         &mut laser_node,
         &sub("target"),
         "status",
         (pkg, "TargetStatus"),
     )?;
-    let server = laser_node.create_server::<FireRequest, FireResponse>(
-        opts.service_mapping,
-        &remapped(&opts.remaps, &sub("laser"), "fire")?,
-        &ServiceTypeName::new(pkg, "Fire"),
-        service_qos(),
-        service_qos(),
-    )?;
+    let server = fire_server(&mut laser_node, opts.service_mapping, r, &sub("laser"))?;
     for n in [
         &mut laser_node,
         &mut generator_node,
@@ -564,22 +526,17 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
                         process(&bench, &out, &opts, energy, wall_start);
                     }
                     Job::Scan(shot) => {
+                        // The scan's delay is both cameras' delay for its shots.
+                        if let Ok(mut b) = bench.lock() {
+                            b.cameras.side_delay_s = shot.delay_s;
+                            b.cameras.rear_delay_s = shot.delay_s;
+                        }
                         let result = process(&bench, &out, &opts, shot.energy_j, wall_start);
-                        if let (Some(seq), Some((front, rear))) = (sequencer.as_mut(), result) {
-                            let st = seq.record(&shot, front, rear);
-                            if st.front.count() == seq.plan().repetitions {
-                                let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
-                                let _ = out.statistics.publish(SettingStatistics {
-                                    header: header(t, "sequencer"),
-                                    energy_j: st.energy_j,
-                                    delay_s: st.delay_s,
-                                    samples: st.front.count(),
-                                    front_transverse_mean_m_s: st.front.mean(),
-                                    front_transverse_std_m_s: st.front.std(),
-                                    rear_longitudinal_mean_m_s: st.rear.mean(),
-                                    rear_longitudinal_std_m_s: st.rear.std(),
-                                });
-                            }
+                        if let (Some(seq), Some((front, rear))) = (sequencer.as_mut(), result)
+                            && let Some(st) = record_scan_shot(seq, &shot, front, rear)
+                        {
+                            let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
+                            let _ = out.statistics.publish(statistics_msg(t, &st));
                         }
                     }
                 }
@@ -608,34 +565,17 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
             match enqueue(&queue, t.energy_j) {
                 Ok(()) => next_shot_id += 1,
                 Err(m) => {
-                    let _ = refusals.publish(TargetStatus {
-                        header: header(0.0, "laser"),
-                        shot_id: 0,
-                        state: "refused".into(),
-                        progress: 0.0,
-                        message: m,
-                    });
+                    let _ = refusals.publish(target_status(0.0, 0, "refused", 0.0, m));
                 }
             }
         }
         while let Ok(Some((id, req))) = server.receive_request() {
             idle = false;
-            let resp = match enqueue(&queue, req.energy_j) {
-                Ok(()) => {
-                    next_shot_id += 1;
-                    FireResponse {
-                        accepted: true,
-                        shot_id: next_shot_id - 1,
-                        message: "armed: fires on the next droplet".into(),
-                    }
-                }
-                Err(m) => FireResponse {
-                    accepted: false,
-                    shot_id: 0,
-                    message: m,
-                },
-            };
-            let _ = server.send_response(id, resp);
+            let answer = enqueue(&queue, req.energy_j).map(|()| {
+                next_shot_id += 1;
+                next_shot_id - 1
+            });
+            let _ = server.send_response(id, fire_response(answer));
         }
         if idle {
             std::thread::sleep(Duration::from_millis(5));

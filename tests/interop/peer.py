@@ -290,17 +290,19 @@ def main():
     # 3. What `ros2 node list` reads: ros_discovery_info (transient local).
     # Topic and type names are already proven: the samples above only
     # arrive when both match (rt/rig/laser/pulse, droplet_rig_msgs::msg::dds_::LaserPulse_, ...).
-    tl = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(1))
+    # The topic is keyless: keep more than one sample, or the last-arriving
+    # participant's announcement would hide the others' (standalone nodes).
+    tl = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(64))
     info = DataReader(dp, Topic(dp, "ros_discovery_info", ParticipantEntitiesInfo, qos=tl), qos=tl)
     nodes = set()
     end = time.time() + 10
-    while time.time() < end and len(nodes) < 4:
+    while time.time() < end and len({(ns, n) for ns, n, _ in nodes}) < 5:
         for s in info.take(N=20):
             for n in s.node_entities_info_seq:
                 nodes.add((n.node_namespace, n.node_name, len(n.writer_gid_seq)))
         time.sleep(0.05)
     names = {(ns, n) for ns, n, _ in nodes}
-    want = {("/rig", "laser"), ("/rig", "droplet_generator"), ("/rig", "target"), ("/rig", "clock")}
+    want = {("/rig", "laser"), ("/rig", "droplet_generator"), ("/rig", "target"), ("/rig", "clock"), ("/rig", "cameras")}
     if not want <= names:
         fail("nodes not seen in ros_discovery_info", seen=sorted(names))
     result["nodes"] = sorted(nodes)
