@@ -15,6 +15,7 @@ pub mod bench;
 pub mod output;
 pub mod physics;
 pub mod plots;
+pub mod record;
 pub mod rig;
 pub mod ros;
 pub mod scene;

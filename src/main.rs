@@ -85,6 +85,13 @@ enum Command {
         file: Option<PathBuf>,
         #[command(flatten)]
         rig: RigFlags,
+        /// Record these topics to MCAP (`all`, or full names separated by
+        /// commas); default: the file's `record:` list. `none` records nothing.
+        #[arg(long, value_delimiter = ',')]
+        record: Option<Vec<String>>,
+        /// The recording (default: recordings/rig-<UTC time>.mcap).
+        #[arg(long)]
+        record_out: Option<PathBuf>,
     },
     /// Run one instrument as its own ROS 2 process (wall time), talking to
     /// the other nodes over topics and services; the params file is a
@@ -169,7 +176,12 @@ fn run() -> Result<()> {
             spacing_scale,
         } => cli::sim::run(&scene, &out, spacing_scale),
         Command::Shot(args) => cli::shot::run(args),
-        Command::Launch { file, rig } => cli::launch::run(rig.args(file.as_deref())),
+        Command::Launch {
+            file,
+            rig,
+            record,
+            record_out,
+        } => cli::launch::run(rig.args(file.as_deref()), record, record_out),
         Command::Node { name, params, rig } => {
             cli::launch::run_one(name, rig.args(params.as_deref()))
         }

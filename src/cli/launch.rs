@@ -28,11 +28,14 @@ fn options(a: &LaunchArgs) -> Result<RigOptions> {
         Some(f) => {
             let text =
                 std::fs::read_to_string(f).with_context(|| format!("reading {}", f.display()))?;
-            RigOptions::from_launch(
-                &LaunchConfig::from_yaml(&text)
-                    .map_err(anyhow::Error::msg)
-                    .with_context(|| format!("in {}", f.display()))?,
-            )
+            RigOptions {
+                config_text: text.clone(),
+                ..RigOptions::from_launch(
+                    &LaunchConfig::from_yaml(&text)
+                        .map_err(anyhow::Error::msg)
+                        .with_context(|| format!("in {}", f.display()))?,
+                )
+            }
         }
         None => RigOptions::default(),
     };
@@ -88,9 +91,27 @@ fn announce(what: &str, opts: &RigOptions) {
     );
 }
 
-/// Start the rig; stop on SIGINT/SIGTERM or after `duration_s`.
-pub fn run(a: LaunchArgs) -> Result<()> {
-    let opts = options(&a)?;
+/// Start the rig; stop on SIGINT/SIGTERM or after `duration_s`. `record`
+/// overrides the file's topics to record (`none`: nothing).
+pub fn run(
+    a: LaunchArgs,
+    record: Option<Vec<String>>,
+    record_out: Option<std::path::PathBuf>,
+) -> Result<()> {
+    let mut opts = options(&a)?;
+    if let Some(topics) = record {
+        opts.record_topics = if topics.iter().any(|t| t == "none") {
+            Vec::new()
+        } else {
+            topics
+        };
+    }
+    if record_out.is_some() {
+        opts.record_path = record_out;
+        if opts.record_topics.is_empty() {
+            opts.record_topics = vec!["all".into()];
+        }
+    }
     let stop = stop_flag(a.duration_s)?;
     announce("rig", &opts);
     run_rig(opts, stop)

@@ -284,25 +284,35 @@ pub struct FireResponse {
     pub message: String,
 }
 
+/// A ROS 2 message type and its full name, `pkg/msg/Type` (the DDS type
+/// name and the MCAP schema name derive from it).
+pub trait RosType: ros2_client::Message {
+    /// `pkg/msg/Type`.
+    const TYPE_NAME: &'static str;
+}
+
 macro_rules! ros_message {
-    ($($t:ty),*) => { $( impl ros2_client::Message for $t {} )* };
+    ($($t:ty => $name:literal),* $(,)?) => { $(
+        impl ros2_client::Message for $t {}
+        impl RosType for $t { const TYPE_NAME: &'static str = $name; }
+    )* };
 }
 ros_message!(
-    Image,
-    CameraInfo,
-    RegionOfInterest,
-    PointField,
-    PointCloud2,
-    Time,
-    Header,
-    Droplet,
-    LaserPulse,
-    ShellVelocities,
-    AxialProfile,
-    TargetStatus,
-    SettingStatistics,
-    FireTrigger,
-    Clock,
-    FireRequest,
-    FireResponse
+    Image => "sensor_msgs/msg/Image",
+    CameraInfo => "sensor_msgs/msg/CameraInfo",
+    RegionOfInterest => "sensor_msgs/msg/RegionOfInterest",
+    PointField => "sensor_msgs/msg/PointField",
+    PointCloud2 => "sensor_msgs/msg/PointCloud2",
+    Time => "builtin_interfaces/msg/Time",
+    Header => "std_msgs/msg/Header",
+    Droplet => "droplet_rig_msgs/msg/Droplet",
+    LaserPulse => "droplet_rig_msgs/msg/LaserPulse",
+    ShellVelocities => "droplet_rig_msgs/msg/ShellVelocities",
+    AxialProfile => "droplet_rig_msgs/msg/AxialProfile",
+    TargetStatus => "droplet_rig_msgs/msg/TargetStatus",
+    SettingStatistics => "droplet_rig_msgs/msg/SettingStatistics",
+    FireTrigger => "droplet_rig_msgs/msg/FireTrigger",
+    Clock => "rosgraph_msgs/msg/Clock",
+    FireRequest => "droplet_rig_msgs/srv/Fire_Request",
+    FireResponse => "droplet_rig_msgs/srv/Fire_Response",
 );

@@ -21,13 +21,15 @@ use super::rig::{
     QUEUE_FULL, RigOptions, camera_publishers, check_trigger_energy, fire_response, publish_images,
     publish_shot, run_target, target_status,
 };
-use super::wire::{context, fire_client, fire_server, publisher, spin, subscription};
+use super::wire::{
+    Tapped, Wiring, context, fire_client, fire_server, publisher, spin, subscription,
+};
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletEvent, DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings, PulseEvent};
 use crate::rig::sequencer::Sequencer;
 use anyhow::{Result, bail};
-use ros2_client::dds::{Context, Node, Publisher, Subscription};
+use ros2_client::dds::{Context, Node, Subscription};
 use ros2_client::{NodeName, NodeOptions};
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -67,13 +69,12 @@ impl NodeKind {
     }
 }
 
-const PKG: &str = "droplet_rig_msgs";
-
 /// One node's context: its ROS node, namespace and options.
 struct Standalone {
     _ctx: Context,
     node: Node,
     opts: RigOptions,
+    wiring: Wiring,
 }
 
 impl Standalone {
@@ -86,6 +87,10 @@ impl Standalone {
         Ok(Standalone {
             _ctx: ctx,
             node,
+            wiring: Wiring {
+                remaps: opts.remaps.clone(),
+                recorder: None,
+            },
             opts,
         })
     }
@@ -93,30 +98,24 @@ impl Standalone {
     fn ns(&self, instrument: &str) -> String {
         format!("{}/{instrument}", self.opts.namespace)
     }
-    fn publisher<M: ros2_client::Message>(
-        &mut self,
-        instrument: &str,
-        name: &str,
-        ty: (&str, &str),
-    ) -> Result<Publisher<M>> {
+    fn publisher<M: RosType>(&mut self, instrument: &str, name: &str) -> Result<Tapped<M>> {
         let ns = self.ns(instrument);
-        publisher(&self.opts.remaps, &mut self.node, &ns, name, ty)
+        publisher(&self.wiring, &mut self.node, &ns, name)
     }
-    fn subscription<M: ros2_client::Message + 'static>(
+    fn subscription<M: RosType + 'static>(
         &mut self,
         instrument: &str,
         name: &str,
-        ty: (&str, &str),
     ) -> Result<Subscription<M>> {
         let ns = self.ns(instrument);
-        subscription(&self.opts.remaps, &mut self.node, &ns, name, ty)
+        subscription(&self.wiring, &mut self.node, &ns, name)
     }
     fn fire_server(&mut self) -> Result<ros2_client::dds::Server<FireRequest, FireResponse>> {
         let ns = self.ns("laser");
         fire_server(
             &mut self.node,
             self.opts.service_mapping,
-            &self.opts.remaps,
+            &self.wiring.remaps,
             &ns,
         )
     }
@@ -125,12 +124,12 @@ impl Standalone {
         fire_client(
             &mut self.node,
             self.opts.service_mapping,
-            &self.opts.remaps,
+            &self.wiring.remaps,
             &ns,
         )
     }
     fn droplets(&mut self) -> Result<Subscription<Droplet>> {
-        self.subscription("droplet_generator", "droplet", (PKG, "Droplet"))
+        self.subscription("droplet_generator", "droplet")
     }
 }
 
@@ -184,8 +183,7 @@ fn droplet_generator(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         DropletGeneratorSettings::validate,
     );
     let mut n = Standalone::new(NodeKind::DropletGenerator, opts, params)?;
-    let droplets: Publisher<Droplet> =
-        n.publisher("droplet_generator", "droplet", (PKG, "Droplet"))?;
+    let droplets: Tapped<Droplet> = n.publisher("droplet_generator", "droplet")?;
     spin(&mut n.node)?;
     let start = Instant::now();
     while !stop.load(Ordering::Relaxed) {
@@ -193,7 +191,7 @@ fn droplet_generator(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         let due = start + Duration::from_secs_f64(d.arrival_time_s);
         sleep_unless_stopped(due.saturating_duration_since(Instant::now()), stop);
         if !stop.load(Ordering::Relaxed) {
-            let _ = droplets.publish(droplet_msg(&d));
+            droplets.publish(droplet_msg(&d));
         }
     }
     Ok(())
@@ -244,17 +242,16 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let capacity = opts.queue_capacity;
     let mut n = Standalone::new(NodeKind::Laser, opts, params)?;
     let droplets = n.droplets()?;
-    let triggers: Subscription<FireTrigger> =
-        n.subscription("laser", "trigger", (PKG, "FireTrigger"))?;
-    let pulses: Publisher<LaserPulse> = n.publisher("laser", "pulse", (PKG, "LaserPulse"))?;
-    let status: Publisher<TargetStatus> = n.publisher("target", "status", (PKG, "TargetStatus"))?;
+    let triggers: Subscription<FireTrigger> = n.subscription("laser", "trigger")?;
+    let pulses: Tapped<LaserPulse> = n.publisher("laser", "pulse")?;
+    let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     let server = n.fire_server()?;
     spin(&mut n.node)?;
     while !stop.load(Ordering::Relaxed) {
         let mut s = state.lock().expect("laser");
         for t in drain(&triggers, "FireTrigger") {
             if let Err(m) = s.accept(t.energy_j, capacity) {
-                let _ = status.publish(target_status(0.0, 0, "refused", 0.0, m));
+                status.publish(target_status(0.0, 0, "refused", 0.0, m));
             }
         }
         while let Ok(Some((id, req))) = server.receive_request() {
@@ -263,10 +260,10 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         for d in drain(&droplets, "Droplet") {
             match s.fire(&droplet_event(&d)) {
                 Some(Ok(p)) => {
-                    let _ = pulses.publish(pulse_msg(&p, s.laser.settings()));
+                    pulses.publish(pulse_msg(&p, s.laser.settings()));
                 }
                 Some(Err(m)) => {
-                    let _ = status.publish(target_status(0.0, 0, "refused", 0.0, m));
+                    status.publish(target_status(0.0, 0, "refused", 0.0, m));
                 }
                 None => {}
             }
@@ -287,13 +284,12 @@ const DROPLET_WAIT: Duration = Duration::from_secs(2);
 fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let mut n = Standalone::new(NodeKind::Target, opts, NodeOptions::new())?;
     let droplets = n.droplets()?;
-    let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse", (PKG, "LaserPulse"))?;
-    let shells = n.publisher("target", "shells", (PKG, "ShellVelocities"))?;
-    let profile = n.publisher("target", "axial_profile", (PKG, "AxialProfile"))?;
-    let particles = n.publisher("target", "particles", ("sensor_msgs", "PointCloud2"))?;
-    let status: Publisher<TargetStatus> = n.publisher("target", "status", (PKG, "TargetStatus"))?;
-    let worker_status: Publisher<TargetStatus> =
-        n.publisher("target", "status", (PKG, "TargetStatus"))?;
+    let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse")?;
+    let shells = n.publisher("target", "shells")?;
+    let profile = n.publisher("target", "axial_profile")?;
+    let particles = n.publisher("target", "particles")?;
+    let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
+    let worker_status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     spin(&mut n.node)?;
     let (fidelity, end_t_star) = (n.opts.fidelity, n.opts.end_t_star);
     let (queue, jobs) = sync_channel::<(PulseEvent, DropletEvent)>(n.opts.queue_capacity);
@@ -328,7 +324,7 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         );
         waiting.retain(|(p, since)| {
             let refuse = |m: String| {
-                let _ = status.publish(target_status(p.time_s, p.shot_id, "refused", 0.0, m));
+                status.publish(target_status(p.time_s, p.shot_id, "refused", 0.0, m));
                 false
             };
             match known.get(&p.droplet_id) {
@@ -369,11 +365,10 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         CameraTimings::validate,
     );
     let mut n = Standalone::new(NodeKind::Cameras, opts, params)?;
-    let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse", (PKG, "LaserPulse"))?;
-    let clouds: Subscription<PointCloud2> =
-        n.subscription("target", "particles", ("sensor_msgs", "PointCloud2"))?;
+    let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse")?;
+    let clouds: Subscription<PointCloud2> = n.subscription("target", "particles")?;
     let ns = n.opts.namespace.clone();
-    let publishers = camera_publishers(&n.opts.remaps, &mut n.node, &ns)?;
+    let publishers = camera_publishers(&n.wiring, &mut n.node, &ns)?;
     spin(&mut n.node)?;
     let mut pulse_times: VecDeque<f64> = VecDeque::new();
     while !stop.load(Ordering::Relaxed) {
@@ -409,17 +404,11 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
 fn clock(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let mut n = Standalone::new(NodeKind::Clock, opts, NodeOptions::new())?;
     let droplets = n.droplets()?;
-    let clock: Publisher<Clock> = publisher(
-        &n.opts.remaps,
-        &mut n.node,
-        "/",
-        "clock",
-        ("rosgraph_msgs", "Clock"),
-    )?;
+    let clock: Tapped<Clock> = publisher(&n.wiring, &mut n.node, "/", "clock")?;
     spin(&mut n.node)?;
     while !stop.load(Ordering::Relaxed) {
         for d in drain(&droplets, "Droplet") {
-            let _ = clock.publish(Clock {
+            clock.publish(Clock {
                 clock: d.header.stamp,
             });
         }
@@ -443,10 +432,8 @@ fn sequencer(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     };
     let mut seq = Sequencer::new(plan.clone())?;
     let mut n = Standalone::new(NodeKind::Sequencer, opts, NodeOptions::new())?;
-    let shells: Subscription<ShellVelocities> =
-        n.subscription("target", "shells", (PKG, "ShellVelocities"))?;
-    let statistics: Publisher<SettingStatistics> =
-        n.publisher("sequencer", "statistics", (PKG, "SettingStatistics"))?;
+    let shells: Subscription<ShellVelocities> = n.subscription("target", "shells")?;
+    let statistics: Tapped<SettingStatistics> = n.publisher("sequencer", "statistics")?;
     let client = n.fire_client()?;
     spin(&mut n.node)?;
     for shot in plan.shots() {
@@ -462,7 +449,7 @@ fn sequencer(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
             sv.front_transverse_m_s,
             sv.rear_longitudinal_m_s,
         ) {
-            let _ = statistics.publish(statistics_msg(sv.header.stamp.as_secs_f64(), &st));
+            statistics.publish(statistics_msg(sv.header.stamp.as_secs_f64(), &st));
         }
     }
     // Linger so the last statistics reach late subscribers' acks.

@@ -22,7 +22,7 @@ use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use super::msgs::*;
 use super::parameters::live_parameters;
 pub use super::wire::Remaps;
-use super::wire::{context, fire_server, header, publisher, spin, subscription};
+use super::wire::{Tapped, Wiring, context, fire_server, header, publisher, spin, subscription};
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
@@ -30,7 +30,7 @@ use crate::rig::sequencer::{ScanPlan, Sequencer};
 use crate::rig::target::shot_spec;
 use crate::shot::{Fidelity, ShotResult, run_shot};
 use anyhow::Result;
-use ros2_client::dds::{Publisher, ServiceMapping};
+use ros2_client::dds::ServiceMapping;
 use ros2_client::{NodeName, NodeOptions};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{SyncSender, TrySendError, sync_channel};
@@ -69,6 +69,12 @@ pub struct RigOptions {
     pub cameras: CameraTimings,
     /// Topic and service remaps (full name → full name).
     pub remaps: Remaps,
+    /// Topics to record (`all` or full names); empty: no recording.
+    pub record_topics: Vec<String>,
+    /// The recording; None: `recordings/rig-<UTC time>.mcap`.
+    pub record_path: Option<std::path::PathBuf>,
+    /// The launch config's text, stored in the recording's metadata.
+    pub config_text: String,
 }
 
 impl RigOptions {
@@ -93,6 +99,9 @@ impl RigOptions {
             wall_clock: l.clock == ClockMode::Wall,
             cameras: cfg.cameras.clone(),
             remaps: l.remap.clone(),
+            record_topics: l.record.clone(),
+            record_path: None,
+            config_text: String::new(),
         }
     }
 }
@@ -117,25 +126,28 @@ impl Default for RigOptions {
             wall_clock: false,
             cameras: CameraTimings::default(),
             remaps: Remaps::new(),
+            record_topics: Vec::new(),
+            record_path: None,
+            config_text: String::new(),
         }
     }
 }
 
 /// Publishers of the shot results (moved to the worker).
 struct Outputs {
-    droplet: Publisher<Droplet>,
-    pulse: Publisher<LaserPulse>,
-    shells: Publisher<ShellVelocities>,
-    profile: Publisher<AxialProfile>,
-    status: Publisher<TargetStatus>,
-    particles: Publisher<PointCloud2>,
-    clock: Publisher<Clock>,
-    statistics: Publisher<SettingStatistics>,
+    droplet: Tapped<Droplet>,
+    pulse: Tapped<LaserPulse>,
+    shells: Tapped<ShellVelocities>,
+    profile: Tapped<AxialProfile>,
+    status: Tapped<TargetStatus>,
+    particles: Tapped<PointCloud2>,
+    clock: Tapped<Clock>,
+    statistics: Tapped<SettingStatistics>,
     cameras: CameraPublishers,
 }
 
 /// Each camera's image and camera-info publishers (side, then rear).
-pub(crate) type CameraPublishers = Vec<(Publisher<Image>, Publisher<CameraInfo>)>;
+pub(crate) type CameraPublishers = Vec<(Tapped<Image>, Tapped<CameraInfo>)>;
 
 /// The physics side of the rig: instruments and the simulated clock.
 struct Bench {
@@ -169,10 +181,10 @@ pub(crate) fn run_target(
     droplet: &crate::rig::droplet_generator::DropletEvent,
     fidelity: Fidelity,
     end_t_star: f64,
-    status: &Publisher<TargetStatus>,
+    status: &Tapped<TargetStatus>,
 ) -> Option<ShotResult> {
     let t = pulse.time_s;
-    let _ = status.publish(target_status(
+    status.publish(target_status(
         t,
         pulse.shot_id,
         "running",
@@ -187,13 +199,13 @@ pub(crate) fn run_target(
     let result = run_shot(&spec, &mut |f| {
         if f - last >= 0.1 {
             last = f;
-            let _ = status.publish(target_status(t, pulse.shot_id, "running", f, String::new()));
+            status.publish(target_status(t, pulse.shot_id, "running", f, String::new()));
         }
     });
     match result {
         Ok(r) => Some(r),
         Err(e) => {
-            let _ = status.publish(target_status(
+            status.publish(target_status(
                 t,
                 pulse.shot_id,
                 "failed",
@@ -211,20 +223,20 @@ pub(crate) fn publish_shot(
     shot_id: u64,
     t_pulse_s: f64,
     r: &ShotResult,
-    shells: &Publisher<ShellVelocities>,
-    profile: &Publisher<AxialProfile>,
-    particles: &Publisher<PointCloud2>,
-    status: &Publisher<TargetStatus>,
+    shells: &Tapped<ShellVelocities>,
+    profile: &Tapped<AxialProfile>,
+    particles: &Tapped<PointCloud2>,
+    status: &Tapped<TargetStatus>,
 ) {
-    let _ = shells.publish(shells_msg(t_pulse_s, shot_id, r));
+    shells.publish(shells_msg(t_pulse_s, shot_id, r));
     if let Some(p) = profile_msg(t_pulse_s, shot_id, r) {
-        let _ = profile.publish(p);
+        profile.publish(p);
     }
-    let _ = particles.publish(particles_msg(
+    particles.publish(particles_msg(
         t_pulse_s + r.t_end_experiment_s,
         &r.final_state,
     ));
-    let _ = status.publish(target_status(
+    status.publish(target_status(
         t_pulse_s,
         shot_id,
         "done",
@@ -244,8 +256,8 @@ pub(crate) fn publish_images(
 ) {
     for (cam, (image, info)) in timings.cameras().iter().zip(cameras) {
         let (img, ci) = camera_frame(cam, camera_stamp(t_pulse_s, cam.delay_s, t_state_s), state);
-        let _ = image.publish(img);
-        let _ = info.publish(ci);
+        image.publish(img);
+        info.publish(ci);
     }
 }
 
@@ -273,11 +285,11 @@ fn process(
         let due = wall_start + Duration::from_secs_f64(t);
         std::thread::sleep(due.saturating_duration_since(std::time::Instant::now()));
     }
-    let _ = out.clock.publish(Clock {
+    out.clock.publish(Clock {
         clock: Time::from_secs_f64(t),
     });
-    let _ = out.droplet.publish(droplet_msg(&droplet));
-    let _ = out.pulse.publish(pulse_msg(&pulse, &laser_settings));
+    out.droplet.publish(droplet_msg(&droplet));
+    out.pulse.publish(pulse_msg(&pulse, &laser_settings));
     let r = run_target(
         &pulse,
         &droplet,
@@ -339,7 +351,7 @@ fn camera_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOption
 
 /// Image and camera-info publishers of the side and rear cameras.
 pub(crate) fn camera_publishers(
-    remaps: &Remaps,
+    wiring: &Wiring,
     node: &mut ros2_client::dds::Node,
     ns: &str,
 ) -> Result<CameraPublishers> {
@@ -348,14 +360,8 @@ pub(crate) fn camera_publishers(
         .map(|name| {
             let ns_cam = format!("{ns}/camera/{name}");
             Ok((
-                publisher(remaps, node, &ns_cam, "image_raw", ("sensor_msgs", "Image"))?,
-                publisher(
-                    remaps,
-                    node,
-                    &ns_cam,
-                    "camera_info",
-                    ("sensor_msgs", "CameraInfo"),
-                )?,
+                publisher(wiring, node, &ns_cam, "image_raw")?,
+                publisher(wiring, node, &ns_cam, "camera_info")?,
             ))
         })
         .collect()
@@ -410,6 +416,52 @@ pub(crate) fn fire_response(result: Result<u64, String>) -> FireResponse {
     }
 }
 
+/// The rig's wiring: its remaps, and a recorder when topics are to be recorded.
+fn wiring(opts: &RigOptions) -> Result<Wiring> {
+    let recorder = if opts.record_topics.is_empty() {
+        None
+    } else {
+        let path = opts.record_path.clone().unwrap_or_else(|| {
+            crate::record::writer::timestamped_path(std::path::Path::new("recordings"), "rig")
+        });
+        let provenance = crate::record::Provenance {
+            command: std::env::args().collect::<Vec<_>>().join(" "),
+            config: opts.config_text.clone(),
+            config_format: "yaml".into(),
+            fidelity: format!("{:?}", opts.fidelity).to_lowercase(),
+            seed: opts.seed,
+        };
+        let rec = crate::record::Recorder::create(
+            &path,
+            &provenance,
+            crate::record::TopicFilter::from_list(&opts.record_topics),
+        )?;
+        eprintln!("droplet-rig: recording to {}", path.display());
+        Some(Arc::new(Mutex::new(rec)))
+    };
+    Ok(Wiring {
+        remaps: opts.remaps.clone(),
+        recorder,
+    })
+}
+
+/// Finish the recording, if any, and report it.
+fn finish_recording(wiring: &Wiring) -> Result<()> {
+    if let Some(rec) = &wiring.recorder {
+        let mut r = rec
+            .lock()
+            .map_err(|_| anyhow::anyhow!("recorder lock poisoned"))?;
+        let s = r.finish()?;
+        eprintln!(
+            "droplet-rig: recorded {} messages ({} bytes of CDR) to {}",
+            s.messages,
+            s.payload_bytes,
+            s.path.display()
+        );
+    }
+    Ok(())
+}
+
 /// Run the rig until `stop` is set.
 pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     let ctx = context(opts.domain_id, opts.loopback_only)?;
@@ -430,77 +482,30 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     let mut clock_node = new_node("clock", NodeOptions::new())?;
     let mut sequencer_node = new_node("sequencer", NodeOptions::new())?;
     let mut cameras_node = new_node("cameras", camera_parameters(&opts, &bench))?;
-    let pkg = "droplet_rig_msgs";
-    let r = &opts.remaps;
+    let wiring = wiring(&opts)?;
+    let r = &wiring;
     let out = Outputs {
-        droplet: publisher(
-            r,
-            &mut generator_node,
-            &sub("droplet_generator"),
-            "droplet",
-            (pkg, "Droplet"),
-        )?,
-        pulse: publisher(
-            r,
-            &mut laser_node,
-            &sub("laser"),
-            "pulse",
-            (pkg, "LaserPulse"),
-        )?,
-        shells: publisher(
-            r,
-            &mut target_node,
-            &sub("target"),
-            "shells",
-            (pkg, "ShellVelocities"),
-        )?,
-        profile: publisher(
-            r,
-            &mut target_node,
-            &sub("target"),
-            "axial_profile",
-            (pkg, "AxialProfile"),
-        )?,
-        status: publisher(
-            r,
-            &mut target_node,
-            &sub("target"),
-            "status",
-            (pkg, "TargetStatus"),
-        )?,
-        particles: publisher(
-            r,
-            &mut target_node,
-            &sub("target"),
-            "particles",
-            ("sensor_msgs", "PointCloud2"),
-        )?,
-        clock: publisher(r, &mut clock_node, "/", "clock", ("rosgraph_msgs", "Clock"))?,
-        statistics: publisher(
-            r,
-            &mut sequencer_node,
-            &sub("sequencer"),
-            "statistics",
-            (pkg, "SettingStatistics"),
-        )?,
+        droplet: publisher(r, &mut generator_node, &sub("droplet_generator"), "droplet")?,
+        pulse: publisher(r, &mut laser_node, &sub("laser"), "pulse")?,
+        shells: publisher(r, &mut target_node, &sub("target"), "shells")?,
+        profile: publisher(r, &mut target_node, &sub("target"), "axial_profile")?,
+        status: publisher(r, &mut target_node, &sub("target"), "status")?,
+        particles: publisher(r, &mut target_node, &sub("target"), "particles")?,
+        clock: publisher(r, &mut clock_node, "/", "clock")?,
+        statistics: publisher(r, &mut sequencer_node, &sub("sequencer"), "statistics")?,
         cameras: camera_publishers(r, &mut cameras_node, ns)?,
     };
-    let triggers: ros2_client::dds::Subscription<FireTrigger> = subscription(
-        r,
-        &mut laser_node,
-        &sub("laser"),
-        "trigger",
-        (pkg, "FireTrigger"),
-    )?;
+    let trigger_topic = super::wire::full_name(&wiring.remaps, &sub("laser"), "trigger");
+    let triggers: ros2_client::dds::Subscription<FireTrigger> =
+        subscription(r, &mut laser_node, &sub("laser"), "trigger")?;
     // Refusals of topic triggers (which have no reply) go to the status topic.
-    let refusals: Publisher<TargetStatus> = publisher(
-        r,
+    let refusals: Tapped<TargetStatus> = publisher(r, &mut laser_node, &sub("target"), "status")?;
+    let server = fire_server(
         &mut laser_node,
-        &sub("target"),
-        "status",
-        (pkg, "TargetStatus"),
+        opts.service_mapping,
+        &r.remaps,
+        &sub("laser"),
     )?;
-    let server = fire_server(&mut laser_node, opts.service_mapping, r, &sub("laser"))?;
     for n in [
         &mut laser_node,
         &mut generator_node,
@@ -536,7 +541,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
                             && let Some(st) = record_scan_shot(seq, &shot, front, rear)
                         {
                             let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
-                            let _ = out.statistics.publish(statistics_msg(t, &st));
+                            out.statistics.publish(statistics_msg(t, &st));
                         }
                     }
                 }
@@ -560,12 +565,13 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         let mut idle = true;
         while let Ok(Some((t, _))) = triggers.take() {
             idle = false;
+            wiring.record(&trigger_topic, &t);
             // A topic has no answer: accepted triggers get the next shot id,
             // refusals are reported on the status topic with the reason.
             match enqueue(&queue, t.energy_j) {
                 Ok(()) => next_shot_id += 1,
                 Err(m) => {
-                    let _ = refusals.publish(target_status(0.0, 0, "refused", 0.0, m));
+                    refusals.publish(target_status(0.0, 0, "refused", 0.0, m));
                 }
             }
         }
@@ -578,10 +584,11 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
             let _ = server.send_response(id, fire_response(answer));
         }
         if idle {
+            wiring.tick();
             std::thread::sleep(Duration::from_millis(5));
         }
     }
     drop(queue);
     let _ = worker.join();
-    Ok(())
+    finish_recording(&wiring)
 }

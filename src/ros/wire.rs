@@ -1,7 +1,9 @@
 //! What every node shares on the wire: the DDS participant (loopback only by
 //! default), QoS, ROS names with remaps, headers, and the node spinner.
 
-use super::msgs::{FireRequest, FireResponse, Header, Time};
+use super::msgs::{FireRequest, FireResponse, Header, RosType, Time};
+use crate::record::SharedRecorder;
+use crate::record::writer::now_ns;
 use anyhow::{Context as _, Result};
 use ros2_client::dds::rustdds::DomainParticipantBuilder;
 use ros2_client::dds::{Client, Context, Node, Publisher, Server, ServiceMapping, Subscription};
@@ -47,56 +49,125 @@ pub fn header(t_s: f64, frame: &str) -> Header {
     }
 }
 
-/// The ROS name `ns/name`, or its remapped replacement.
-pub fn remapped(remaps: &Remaps, ns: &str, name: &str) -> Result<Name> {
-    let full = format!("{}/{name}", ns.trim_end_matches('/'));
-    match remaps.get(&full) {
-        Some(to) => {
-            let (ns2, base) = to
-                .rsplit_once('/')
-                .ok_or_else(|| anyhow::anyhow!("remap target {to:?} is not an absolute name"))?;
-            Ok(Name::new(if ns2.is_empty() { "/" } else { ns2 }, base)?)
+/// Topic remaps and the in-process recorder: how a node's endpoints are
+/// named and whether what they carry is recorded.
+#[derive(Clone, Default)]
+pub struct Wiring {
+    /// Full name → full name.
+    pub remaps: Remaps,
+    /// Where published (and received) messages are recorded, if anywhere.
+    pub recorder: Option<SharedRecorder>,
+}
+
+impl Wiring {
+    /// Record `msg` on `topic` now, if a recorder takes that topic; a
+    /// recording error is reported and the rig goes on.
+    pub fn record<M: RosType + serde::Serialize>(&self, topic: &str, msg: &M) {
+        if let Some(rec) = &self.recorder
+            && let Ok(mut r) = rec.lock()
+            && let Err(e) = r.record(topic, msg, now_ns())
+        {
+            eprintln!("droplet-rig: recording {topic}: {e}");
         }
-        None => Ok(Name::new(ns, name)?),
+    }
+    /// Close the recorder's open chunk if it is older than its flush interval.
+    pub fn tick(&self) {
+        if let Some(rec) = &self.recorder
+            && let Ok(mut r) = rec.lock()
+            && let Err(e) = r.tick()
+        {
+            eprintln!("droplet-rig: recording: {e}");
+        }
     }
 }
 
-/// A topic `ns/name` (remapped) of type `ty` = (package, type).
-fn topic(
-    remaps: &Remaps,
+/// The full ROS name `ns/name`, or its remapped replacement.
+pub fn full_name(remaps: &Remaps, ns: &str, name: &str) -> String {
+    let full = format!("{}/{name}", ns.trim_end_matches('/'));
+    remaps.get(&full).cloned().unwrap_or(full)
+}
+
+/// The ROS name `ns/name`, or its remapped replacement.
+pub fn remapped(remaps: &Remaps, ns: &str, name: &str) -> Result<Name> {
+    let full = full_name(remaps, ns, name);
+    let (ns2, base) = full
+        .rsplit_once('/')
+        .ok_or_else(|| anyhow::anyhow!("{full:?} is not an absolute name"))?;
+    Ok(Name::new(if ns2.is_empty() { "/" } else { ns2 }, base)?)
+}
+
+/// The ROS 2 type name of `pkg/msg/Type`.
+fn message_type_name<M: RosType>() -> MessageTypeName {
+    let mut parts = M::TYPE_NAME.split('/');
+    let (pkg, name) = (parts.next().unwrap_or(""), parts.next_back().unwrap_or(""));
+    MessageTypeName::new(pkg, name)
+}
+
+/// A topic `ns/name` (remapped) of type `M`.
+fn topic<M: RosType>(
+    w: &Wiring,
     node: &mut Node,
     ns: &str,
     name: &str,
-    ty: (&str, &str),
 ) -> Result<ros2_client::dds::rustdds::Topic> {
     Ok(node.create_topic(
-        &remapped(remaps, ns, name)?,
-        MessageTypeName::new(ty.0, ty.1),
+        &remapped(&w.remaps, ns, name)?,
+        message_type_name::<M>(),
         &qos(),
     )?)
 }
 
-/// A publisher on `ns/name` (remapped).
-pub fn publisher<M: ros2_client::Message>(
-    remaps: &Remaps,
-    node: &mut Node,
-    ns: &str,
-    name: &str,
-    ty: (&str, &str),
-) -> Result<Publisher<M>> {
-    let t = topic(remaps, node, ns, name, ty)?;
-    Ok(node.create_publisher::<M>(&t, None)?)
+/// A publisher that records what it publishes when the wiring's recorder
+/// takes its topic.
+pub struct Tapped<M: RosType> {
+    inner: Publisher<M>,
+    topic: String,
+    wiring: Option<Wiring>,
 }
 
-/// A subscription to `ns/name` (remapped).
-pub fn subscription<M: ros2_client::Message + 'static>(
-    remaps: &Remaps,
+impl<M: RosType + serde::Serialize> Tapped<M> {
+    /// Record (if tapped), then publish.
+    pub fn publish(&self, msg: M) {
+        if let Some(w) = &self.wiring {
+            w.record(&self.topic, &msg);
+        }
+        let _ = self.inner.publish(msg);
+    }
+    /// The full topic name.
+    pub fn topic(&self) -> &str {
+        &self.topic
+    }
+}
+
+/// A publisher on `ns/name` (remapped), recorded if the wiring's recorder
+/// takes the topic.
+pub fn publisher<M: RosType>(
+    w: &Wiring,
     node: &mut Node,
     ns: &str,
     name: &str,
-    ty: (&str, &str),
+) -> Result<Tapped<M>> {
+    let t = topic::<M>(w, node, ns, name)?;
+    let full = full_name(&w.remaps, ns, name);
+    let tapped = w
+        .recorder
+        .as_ref()
+        .is_some_and(|r| r.lock().map(|r| r.wants(&full)).unwrap_or(false));
+    Ok(Tapped {
+        inner: node.create_publisher::<M>(&t, None)?,
+        topic: full,
+        wiring: tapped.then(|| w.clone()),
+    })
+}
+
+/// A subscription to `ns/name` (remapped), and the topic's full name.
+pub fn subscription<M: RosType + 'static>(
+    w: &Wiring,
+    node: &mut Node,
+    ns: &str,
+    name: &str,
 ) -> Result<Subscription<M>> {
-    let t = topic(remaps, node, ns, name, ty)?;
+    let t = topic::<M>(w, node, ns, name)?;
     Ok(node.create_subscription::<M>(&t, None)?)
 }
 

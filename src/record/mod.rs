@@ -1,0 +1,55 @@
+//! MCAP recordings in the rosbag2 layout: writing (`writer`), reading,
+//! inspecting and recovering (`reader`), and the `ros2msg` schemas
+//! (`schemas`). No DDS here: the ROS 2 side (recording another process's
+//! rig, replay) lives in `ros::bag`.
+
+pub mod reader;
+pub mod schemas;
+pub mod writer;
+
+pub use reader::{Inspection, RecordedMessage, RecoveryReport, inspect, read_messages, recover};
+pub use writer::{Provenance, Recorder, RecordingSummary, SharedRecorder, TopicFilter};
+
+use std::path::Path;
+
+/// Why a recording could not be written or read.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The MCAP library refused the file or a record.
+    #[error("MCAP: {0}")]
+    Mcap(#[from] mcap::McapError),
+    /// The file is not a ROS 2 recording.
+    #[error("{0}")]
+    NotRos2(String),
+    /// The file has no summary (it was not finished).
+    #[error("{0}")]
+    Unfinished(String),
+    /// A message type without a known definition.
+    #[error("topic {topic}: no message definition for {type_name}")]
+    UnknownType {
+        /// The topic.
+        topic: String,
+        /// The type.
+        type_name: String,
+    },
+    /// CDR encoding failed.
+    #[error("CDR encoding: {0}")]
+    Encode(String),
+}
+
+impl RecordError {
+    pub(crate) fn io(path: &Path, source: std::io::Error) -> Self {
+        RecordError::Io {
+            path: path.display().to_string(),
+            source,
+        }
+    }
+}
