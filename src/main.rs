@@ -106,6 +106,29 @@ enum Command {
         #[command(flatten)]
         rig: RigFlags,
     },
+    /// Record rig topics from ROS 2 (this or another process) to MCAP, in
+    /// the rosbag2 layout, until Ctrl-C or --duration-s.
+    Record(cli::bag::RecordArgs),
+    /// Republish an MCAP recording on ROS 2 with its original timing.
+    Replay(cli::bag::ReplayArgs),
+    /// Print a recording's topics, types, counts, duration and embedded
+    /// configuration.
+    Info {
+        /// The recording.
+        file: PathBuf,
+        /// Print JSON instead.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Rebuild an indexed recording from every complete chunk of a damaged
+    /// one (e.g. after kill -9) and report how many messages it kept.
+    Recover {
+        /// The damaged recording.
+        file: PathBuf,
+        /// The rebuilt file.
+        #[arg(short, long)]
+        out: PathBuf,
+    },
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
     /// against intensity); prints a table and writes validation.json,
@@ -185,6 +208,10 @@ fn run() -> Result<()> {
         Command::Node { name, params, rig } => {
             cli::launch::run_one(name, rig.args(params.as_deref()))
         }
+        Command::Record(a) => cli::bag::run_record(a),
+        Command::Replay(a) => cli::bag::run_replay(a),
+        Command::Info { file, json } => cli::bag::run_info(&file, json),
+        Command::Recover { file, out } => cli::bag::run_recover(&file, &out),
         Command::Validate {
             fidelity,
             intensities_w_cm2,

@@ -9,43 +9,9 @@
 //! DDS packet can leave the host.
 
 use std::path::PathBuf;
-use std::process::Command;
 
-fn ensure_cyclonedds() {
-    let ok = Command::new("python3")
-        .args(["-c", "import cyclonedds.domain"])
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    if !ok {
-        let st = Command::new("python3")
-            .args(["-m", "pip", "install", "--quiet", "cyclonedds==11.0.1"])
-            .status()
-            .expect("python3 -m pip");
-        assert!(st.success(), "pip install cyclonedds==11.0.1 failed");
-    }
-}
-
-fn netns_available() -> bool {
-    Command::new("unshare")
-        .args(["-n", "true"])
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false)
-}
-
-/// Run a shell script in a fresh network namespace (only `lo`) where the
-/// machine allows it, else directly (both DDS sides are loopback-only anyway).
-fn run_isolated(script: &str) -> std::process::Output {
-    if netns_available() {
-        Command::new("unshare")
-            .args(["-n", "sh", "-c", script])
-            .output()
-            .unwrap()
-    } else {
-        Command::new("sh").args(["-c", script]).output().unwrap()
-    }
-}
+mod common;
+use common::{ensure_cyclonedds, run_isolated};
 
 #[test]
 fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
@@ -56,7 +22,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     let log = std::env::temp_dir().join(format!("droplet-rig-interop-{}.log", std::process::id()));
     // Domain 42 keeps the test apart from anything on the default domain.
     let script = format!(
-        "ip link set lo up 2>/dev/null; ROS_DOMAIN_ID=42 {rig} launch --service-mapping cyclone --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
+        "ROS_DOMAIN_ID=42 {rig} launch --service-mapping cyclone --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
          ROS_DOMAIN_ID=42 timeout 60 python3 {peer} leave || exit 3; \
          ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; \
          [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 110 python3 {peer} burst; S=$?; }}; \
@@ -156,7 +122,7 @@ fn launch_config_scan_publishes_setting_statistics() {
     .unwrap();
     // The peer subscribes first; the rig starts its scan a moment later.
     let script = format!(
-        "ip link set lo up 2>/dev/null; ROS_DOMAIN_ID=43 timeout 100 python3 {peer} scan 2 rt/lab/scan_statistics > {out} & P=$!; sleep 2; \
+        "ROS_DOMAIN_ID=43 timeout 100 python3 {peer} scan 2 rt/lab/scan_statistics > {out} & P=$!; sleep 2; \
          {rig} launch {cfg} --duration-s 95 > /dev/null 2>&1 & RIG=$!; wait $P; S=$?; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; cat {out}; exit $S",
         peer = peer.display(),
         cfg = cfg.display(),
@@ -210,7 +176,7 @@ fn standalone_nodes_form_a_rig() {
         )
     };
     let script = format!(
-        "ip link set lo up 2>/dev/null; export ROS_DOMAIN_ID=45; PIDS=; {nodes} \
+        "export ROS_DOMAIN_ID=45; PIDS=; {nodes} \
          timeout 100 python3 {peer} > {check}; S=$?; \
          if [ $S -eq 0 ]; then timeout 100 python3 {peer} scan 2 > {scan} & P=$!; sleep 2; \
            {rig} node sequencer --params {params} --service-mapping cyclone --duration-s 95 > {seqlog} 2>&1 & SEQ=$!; \

@@ -1,4 +1,5 @@
 //! Subcommand implementations (I/O and printing live here, not in the library).
+pub mod bag;
 pub mod bench;
 pub mod launch;
 pub mod shot;

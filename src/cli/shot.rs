@@ -72,11 +72,11 @@ pub fn run(a: ShotArgs) -> Result<()> {
     bar.finish_and_clear();
     let result = result?;
     let wall_s = wall.elapsed().as_secs_f64();
-    write_outputs(&result, wall_s, &a.out)?;
-    println!(
-        "{}",
-        serde_json::to_string_pretty(&summary(&result, wall_s))?
-    );
+    let recording = write_recording(&result, &spec, &a.out)?;
+    write_outputs(&result, wall_s, &a.out, &recording)?;
+    let mut s = summary(&result, wall_s);
+    s["recording"] = recording.display().to_string().into();
+    println!("{}", serde_json::to_string_pretty(&s)?);
     Ok(())
 }
 
@@ -97,10 +97,29 @@ fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
     })
 }
 
-fn write_outputs(r: &ShotResult, wall_s: f64, out: &Path) -> Result<()> {
+/// The shot as a ROS 2 MCAP recording, `OUT/shot-<UTC time>.mcap`.
+fn write_recording(r: &ShotResult, spec: &ShotSpec, out: &Path) -> Result<std::path::PathBuf> {
+    use droplet_rig::record::{Provenance, Recorder, TopicFilter, writer};
+    let path = writer::timestamped_path(out, "shot");
+    let provenance = Provenance {
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+        config: serde_json::to_string_pretty(spec)?,
+        config_format: "json".into(),
+        fidelity: format!("{:?}", spec.fidelity).to_lowercase(),
+        seed: 0,
+    };
+    let mut rec = Recorder::create(&path, &provenance, TopicFilter::All)?;
+    let cameras = droplet_rig::rig::camera::CameraTimings::default().cameras();
+    droplet_rig::record::shot::record_shot(&mut rec, "/rig", r, writer::now_ns(), &cameras)?;
+    rec.finish()?;
+    Ok(path)
+}
+
+fn write_outputs(r: &ShotResult, wall_s: f64, out: &Path, recording: &Path) -> Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let mut json = serde_json::to_value(r)?;
     json["wall_s"] = wall_s.into();
+    json["recording"] = recording.display().to_string().into();
     std::fs::write(out.join("shot.json"), serde_json::to_string_pretty(&json)?)?;
     for p in &r.profiles {
         let mut f = std::io::BufWriter::new(std::fs::File::create(

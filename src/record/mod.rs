@@ -5,6 +5,7 @@
 
 pub mod reader;
 pub mod schemas;
+pub mod shot;
 pub mod writer;
 
 pub use reader::{Inspection, RecordedMessage, RecoveryReport, inspect, read_messages, recover};

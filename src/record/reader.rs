@@ -68,15 +68,17 @@ pub fn read_file(path: &Path) -> Result<Vec<u8>, RecordError> {
 /// The header record (profile, library) of an MCAP file; `NotRos2` for
 /// anything that does not start like one.
 fn header(buf: &[u8]) -> Result<mcap::records::Header, RecordError> {
+    let not_mcap = || {
+        RecordError::NotRos2(
+            "not an MCAP file: it does not start with the MCAP magic bytes and a header record"
+                .into(),
+        )
+    };
     let mut r = mcap::read::LinearReader::new_with_options(buf, Options::IgnoreEndMagic.into())
-        .map_err(|_| {
-            RecordError::NotRos2("not an MCAP file (no MCAP magic at the start)".into())
-        })?;
+        .map_err(|_| not_mcap())?;
     match r.next() {
         Some(Ok(mcap::records::Record::Header(h))) => Ok(h),
-        _ => Err(RecordError::NotRos2(
-            "not an MCAP file (no header record after the magic)".into(),
-        )),
+        _ => Err(not_mcap()),
     }
 }
 

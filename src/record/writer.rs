@@ -194,13 +194,27 @@ impl Recorder {
         self.record_cdr(topic, M::TYPE_NAME, &data, log_time_ns)
     }
 
-    /// Record CDR bytes of type `pkg/msg/Type` on `topic`.
+    /// Record CDR bytes of type `pkg/msg/Type` on `topic`, received and
+    /// published at `log_time_ns`.
     pub fn record_cdr(
         &mut self,
         topic: &str,
         type_name: &str,
         data: &[u8],
         log_time_ns: u64,
+    ) -> Result<(), RecordError> {
+        self.record_cdr_sent(topic, type_name, data, log_time_ns, log_time_ns)
+    }
+
+    /// Record CDR bytes received at `log_time_ns` that the publisher sent
+    /// at `publish_time_ns` (its DDS source timestamp), as rosbag2 does.
+    pub fn record_cdr_sent(
+        &mut self,
+        topic: &str,
+        type_name: &str,
+        data: &[u8],
+        log_time_ns: u64,
+        publish_time_ns: u64,
     ) -> Result<(), RecordError> {
         if !self.wants(topic) {
             return Ok(());
@@ -211,7 +225,7 @@ impl Recorder {
                 channel_id,
                 sequence: self.sequence,
                 log_time: log_time_ns,
-                publish_time: log_time_ns,
+                publish_time: publish_time_ns,
             },
             data,
         )?;

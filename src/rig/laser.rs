@@ -95,6 +95,12 @@ pub fn beam_profile(offset_m: f64, focal_diameter_m: f64) -> f64 {
     (-4.0 * std::f64::consts::LN_2 * (offset_m / focal_diameter_m).powi(2)).exp()
 }
 
+/// Peak fluence of a Gaussian focus of FWHM diameter D_L carrying energy
+/// E: F0 = 4 ln 2 E / (π D_L²) (J/m²).
+pub fn peak_fluence_j_m2(energy_j: f64, focal_diameter_m: f64) -> f64 {
+    4.0 * std::f64::consts::LN_2 * energy_j / (std::f64::consts::PI * focal_diameter_m.powi(2))
+}
+
 /// The laser.
 pub struct Laser {
     settings: LaserSettings,
@@ -191,9 +197,7 @@ impl Laser {
             time_s: droplet.arrival_time_s,
             energy_j: energy,
             intensity_w_m2: intensity,
-            fluence_on_droplet_j_m2: 4.0 * std::f64::consts::LN_2 * energy
-                / (std::f64::consts::PI * d * d)
-                * profile,
+            fluence_on_droplet_j_m2: peak_fluence_j_m2(energy, d) * profile,
             pointing_offset_m: offset,
             intensity_on_droplet_w_m2: intensity * profile,
         })

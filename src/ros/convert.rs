@@ -80,17 +80,28 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
     }
 }
 
-/// `AxialProfile` at the shot's last profile time, if any.
-pub fn profile_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> Option<AxialProfile> {
-    r.profiles.last().map(|p| AxialProfile {
-        header: header(t_pulse_s, "droplet"),
+/// `AxialProfile` of profile `p`, stamped `t_s`.
+pub fn axial_profile_msg(
+    t_s: f64,
+    shot_id: u64,
+    p: &crate::physics::diagnostics::AxialProfile,
+) -> AxialProfile {
+    AxialProfile {
+        header: header(t_s, "droplet"),
         shot_id,
         t_star: p.t_star,
         x_over_r: p.x_over_r.clone(),
         pressure_pa: p.pressure_pa.clone(),
         velocity_m_s: p.velocity_m_s.clone(),
         density_kg_m3: p.density_kg_m3.clone(),
-    })
+    }
+}
+
+/// `AxialProfile` at the shot's last profile time, if any.
+pub fn profile_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> Option<AxialProfile> {
+    r.profiles
+        .last()
+        .map(|p| axial_profile_msg(t_pulse_s, shot_id, p))
 }
 
 /// PointField datatype FLOAT32.

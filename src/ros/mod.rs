@@ -4,6 +4,8 @@
 //! conversions from instrument events, the one-process rig (`launch`) and
 //! the standalone nodes (`node NAME`).
 
+/// Recording from and replaying onto the wire (`record`, `replay`).
+pub mod bag;
 /// Instrument events to and from ROS 2 messages.
 pub mod convert;
 pub mod launch_config;

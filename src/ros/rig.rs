@@ -309,6 +309,10 @@ fn process(
         &out.status,
     );
     publish_images(&out.cameras, &timings, t, t_state, &r.final_state);
+    eprintln!(
+        "droplet-rig: shot {} done: {:.3e} W/cm^2 on the droplet, front {:.1} m/s, rear {:.1} m/s",
+        pulse.shot_id, r.intensity_w_cm2, r.front_transverse_m_s, r.rear_longitudinal_m_s
+    );
     Some((r.front_transverse_m_s, r.rear_longitudinal_m_s))
 }
 

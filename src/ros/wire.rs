@@ -97,7 +97,7 @@ pub fn remapped(remaps: &Remaps, ns: &str, name: &str) -> Result<Name> {
 }
 
 /// The ROS 2 type name of `pkg/msg/Type`.
-fn message_type_name<M: RosType>() -> MessageTypeName {
+pub(crate) fn message_type_name<M: RosType>() -> MessageTypeName {
     let mut parts = M::TYPE_NAME.split('/');
     let (pkg, name) = (parts.next().unwrap_or(""), parts.next_back().unwrap_or(""));
     MessageTypeName::new(pkg, name)

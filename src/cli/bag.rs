@@ -1,0 +1,246 @@
+//! `droplet-rig record | replay | info | recover`: MCAP recordings.
+
+use anyhow::{Context as _, Result, bail};
+use droplet_rig::record::reader::read_file;
+use droplet_rig::record::writer::timestamped_path;
+use droplet_rig::record::{Provenance, Recorder, TopicFilter, inspect, read_messages, recover};
+use droplet_rig::ros::bag::{ReplayOptions, is_known_type, record, replay, rig_topics};
+use droplet_rig::ros::wire::context;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+/// DDS flags of `record` and `replay`.
+#[derive(clap::Args)]
+pub struct DdsArgs {
+    /// DDS domain id (default: ROS_DOMAIN_ID, else 0).
+    #[arg(long)]
+    pub domain_id: Option<u16>,
+    /// Let DDS discovery use every network interface, not just 127.0.0.1.
+    #[arg(long)]
+    pub all_networks: bool,
+    /// Stop after this many seconds (default: until interrupted, or the end).
+    #[arg(long)]
+    pub duration_s: Option<f64>,
+}
+
+impl DdsArgs {
+    fn context(&self) -> Result<ros2_client::dds::Context> {
+        let domain = self.domain_id.unwrap_or_else(|| {
+            std::env::var("ROS_DOMAIN_ID")
+                .ok()
+                .and_then(|d| d.parse().ok())
+                .unwrap_or(0)
+        });
+        context(domain, !self.all_networks)
+    }
+}
+
+/// `record`'s options.
+#[derive(clap::Args)]
+pub struct RecordArgs {
+    /// Topics: `all` (every rig topic under --namespace), or full names
+    /// separated by commas; a topic that is not a rig topic is given as NAME:TYPE
+    /// (e.g. /lab/pulse:droplet_rig_msgs/msg/LaserPulse).
+    #[arg(long, value_delimiter = ',', default_value = "all")]
+    pub topics: Vec<String>,
+    /// The rig's namespace.
+    #[arg(long, default_value = "/rig")]
+    pub namespace: String,
+    /// Output file (default: recordings/record-<UTC time>.mcap).
+    #[arg(short, long)]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub dds: DdsArgs,
+}
+
+/// `replay`'s options.
+#[derive(clap::Args)]
+pub struct ReplayArgs {
+    /// The recording.
+    pub file: PathBuf,
+    /// Speed factor: 2 plays twice as fast.
+    #[arg(long, default_value_t = 1.0)]
+    pub rate: f64,
+    /// Skip this much of the start (s).
+    #[arg(long, default_value_t = 0.0)]
+    pub start_offset_s: f64,
+    /// Play again from the start at the end, until interrupted.
+    #[arg(long = "loop")]
+    pub repeat: bool,
+    /// Only these topics (full names, separated by commas).
+    #[arg(long, value_delimiter = ',')]
+    pub topics: Vec<String>,
+    /// Publish /clock with each message's recorded time.
+    #[arg(long)]
+    pub clock: bool,
+    /// Wait up to this long for a subscriber on every topic before playing (s).
+    #[arg(long, default_value_t = 3.0)]
+    pub wait_for_subscribers_s: f64,
+    #[command(flatten)]
+    pub dds: DdsArgs,
+}
+
+fn stop_flag(duration_s: Option<f64>) -> Result<Arc<AtomicBool>> {
+    let stop = Arc::new(AtomicBool::new(false));
+    for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        signal_hook::flag::register(sig, stop.clone())?;
+    }
+    if let Some(d) = duration_s {
+        let s = stop.clone();
+        std::thread::spawn(move || {
+            std::thread::sleep(std::time::Duration::from_secs_f64(d));
+            s.store(true, std::sync::atomic::Ordering::Relaxed);
+        });
+    }
+    Ok(stop)
+}
+
+/// (topic, type) of each requested topic.
+fn resolve_topics(topics: &[String], ns: &str) -> Result<Vec<(String, String)>> {
+    let known = rig_topics(ns);
+    if topics.iter().any(|t| t == "all") {
+        return Ok(known.into_iter().map(|(n, t)| (n, t.to_string())).collect());
+    }
+    topics
+        .iter()
+        .map(|t| {
+            if let Some((name, ty)) = t.split_once(':') {
+                if !is_known_type(ty) {
+                    bail!("--topics {t}: {ty} is not a rig message type");
+                }
+                return Ok((name.to_string(), ty.to_string()));
+            }
+            known
+                .iter()
+                .find(|(n, _)| n == t)
+                .map(|(n, ty)| (n.clone(), ty.to_string()))
+                .with_context(|| {
+                    format!(
+                        "--topics {t}: not a rig topic under {ns} (known: {}); give other topics as NAME:TYPE",
+                        known.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(", ")
+                    )
+                })
+        })
+        .collect()
+}
+
+/// Record a rig from the wire until interrupted.
+pub fn run_record(a: RecordArgs) -> Result<()> {
+    let topics = resolve_topics(&a.topics, &a.namespace)?;
+    let path = a
+        .out
+        .clone()
+        .unwrap_or_else(|| timestamped_path(Path::new("recordings"), "record"));
+    let provenance = Provenance {
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+        config: serde_json::to_string(&topics)?,
+        config_format: "json".into(),
+        ..Provenance::default()
+    };
+    let recorder = Recorder::create(&path, &provenance, TopicFilter::All)?;
+    let stop = stop_flag(a.dds.duration_s)?;
+    let ctx = a.dds.context()?;
+    eprintln!(
+        "droplet-rig: recording {} topics to {}",
+        topics.len(),
+        path.display()
+    );
+    let s = record(&ctx, &topics, recorder, &stop)?;
+    println!(
+        "recorded {} messages ({} bytes of CDR) to {}",
+        s.messages,
+        s.payload_bytes,
+        s.path.display()
+    );
+    Ok(())
+}
+
+/// Republish a recording.
+pub fn run_replay(a: ReplayArgs) -> Result<()> {
+    let buf = read_file(&a.file)?;
+    let messages = read_messages(&buf).with_context(|| format!("{}", a.file.display()))?;
+    let o = ReplayOptions {
+        rate: a.rate,
+        start_offset_s: a.start_offset_s,
+        repeat: a.repeat,
+        topics: a.topics.clone(),
+        clock: a.clock,
+        wait_for_subscribers_s: a.wait_for_subscribers_s,
+    };
+    let stop = stop_flag(a.dds.duration_s)?;
+    let ctx = a.dds.context()?;
+    let r = replay(&ctx, &messages, &o, &stop)?;
+    println!("{}", serde_json::to_string(&r)?);
+    Ok(())
+}
+
+/// Print what a recording holds.
+pub fn run_info(file: &Path, json: bool) -> Result<()> {
+    use std::fmt::Write as _;
+    let buf = read_file(file)?;
+    let info = inspect(&buf).with_context(|| format!("{}", file.display()))?;
+    let mut o = String::new();
+    if json {
+        o = serde_json::to_string_pretty(&info)? + "\n";
+    } else {
+        writeln!(o, "file:      {}", file.display())?;
+        writeln!(
+            o,
+            "profile:   {} (written by {})",
+            info.profile, info.library
+        )?;
+        writeln!(
+            o,
+            "messages:  {} in {} chunks over {:.9} s",
+            info.messages,
+            info.chunks,
+            info.duration_s()
+        )?;
+        writeln!(o, "topics:")?;
+        for t in &info.topics {
+            writeln!(o, "  {:<36} {:<40} {:>8}", t.topic, t.type_name, t.messages)?;
+        }
+        for (name, m) in &info.metadata {
+            writeln!(o, "metadata {name}:")?;
+            for (k, v) in m.iter().filter(|(k, _)| k.as_str() != "config") {
+                writeln!(o, "  {k}: {v}")?;
+            }
+            if let Some(c) = m.get("config").filter(|c| !c.is_empty()) {
+                writeln!(o, "  config:")?;
+                for l in c.lines() {
+                    writeln!(o, "    {l}")?;
+                }
+            }
+        }
+    }
+    print_ignoring_closed_pipe(&o)
+}
+
+/// Write to stdout; a reader that went away (`| head`) is not an error.
+fn print_ignoring_closed_pipe(text: &str) -> Result<()> {
+    use std::io::Write as _;
+    match std::io::stdout().write_all(text.as_bytes()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => Ok(r?),
+    }
+}
+
+/// Rebuild a damaged recording.
+pub fn run_recover(file: &Path, out: &Path) -> Result<()> {
+    let buf = read_file(file)?;
+    if out == file {
+        bail!("-o must differ from the damaged file (it is read, never overwritten)");
+    }
+    let r = recover(&buf, out).with_context(|| format!("{}", file.display()))?;
+    println!(
+        "recovered {} messages into {}{}",
+        r.messages_kept,
+        out.display(),
+        r.stopped_by
+            .as_deref()
+            .map(|e| format!(" (the damaged file ends in an incomplete record: {e})"))
+            .unwrap_or_default()
+    );
+    Ok(())
+}

@@ -1,0 +1,399 @@
+//! MCAP recordings checked by independent readers (PyPI `mcap` +
+//! `mcap-ros2-support`, Foxglove's; and `rosbags`), recovery of truncated
+//! and killed recordings, replay timing, and replay into the rig.
+
+mod common;
+use common::{ensure_mcap_readers, run_isolated};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The tests of this file run one at a time: the timing test must not
+/// share the two cores with a shot.
+static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn rig() -> &'static str {
+    env!("CARGO_BIN_EXE_droplet-rig")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("droplet-rig-rec-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// What the independent readers found in `file`.
+fn readers(file: &Path) -> Value {
+    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/recording/readers.py");
+    let o = Command::new("python3")
+        .arg(script)
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "readers failed on {}: {}",
+        file.display(),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn info(file: &Path) -> Value {
+    let o = Command::new(rig())
+        .args(["info", "--json"])
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
+}
+
+/// A shot's recording: both readers decode every message, and the values
+/// equal what the shot reports in shot.json.
+#[test]
+fn a_recorded_shot_is_decoded_by_independent_readers() {
+    let _one_at_a_time = serial();
+    ensure_mcap_readers();
+    let dir = tmp("shot");
+    let o = Command::new(rig())
+        .args([
+            "shot",
+            "--fidelity",
+            "preview",
+            "--end-t-star",
+            "0.6",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let shot: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
+    let file = PathBuf::from(shot["recording"].as_str().unwrap());
+    assert!(file.starts_with(&dir) && file.extension().unwrap() == "mcap");
+    let r = readers(&file);
+    assert_eq!(r["profile"], "ros2");
+    let inf = info(&file);
+    let total: u64 = r["mcap"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|v| v.as_u64().unwrap())
+        .sum();
+    assert_eq!(
+        total,
+        inf["messages"].as_u64().unwrap(),
+        "mcap decoded every message"
+    );
+    assert_eq!(
+        r["rosbags_decoded"].as_u64().unwrap(),
+        total,
+        "rosbags decoded every message"
+    );
+    for t in inf["topics"].as_array().unwrap() {
+        let name = t["topic"].as_str().unwrap();
+        assert_eq!(r["rosbags"][name][0], t["type_name"], "{name}");
+        assert_eq!(r["rosbags"][name][1], t["messages"], "{name}");
+    }
+    let last = &r["last"];
+    let shells = &last["/rig/target/shells"];
+    assert!(close(
+        shells["front"].as_f64().unwrap(),
+        shot["front_transverse_m_s"].as_f64().unwrap()
+    ));
+    assert!(close(
+        shells["rear"].as_f64().unwrap(),
+        shot["rear_longitudinal_m_s"].as_f64().unwrap()
+    ));
+    assert_eq!(shells["spall"], shot["spall"]["detected"]);
+    assert_eq!(shells["converged"], shot["velocities_converged"]);
+    let pulse = &last["/rig/laser/pulse"];
+    assert!(close(
+        pulse["energy_j"].as_f64().unwrap(),
+        shot["energy_j"].as_f64().unwrap()
+    ));
+    assert!(close(
+        pulse["intensity_w_m2"].as_f64().unwrap(),
+        shot["intensity_w_cm2"].as_f64().unwrap() * 1e4
+    ));
+    let profiles = shot["profiles"].as_array().unwrap();
+    assert_eq!(r["mcap"]["/rig/target/axial_profile"], profiles.len());
+    let p = profiles.last().unwrap();
+    let lp = &last["/rig/target/axial_profile"];
+    assert_eq!(lp["bins"], p["x_over_r"].as_array().unwrap().len());
+    let pmax = p["pressure_pa"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .fold(f64::MIN, f64::max);
+    assert!(close(lp["max_pressure_pa"].as_f64().unwrap(), pmax));
+    let cloud = &last["/rig/target/particles"];
+    assert_eq!(
+        cloud["fields"],
+        serde_json::json!(["x", "y", "z", "radius"])
+    );
+    assert_eq!(
+        cloud["bytes"].as_u64().unwrap(),
+        16 * cloud["points"].as_u64().unwrap()
+    );
+    assert!(cloud["points"].as_u64().unwrap() >= shot["particles"].as_u64().unwrap());
+    let img = &last["/rig/camera/side/image_raw"];
+    assert_eq!(
+        (img["width"].as_u64(), img["encoding"].as_str()),
+        (Some(256), Some("mono8"))
+    );
+    let dark = img["dark"].as_f64().unwrap() / img["n"].as_f64().unwrap();
+    assert!(dark > 0.05 && dark < 0.5, "{dark}");
+    assert_eq!(last["/rig/target/status"]["state"], "done");
+    let meta = &inf["metadata"]["droplet_rig"];
+    assert_eq!(meta["fidelity"], "preview");
+    assert!(
+        meta["config"]
+            .as_str()
+            .unwrap()
+            .contains("\"end_t_star\": 0.6")
+    );
+    assert!(
+        meta["software_version"]
+            .as_str()
+            .unwrap()
+            .starts_with(env!("CARGO_PKG_VERSION"))
+    );
+}
+
+/// Cut a file at `fraction` of its length.
+fn truncate(src: &Path, fraction: f64, dst: &Path) {
+    let b = std::fs::read(src).unwrap();
+    std::fs::write(dst, &b[..(b.len() as f64 * fraction) as usize]).unwrap();
+}
+
+/// Recover `broken` into `fixed`; the messages kept, parsed from the report.
+fn recover(broken: &Path, fixed: &Path) -> u64 {
+    let o = Command::new(rig())
+        .arg("recover")
+        .arg(broken)
+        .arg("-o")
+        .arg(fixed)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = String::from_utf8_lossy(&o.stdout);
+    s.split_whitespace().nth(1).unwrap().parse().unwrap()
+}
+
+/// A rig that records a sequencer scan (SIGTERM finishes the file), then a
+/// rig killed with SIGKILL mid-scan: truncated copies of the first and the
+/// killed file are recovered, and both readers read every recovered file.
+#[test]
+fn truncated_and_killed_recordings_are_recovered() {
+    let _one_at_a_time = serial();
+    ensure_mcap_readers();
+    let dir = tmp("recover");
+    let cfg = dir.join("scan.yaml");
+    std::fs::write(
+        &cfg,
+        "launch: {fidelity: preview, end_t_star: 0.3, domain_id: 47, record: [all]}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.6e-3, 1.2e-3], delays_s: [1.0e-6], repetitions: 4}\n",
+    )
+    .unwrap();
+    let (full, killed) = (dir.join("full.mcap"), dir.join("killed.mcap"));
+    let script = format!(
+        "{rig} launch {cfg} --record-out {full} --duration-s 12 2>{dir}/a.log; \
+         {rig} launch {cfg} --record-out {killed} > /dev/null 2>&1 & R=$!; sleep 6; kill -9 $R; wait $R; true",
+        rig = rig(),
+        cfg = cfg.display(),
+        full = full.display(),
+        killed = killed.display(),
+        dir = dir.display()
+    );
+    let o = run_isolated(&script);
+    assert!(o.status.success());
+    let whole = info(&full);
+    let n_full = whole["messages"].as_u64().unwrap();
+    assert!(whole["chunks"].as_u64().unwrap() >= 3, "{whole}");
+    assert!(
+        whole["topics"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|t| t["topic"] == "/rig/sequencer/statistics")
+    );
+    let mut kept = Vec::new();
+    for (name, frac) in [("half", 0.5), ("ninety", 0.9)] {
+        let (cut, fixed) = (
+            dir.join(format!("{name}.mcap")),
+            dir.join(format!("{name}-fixed.mcap")),
+        );
+        truncate(&full, frac, &cut);
+        let bad = Command::new(rig()).arg("info").arg(&cut).output().unwrap();
+        assert!(!bad.status.success());
+        assert!(String::from_utf8_lossy(&bad.stderr).contains("recover"));
+        let k = recover(&cut, &fixed);
+        assert!(k > 0 && k < n_full, "{name}: kept {k} of {n_full}");
+        let r = readers(&fixed);
+        let decoded: u64 = r["mcap"]
+            .as_object()
+            .unwrap()
+            .values()
+            .map(|v| v.as_u64().unwrap())
+            .sum();
+        assert_eq!(
+            (decoded, r["rosbags_decoded"].as_u64().unwrap()),
+            (k, k),
+            "{name}"
+        );
+        kept.push(k);
+    }
+    assert!(
+        kept[0] < kept[1],
+        "more of the file, more messages: {kept:?}"
+    );
+    // kill -9: at most the open chunk (256 KiB or 1 s of messages) is lost.
+    let k = recover(&killed, &dir.join("killed-fixed.mcap"));
+    assert!(k > 0, "kill -9 lost everything");
+    let r = readers(&dir.join("killed-fixed.mcap"));
+    assert!(
+        r["mcap"]["/rig/target/shells"].as_u64().unwrap() >= 1,
+        "{r}"
+    );
+}
+
+/// The messages of a recording as (publish time ns, "topic bytes"), in
+/// log-time (receive) order, read by Foxglove's reader.
+fn timeline(file: &Path) -> Vec<(u64, String)> {
+    let script = "import sys, json\nfrom mcap.reader import make_reader\nr = make_reader(open(sys.argv[1], 'rb'))\nprint(json.dumps([[m.publish_time, c.topic, m.data.hex()] for s, c, m in r.iter_messages(log_time_order=True)]))";
+    let o = Command::new("python3")
+        .args(["-c", script])
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: Vec<(u64, String, String)> = serde_json::from_slice(&o.stdout).unwrap();
+    v.into_iter()
+        .map(|(t, topic, data)| (t, format!("{topic} {data}")))
+        .collect()
+}
+
+/// Replay at rate 1 and 10 into `droplet-rig record` (another process):
+/// the same messages, byte for byte and in the order received, published
+/// (DDS source timestamps, kept by `record` as the MCAP publish time) with
+/// the recorded intervals within 1 ms, divided by 10 at rate 10.
+#[test]
+fn replay_keeps_order_and_timing() {
+    let _one_at_a_time = serial();
+    ensure_mcap_readers();
+    let dir = tmp("replay");
+    // A source recording: 30 triggers with irregular spacing, 5–80 ms.
+    let src = dir.join("src.mcap");
+    write_trigger_recording(
+        &src,
+        &(0..30).map(|k| 5 + (k * 37) % 76).collect::<Vec<u64>>(),
+    );
+    let original = timeline(&src);
+    for rate in [1.0, 10.0] {
+        let out = dir.join(format!("rate{rate}.mcap"));
+        let script = format!(
+            "export ROS_DOMAIN_ID=48; {rig} record --topics /rig/laser/trigger -o {out} > /dev/null 2>&1 & R=$!; \
+             {rig} replay {src} --rate {rate} --wait-for-subscribers-s 10; S=$?; sleep 0.5; kill -INT $R; wait $R; exit $S",
+            rig = rig(),
+            out = out.display(),
+            src = src.display()
+        );
+        let o = run_isolated(&script);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let got = timeline(&out);
+        assert_eq!(got.len(), original.len(), "rate {rate}");
+        let same: Vec<&String> = original.iter().map(|(_, m)| m).collect();
+        assert_eq!(
+            got.iter().map(|(_, m)| m).collect::<Vec<_>>(),
+            same,
+            "rate {rate}: order and bytes"
+        );
+        let mut worst = 0.0f64;
+        for k in 1..got.len() {
+            let want = (original[k].0 - original[k - 1].0) as f64 / rate;
+            let have = (got[k].0 - got[k - 1].0) as f64;
+            worst = worst.max((have - want).abs());
+        }
+        eprintln!("rate {rate}: worst interval error {:.3} ms", worst * 1e-6);
+        assert!(
+            worst < 1.0e6,
+            "rate {rate}: an interval off by {:.3} ms",
+            worst * 1e-6
+        );
+    }
+}
+
+/// A recording of `/rig/laser/trigger` with the given gaps (ms), written
+/// through the library's recorder.
+fn write_trigger_recording(path: &Path, gaps_ms: &[u64]) {
+    use droplet_rig::record::{Provenance, Recorder, TopicFilter};
+    use droplet_rig::ros::msgs::FireTrigger;
+    let mut r = Recorder::create(path, &Provenance::default(), TopicFilter::All).unwrap();
+    let mut t = 1_700_000_000_000_000_000u64;
+    for (k, g) in gaps_ms.iter().enumerate() {
+        t += g * 1_000_000;
+        let m = FireTrigger {
+            energy_j: 0.2e-3 + 1e-6 * k as f64,
+        };
+        r.record("/rig/laser/trigger", &m, t).unwrap();
+    }
+    r.finish().unwrap();
+}
+
+/// A recorded trigger sequence replayed into a running rig (its own
+/// subscriber) at two fidelity levels: each rig records every trigger and
+/// answers each with a shot, so the two new recordings compare shot by shot.
+#[test]
+fn replayed_triggers_drive_the_rig_at_a_new_fidelity() {
+    let _one_at_a_time = serial();
+    ensure_mcap_readers();
+    let dir = tmp("retrigger");
+    let src = dir.join("triggers.mcap");
+    write_trigger_recording(&src, &[0, 400, 400]);
+    let mut shells = Vec::new();
+    for fidelity in ["preview", "standard"] {
+        let out = dir.join(format!("{fidelity}.mcap"));
+        let log = dir.join(format!("{fidelity}.log"));
+        // The rig reports each finished shot on stderr; wait for three.
+        let script = format!(
+            "export ROS_DOMAIN_ID=49; {rig} launch --fidelity {fidelity} --end-t-star 0.3 --record-out {out} 2> {log} & R=$!; \
+             {rig} replay {src} --wait-for-subscribers-s 10 || exit 3; \
+             i=0; while [ $(grep -c 'shot .* done' {log}) -lt 3 ] && [ $i -lt 400 ]; do i=$((i+1)); sleep 0.25; done; \
+             kill -INT $R; wait $R",
+            rig = rig(),
+            out = out.display(),
+            src = src.display(),
+            log = log.display()
+        );
+        let o = run_isolated(&script);
+        assert!(
+            o.status.success(),
+            "{}\n{}",
+            String::from_utf8_lossy(&o.stderr),
+            std::fs::read_to_string(&log).unwrap_or_default()
+        );
+        let r = readers(&out);
+        assert_eq!(
+            r["last"]["/rig/laser/trigger"],
+            serde_json::json!([0.2e-3, 0.2e-3 + 1e-6, 0.2e-3 + 2e-6]),
+            "{fidelity}: the rig recorded the replayed triggers"
+        );
+        assert_eq!(r["mcap"]["/rig/target/shells"], 3, "{fidelity}: {r}");
+        assert_eq!(r["mcap"]["/rig/laser/pulse"], 3, "{fidelity}");
+        shells.push(r["last"]["/rig/target/shells"]["front"].as_f64().unwrap());
+    }
+    assert!(shells.iter().all(|v| v.is_finite()));
+    assert_ne!(shells[0], shells[1], "a new fidelity gives a new answer");
+}
