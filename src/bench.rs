@@ -193,3 +193,52 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         pair_interactions_per_s: 2.0 * directed / pair_loop_muscl_s,
     }
 }
+
+/// Throughput of the MCAP recorder on one message kind.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct RecordingBench {
+    /// What was recorded.
+    pub what: String,
+    /// Messages written.
+    pub messages: u64,
+    /// CDR bytes per message.
+    pub bytes_per_message: u64,
+    /// Wall time including `finish` (s).
+    pub wall_s: f64,
+    /// Messages per second.
+    pub messages_per_s: f64,
+    /// CDR megabytes (1e6 B) per second, before compression.
+    pub mb_per_s: f64,
+    /// File size over CDR bytes (zstd).
+    pub compression_ratio: f64,
+}
+
+/// Record `n` messages made by `make(k)` on `topic` into `path` and time
+/// it (serialisation, chunking, zstd, indexes).
+pub fn measure_recording<M: crate::ros::msgs::RosType + serde::Serialize>(
+    what: &str,
+    path: &std::path::Path,
+    topic: &str,
+    n: u64,
+    make: impl Fn(u64) -> M,
+    clock: &dyn Fn() -> f64,
+) -> Result<RecordingBench, crate::record::RecordError> {
+    use crate::record::{Provenance, Recorder, TopicFilter};
+    let t0 = clock();
+    let mut r = Recorder::create(path, &Provenance::default(), TopicFilter::All)?;
+    for k in 0..n {
+        r.record(topic, &make(k), 1_000_000_000 + k * 1_000_000)?;
+    }
+    let s = r.finish()?;
+    let wall_s = clock() - t0;
+    let file = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+    Ok(RecordingBench {
+        what: what.into(),
+        messages: n,
+        bytes_per_message: s.payload_bytes / n.max(1),
+        wall_s,
+        messages_per_s: n as f64 / wall_s,
+        mb_per_s: s.payload_bytes as f64 / wall_s / 1e6,
+        compression_ratio: file as f64 / s.payload_bytes.max(1) as f64,
+    })
+}

@@ -174,6 +174,9 @@ enum Command {
         /// Write the results as JSON here.
         #[arg(long)]
         json: Option<PathBuf>,
+        /// Measure the MCAP recorder's throughput instead of the solver.
+        #[arg(long)]
+        recording: bool,
     },
 }
 
@@ -221,9 +224,15 @@ fn run() -> Result<()> {
             cli::verify::run(quick, only.as_deref(), json.as_deref())
         }
         Command::Bench {
+            recording: true,
+            json,
+            ..
+        } => cli::bench::run_recording(json.as_deref()),
+        Command::Bench {
             particles,
             repeats,
             json,
+            ..
         } => cli::bench::run(&particles, repeats, json.as_deref()),
     }
 }

@@ -11,10 +11,11 @@
 use std::path::PathBuf;
 
 mod common;
-use common::{ensure_cyclonedds, run_isolated};
+use common::{ensure_cyclonedds, one_at_a_time, run_isolated};
 
 #[test]
 fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
+    let _serial = one_at_a_time();
     ensure_cyclonedds();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let rig = env!("CARGO_BIN_EXE_droplet-rig");
@@ -108,6 +109,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
 /// on the topic its `remap` names.
 #[test]
 fn launch_config_scan_publishes_setting_statistics() {
+    let _serial = one_at_a_time();
     ensure_cyclonedds();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let rig = env!("CARGO_BIN_EXE_droplet-rig");
@@ -157,6 +159,7 @@ fn launch_config_scan_publishes_setting_statistics() {
 /// service and publishes its statistics.
 #[test]
 fn standalone_nodes_form_a_rig() {
+    let _serial = one_at_a_time();
     ensure_cyclonedds();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let rig = env!("CARGO_BIN_EXE_droplet-rig");

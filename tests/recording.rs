@@ -3,18 +3,10 @@
 //! and killed recordings, replay timing, and replay into the rig.
 
 mod common;
-use common::{ensure_mcap_readers, run_isolated};
+use common::{ensure_mcap_readers, one_at_a_time, run_isolated};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-/// The tests of this file run one at a time: the timing test must not
-/// share the two cores with a shot.
-static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-fn serial() -> std::sync::MutexGuard<'static, ()> {
-    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
-}
 
 fn rig() -> &'static str {
     env!("CARGO_BIN_EXE_droplet-rig")
@@ -62,7 +54,7 @@ fn close(a: f64, b: f64) -> bool {
 /// equal what the shot reports in shot.json.
 #[test]
 fn a_recorded_shot_is_decoded_by_independent_readers() {
-    let _one_at_a_time = serial();
+    let _serial = one_at_a_time();
     ensure_mcap_readers();
     let dir = tmp("shot");
     let o = Command::new(rig())
@@ -198,7 +190,7 @@ fn recover(broken: &Path, fixed: &Path) -> u64 {
 /// killed file are recovered, and both readers read every recovered file.
 #[test]
 fn truncated_and_killed_recordings_are_recovered() {
-    let _one_at_a_time = serial();
+    let _serial = one_at_a_time();
     ensure_mcap_readers();
     let dir = tmp("recover");
     let cfg = dir.join("scan.yaml");
@@ -291,7 +283,7 @@ fn timeline(file: &Path) -> Vec<(u64, String)> {
 /// the recorded intervals within 1 ms, divided by 10 at rate 10.
 #[test]
 fn replay_keeps_order_and_timing() {
-    let _one_at_a_time = serial();
+    let _serial = one_at_a_time();
     ensure_mcap_readers();
     let dir = tmp("replay");
     // A source recording: 30 triggers with irregular spacing, 5–80 ms.
@@ -357,7 +349,7 @@ fn write_trigger_recording(path: &Path, gaps_ms: &[u64]) {
 /// answers each with a shot, so the two new recordings compare shot by shot.
 #[test]
 fn replayed_triggers_drive_the_rig_at_a_new_fidelity() {
-    let _one_at_a_time = serial();
+    let _serial = one_at_a_time();
     ensure_mcap_readers();
     let dir = tmp("retrigger");
     let src = dir.join("triggers.mcap");
@@ -396,4 +388,19 @@ fn replayed_triggers_drive_the_rig_at_a_new_fidelity() {
     }
     assert!(shells.iter().all(|v| v.is_finite()));
     assert_ne!(shells[0], shells[1], "a new fidelity gives a new answer");
+}
+
+/// The example recording in the repository still opens: `info` and both
+/// independent readers read every message.
+#[test]
+fn the_example_recording_still_reads() {
+    let _serial = one_at_a_time();
+    ensure_mcap_readers();
+    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("recordings/example-shot-preview.mcap");
+    assert!(std::fs::metadata(&file).unwrap().len() <= 1_000_000);
+    let inf = info(&file);
+    let r = readers(&file);
+    assert_eq!(r["rosbags_decoded"], inf["messages"]);
+    assert_eq!(r["last"]["/rig/target/status"]["state"], "done");
+    assert!(inf["metadata"]["droplet_rig"]["command"].as_str().unwrap().contains("shot --fidelity preview"));
 }

@@ -62,3 +62,106 @@ pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
     }
     Ok(())
 }
+
+/// Recorder throughput: small messages, 256² and 1024² mono8 images
+/// (silhouette-like: a dark disc, plus noise in the last case), and the
+/// messages of one preview shot against the shot's own time.
+pub fn run_recording(json: Option<&Path>) -> Result<()> {
+    use droplet_rig::bench::measure_recording;
+    use droplet_rig::ros::msgs::{Image, ShellVelocities};
+    let epoch = Instant::now();
+    let clock = move || epoch.elapsed().as_secs_f64();
+    let dir = std::env::temp_dir().join(format!("droplet-rig-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    // Eight pre-built frames per kind, cycled, so the timing is the recorder's.
+    let frames = |side: u32, noise: bool| -> Vec<Image> {
+        (0..8u64)
+            .map(|k| {
+                let mut data = vec![255u8; (side * side) as usize];
+                let (c, r) = (side as f64 / 2.0, side as f64 / 5.0 + k as f64);
+                for (i, p) in data.iter_mut().enumerate() {
+                    let (x, y) = ((i as u32 % side) as f64, (i as u32 / side) as f64);
+                    if (x - c).hypot(y - c) < r {
+                        *p = 0;
+                    }
+                    if noise {
+                        let h = (i as u64 ^ k).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 60;
+                        *p = p.saturating_sub(h as u8);
+                    }
+                }
+                Image {
+                    height: side,
+                    width: side,
+                    encoding: "mono8".into(),
+                    step: side,
+                    data,
+                    ..Image::default()
+                }
+            })
+            .collect()
+    };
+    let (small, big, noisy) = (frames(256, false), frames(1024, false), frames(1024, true));
+    let image = |f: &Vec<Image>| {
+        let f = f.clone();
+        move |k: u64| f[(k % 8) as usize].clone()
+    };
+    let results = vec![
+        measure_recording(
+            "ShellVelocities",
+            &dir.join("a.mcap"),
+            "/rig/target/shells",
+            200_000,
+            |k| ShellVelocities {
+                shot_id: k,
+                front_transverse_m_s: k as f64,
+                ..ShellVelocities::default()
+            },
+            &clock,
+        )?,
+        measure_recording(
+            "Image 256x256 mono8 silhouette",
+            &dir.join("b.mcap"),
+            "/rig/camera/side/image_raw",
+            2_000,
+            image(&small),
+            &clock,
+        )?,
+        measure_recording(
+            "Image 1024x1024 mono8 silhouette",
+            &dir.join("c.mcap"),
+            "/rig/camera/side/image_raw",
+            200,
+            image(&big),
+            &clock,
+        )?,
+        measure_recording(
+            "Image 1024x1024 mono8 with noise",
+            &dir.join("d.mcap"),
+            "/rig/camera/side/image_raw",
+            200,
+            image(&noisy),
+            &clock,
+        )?,
+    ];
+    println!(
+        "{:<34} {:>9} {:>10} {:>8} {:>11} {:>8} {:>6}",
+        "messages", "N", "B/msg", "wall_s", "msgs/s", "MB/s", "ratio"
+    );
+    for r in &results {
+        println!(
+            "{:<34} {:>9} {:>10} {:>8.3} {:>11.0} {:>8.1} {:>6.3}",
+            r.what,
+            r.messages,
+            r.bytes_per_message,
+            r.wall_s,
+            r.messages_per_s,
+            r.mb_per_s,
+            r.compression_ratio
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    if let Some(p) = json {
+        std::fs::write(p, serde_json::to_string_pretty(&results)?)?;
+    }
+    Ok(())
+}

@@ -56,3 +56,11 @@ pub fn run_isolated(script: &str) -> std::process::Output {
         Command::new("sh").args(["-c", &script]).output().unwrap()
     }
 }
+
+/// Tests of one file that take this guard run one at a time: DDS tests
+/// with several processes load both cores, and a burst or a timing check
+/// beside another such test measures the neighbour, not the rig.
+pub fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
+    static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
