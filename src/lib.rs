@@ -22,3 +22,4 @@ pub mod scene;
 pub mod shot;
 pub mod validate;
 pub mod verify;
+pub mod viz;

@@ -92,6 +92,8 @@ enum Command {
         /// The recording (default: recordings/rig-<UTC time>.mcap).
         #[arg(long)]
         record_out: Option<PathBuf>,
+        #[command(flatten)]
+        rerun: cli::shot::RerunArgs,
     },
     /// Run one instrument as its own ROS 2 process (wall time), talking to
     /// the other nodes over topics and services; the params file is a
@@ -207,7 +209,8 @@ fn run() -> Result<()> {
             rig,
             record,
             record_out,
-        } => cli::launch::run(rig.args(file.as_deref()), record, record_out),
+            rerun,
+        } => cli::launch::run(rig.args(file.as_deref()), record, record_out, &rerun),
         Command::Node { name, params, rig } => {
             cli::launch::run_one(name, rig.args(params.as_deref()))
         }

@@ -179,3 +179,167 @@ pub fn fig9(points: &[VelocityPoint], path: &Path) -> Result<()> {
         .map_err(err)?;
     root.present().map_err(err)
 }
+
+/// What the Rerun viewer shows for a shot, as one PNG (a GPU-less machine
+/// cannot render the viewer itself): the droplet's particles in the slab
+/// |z| < 1.5 particle radii at the end, coloured by the viewer's fixed
+/// pressure scale (`viz::colour`); the pressure through the axis; the
+/// axial pressure profiles; the shell velocities against t*.
+pub fn viewer_panel(r: &crate::shot::ShotResult, path: &Path) -> Result<()> {
+    use crate::viz::colour::pressure_rgb;
+    font()?;
+    let root = BitMapBackend::new(path, (1400, 900)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let cells = root.split_evenly((2, 2));
+    let r_um = 0.5 * r.spec.droplet_diameter_m * 1e6;
+    let span = r.final_state.iter().fold(r_um, |m, (x, _)| {
+        m.max(x.x.abs() * 1e6).max(x.y.abs() * 1e6)
+    }) * 1.05;
+    let mut c = ChartBuilder::on(&cells[0])
+        .caption(
+            format!(
+                "particles at t = {:.1} ns, |z| small; colour: P, -5 (blue) .. 0 (white) .. 35 GPa (dark red)",
+                r.t_end_experiment_s * 1e9
+            ),
+            ("sans-serif", 16),
+        )
+        .margin(8)
+        .x_label_area_size(35)
+        .y_label_area_size(45)
+        .build_cartesian_2d(-span..span, -span..span)
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("x (um), laser along +x")
+        .y_desc("y (um)")
+        .draw()
+        .map_err(err)?;
+    let slab = r
+        .final_state
+        .iter()
+        .map(|(_, rad)| *rad)
+        .fold(0.0, f64::max)
+        * 1.5;
+    c.draw_series(
+        r.final_state
+            .iter()
+            .zip(&r.final_pressure_pa)
+            .filter(|((x, _), _)| x.z.abs() < slab)
+            .map(|((x, _), p)| {
+                let [cr, cg, cb] = pressure_rgb(*p);
+                Circle::new((x.x * 1e6, x.y * 1e6), 2, RGBColor(cr, cg, cb).filled())
+            }),
+    )
+    .map_err(err)?;
+    if let Some(m) = r.slices.last() {
+        let mut c = ChartBuilder::on(&cells[1])
+            .caption(
+                format!("pressure through the axis, t* = {:.2}", m.t_star),
+                ("sans-serif", 16),
+            )
+            .margin(8)
+            .x_label_area_size(35)
+            .y_label_area_size(45)
+            .build_cartesian_2d(-2f64..2f64, -2f64..2f64)
+            .map_err(err)?;
+        c.configure_mesh()
+            .x_desc("x / R")
+            .y_desc("y / R")
+            .draw()
+            .map_err(err)?;
+        let h = 0.5 * m.cell_over_r;
+        c.draw_series(m.cells.iter().flat_map(|&(x, y, p)| {
+            let [cr, cg, cb] = pressure_rgb(p);
+            [y, -y].map(|yy| {
+                Rectangle::new(
+                    [(x - h, yy - h), (x + h, yy + h)],
+                    RGBColor(cr, cg, cb).filled(),
+                )
+            })
+        }))
+        .map_err(err)?;
+    }
+    let (lo, hi) = r
+        .profiles
+        .iter()
+        .flat_map(|p| p.pressure_pa.iter())
+        .fold((0.0f64, 1.0f64), |(a, b), p| {
+            (a.min(p * 1e-9), b.max(p * 1e-9))
+        });
+    let mut c = ChartBuilder::on(&cells[2])
+        .caption(
+            "axial pressure profiles (GPa) at each profile time",
+            ("sans-serif", 16),
+        )
+        .margin(8)
+        .x_label_area_size(35)
+        .y_label_area_size(45)
+        .build_cartesian_2d(-2f64..2f64, lo * 1.1..hi * 1.1)
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("x / R")
+        .y_desc("P (GPa)")
+        .draw()
+        .map_err(err)?;
+    for (k, p) in r.profiles.iter().enumerate() {
+        let col = Palette99::pick(k).to_rgba();
+        c.draw_series(LineSeries::new(
+            p.x_over_r
+                .iter()
+                .zip(&p.pressure_pa)
+                .map(|(x, y)| (*x, y * 1e-9)),
+            col.stroke_width(2),
+        ))
+        .map_err(err)?
+        .label(format!("t* = {:.2}", p.t_star))
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], col.stroke_width(2)));
+    }
+    c.configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
+    let vmax = r.shell_history.iter().fold(10.0f64, |m, h| {
+        m.max(h.front_transverse_m_s.abs())
+            .max(h.rear_longitudinal_m_s.abs())
+    });
+    let tmax = r.shell_history.iter().fold(0.1f64, |m, h| m.max(h.t_star));
+    let mut c = ChartBuilder::on(&cells[3])
+        .caption("shell velocities (m/s)", ("sans-serif", 16))
+        .margin(8)
+        .x_label_area_size(35)
+        .y_label_area_size(45)
+        .build_cartesian_2d(0f64..tmax * 1.05, -0.05 * vmax..vmax * 1.1)
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("t*")
+        .y_desc("m/s")
+        .draw()
+        .map_err(err)?;
+    for (label, colour, f) in [
+        (
+            "front transverse",
+            BLUE,
+            (|h: &crate::physics::diagnostics::ShellVelocities| h.front_transverse_m_s)
+                as fn(&_) -> f64,
+        ),
+        (
+            "rear longitudinal",
+            RED,
+            |h: &crate::physics::diagnostics::ShellVelocities| h.rear_longitudinal_m_s,
+        ),
+    ] {
+        c.draw_series(LineSeries::new(
+            r.shell_history.iter().map(|h| (h.t_star, f(h))),
+            colour.stroke_width(2),
+        ))
+        .map_err(err)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], colour.stroke_width(2)));
+    }
+    c.configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)
+}

@@ -201,6 +201,9 @@ pub struct ShotResult {
     /// laser along +x), with each particle's scaled radius (m).
     #[serde(skip)]
     pub final_state: Vec<(DVec3, f64)>,
+    /// Pressure of each entry of `final_state` (Pa).
+    #[serde(skip)]
+    pub final_pressure_pa: Vec<f64>,
     /// Pressure slices through the axis at the profile times.
     #[serde(skip)]
     pub slices: Vec<SliceMap>,
@@ -280,7 +283,56 @@ impl ShotSpec {
 }
 
 /// Run a shot. `progress(fraction)` is called as simulated time advances.
-pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotResult, ShotError> {
+/// The state of a running shot, shown to a [`ShotObserver`]: the
+/// simulated (scaled) droplet and what is needed to read it.
+pub struct ShotSnapshot<'a> {
+    /// t* = c0 t / R.
+    pub t_star: f64,
+    /// The real droplet's time since the pulse (s).
+    pub time_experiment_s: f64,
+    /// The simulation.
+    pub sim: &'a Simulation,
+    /// Initial positions of the particles still simulated (m).
+    pub initial: &'a [DVec3],
+    /// Simulated radius R (m).
+    pub radius_m: f64,
+    /// Lattice spacing (m).
+    pub spacing_m: f64,
+    /// Reference sound speed c0 (m/s).
+    pub c0_m_s: f64,
+    /// Experimental over simulated length (R_exp / R).
+    pub scale: f64,
+    /// Quarter or full sphere.
+    pub symmetry: Symmetry,
+    /// Total energy at the start (J).
+    pub initial_energy_j: f64,
+    /// Energy carried away by ablated particles so far (J).
+    pub ablated_energy_j: f64,
+}
+
+/// Watches a shot: progress, and on request the state after a step. The
+/// solver does not know who watches; an observer that never asks for
+/// snapshots costs one call per step.
+pub trait ShotObserver {
+    /// Fraction of the shot's simulated time done.
+    fn progress(&mut self, _fraction: f64) {}
+    /// Whether to be shown the state at `t_star` (asked after each step).
+    fn wants_snapshot(&mut self, _t_star: f64) -> bool {
+        false
+    }
+    /// The state, when asked for.
+    fn snapshot(&mut self, _s: &ShotSnapshot) {}
+}
+
+/// A progress callback is an observer.
+impl<F: FnMut(f64)> ShotObserver for F {
+    fn progress(&mut self, fraction: f64) {
+        self(fraction)
+    }
+}
+
+/// Run a shot, reporting to `observer`.
+pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<ShotResult, ShotError> {
     spec.validate()?;
     let (energy_j, intensity) = spec.laser()?;
     let r_exp = 0.5 * spec.droplet_diameter_m;
@@ -347,7 +399,23 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
                 ablated_mass += m;
                 ablated_energy += e;
             }
-            progress((sim.time_s / t_of(spec.end_t_star)).min(1.0));
+            observer.progress((sim.time_s / t_of(spec.end_t_star)).min(1.0));
+            let t_star_now = c0 * sim.time_s / r;
+            if observer.wants_snapshot(t_star_now) {
+                observer.snapshot(&ShotSnapshot {
+                    t_star: t_star_now,
+                    time_experiment_s: sim.time_s * r_exp / r,
+                    sim: &sim,
+                    initial: &initial,
+                    radius_m: r,
+                    spacing_m: dx,
+                    c0_m_s: c0,
+                    scale: r_exp / r,
+                    symmetry: spec.symmetry,
+                    initial_energy_j: e0,
+                    ablated_energy_j: ablated_energy,
+                });
+            }
         }
         profiles.push(diagnostics::axial_profile(
             &sim,
@@ -398,15 +466,28 @@ pub fn run_shot(spec: &ShotSpec, progress: &mut dyn FnMut(f64)) -> Result<ShotRe
         ablated_energy_j: ablated_energy,
         profiles,
         final_state: full_droplet_state(&sim, spec.symmetry, r_exp / r),
+        final_pressure_pa: mirrored(&sim.pressures(), spec.symmetry),
         slices,
         energy_drift_rel: (e_end - e0).abs() / e0,
     })
 }
 
+/// A per-particle field in the order of [`full_droplet_state`].
+fn mirrored(field: &[f64], symmetry: Symmetry) -> Vec<f64> {
+    let copies = match symmetry {
+        Symmetry::Quarter => 4,
+        Symmetry::Full => 1,
+    };
+    field
+        .iter()
+        .flat_map(|v| std::iter::repeat_n(*v, copies))
+        .collect()
+}
+
 /// The end state as the whole droplet at the experimental scale: quarter
 /// domains are mirrored across y = 0 and z = 0; each particle carries the
 /// radius of a sphere of its volume, (3m/(4πρ))^(1/3).
-fn full_droplet_state(sim: &Simulation, symmetry: Symmetry, scale: f64) -> Vec<(DVec3, f64)> {
+pub fn full_droplet_state(sim: &Simulation, symmetry: Symmetry, scale: f64) -> Vec<(DVec3, f64)> {
     let p = &sim.particles;
     let signs: &[(f64, f64)] = match symmetry {
         Symmetry::Quarter => &[(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)],

@@ -95,7 +95,7 @@ pub fn validate(
     let mut rows = Vec::new();
     // D = 2 um, high intensity: the seed's similarity reading E_in0 = 3.75e6 J/kg.
     progress("D = 2 um, E_in0 = 3.75e6 J/kg");
-    let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, fidelity, 4.0), &mut |_| {})?;
+    let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, fidelity, 4.0), &mut |_: f64| {})?;
     let c = "D = 2 um high intensity (E_in0 = 3.75e6 J/kg)";
     rows.push(row(
         c,
@@ -134,7 +134,7 @@ pub fn validate(
         high.spall.detected as u8 as f64,
     ));
     progress("D = 2 um, E_in0 = 1.875e6 J/kg");
-    let half = run_shot(&seed_shot(2e-6, 1.875e6, fidelity, 4.0), &mut |_| {})?;
+    let half = run_shot(&seed_shot(2e-6, 1.875e6, fidelity, 4.0), &mut |_: f64| {})?;
     let c = "D = 2 um half intensity (E_in0 = 1.875e6 J/kg)";
     rows.push(row(
         c,
@@ -149,7 +149,7 @@ pub fn validate(
         half.spall.detected as u8 as f64,
     ));
     progress("D = 4 um, E_in0 = 7.5e6 J/kg");
-    let d4 = run_shot(&seed_shot(4e-6, 7.5e6, fidelity, 5.0), &mut |_| {})?;
+    let d4 = run_shot(&seed_shot(4e-6, 7.5e6, fidelity, 5.0), &mut |_: f64| {})?;
     rows.push(row(
         "D = 4 um (E_in0 = 7.5e6 J/kg)",
         "rear surface velocity (m/s)",
@@ -166,7 +166,7 @@ pub fn validate(
                 allow_out_of_range: true,
                 ..ShotSpec::default()
             },
-            &mut |_| {},
+            &mut |_: f64| {},
         )?;
         fig9.push(VelocityPoint {
             intensity_w_cm2: i,

@@ -3,37 +3,21 @@
 //! and killed recordings, replay timing, and replay into the rig.
 
 mod common;
-use common::{ensure_mcap_readers, one_at_a_time, run_isolated};
+use common::{
+    assert_close, ensure_mcap_readers, one_at_a_time, python_json, rig, run_isolated, scan_config,
+    tmp_dir, wait_for_shots,
+};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn rig() -> &'static str {
-    env!("CARGO_BIN_EXE_droplet-rig")
-}
-
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("droplet-rig-rec-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    tmp_dir("rec", name)
 }
 
 /// What the independent readers found in `file`.
 fn readers(file: &Path) -> Value {
-    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/recording/readers.py");
-    let o = Command::new("python3")
-        .arg(script)
-        .arg(file)
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "readers failed on {}: {}",
-        file.display(),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
+    python_json("recording/readers.py", &[file.as_os_str()])
 }
 
 fn info(file: &Path) -> Value {
@@ -100,21 +84,12 @@ fn a_recorded_shot_is_decoded_by_independent_readers() {
     }
     let last = &r["last"];
     let shells = &last["/rig/target/shells"];
-    assert!(close(
-        shells["front"].as_f64().unwrap(),
-        shot["front_transverse_m_s"].as_f64().unwrap()
-    ));
-    assert!(close(
-        shells["rear"].as_f64().unwrap(),
-        shot["rear_longitudinal_m_s"].as_f64().unwrap()
-    ));
+    assert_close(&shells["front"], &shot["front_transverse_m_s"]);
+    assert_close(&shells["rear"], &shot["rear_longitudinal_m_s"]);
     assert_eq!(shells["spall"], shot["spall"]["detected"]);
     assert_eq!(shells["converged"], shot["velocities_converged"]);
     let pulse = &last["/rig/laser/pulse"];
-    assert!(close(
-        pulse["energy_j"].as_f64().unwrap(),
-        shot["energy_j"].as_f64().unwrap()
-    ));
+    assert_close(&pulse["energy_j"], &shot["energy_j"]);
     assert!(close(
         pulse["intensity_w_m2"].as_f64().unwrap(),
         shot["intensity_w_cm2"].as_f64().unwrap() * 1e4
@@ -193,12 +168,7 @@ fn truncated_and_killed_recordings_are_recovered() {
     let _serial = one_at_a_time();
     ensure_mcap_readers();
     let dir = tmp("recover");
-    let cfg = dir.join("scan.yaml");
-    std::fs::write(
-        &cfg,
-        "launch: {fidelity: preview, end_t_star: 0.3, domain_id: 47, record: [all]}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.6e-3, 1.2e-3], delays_s: [1.0e-6], repetitions: 4}\n",
-    )
-    .unwrap();
+    let cfg = scan_config(&dir, 47, 4, ", record: [all]");
     let (full, killed) = (dir.join("full.mcap"), dir.join("killed.mcap"));
     let script = format!(
         "{rig} launch {cfg} --record-out {full} --duration-s 12 2>{dir}/a.log; \
@@ -361,9 +331,8 @@ fn replayed_triggers_drive_the_rig_at_a_new_fidelity() {
         // The rig reports each finished shot on stderr; wait for three.
         let script = format!(
             "export ROS_DOMAIN_ID=49; {rig} launch --fidelity {fidelity} --end-t-star 0.3 --record-out {out} 2> {log} & R=$!; \
-             {rig} replay {src} --wait-for-subscribers-s 10 || exit 3; \
-             i=0; while [ $(grep -c 'shot .* done' {log}) -lt 3 ] && [ $i -lt 400 ]; do i=$((i+1)); sleep 0.25; done; \
-             kill -INT $R; wait $R",
+             {rig} replay {src} --wait-for-subscribers-s 10 || exit 3; {wait}; kill -INT $R; wait $R",
+            wait = wait_for_shots(&log, 3),
             rig = rig(),
             out = out.display(),
             src = src.display(),
@@ -396,11 +365,17 @@ fn replayed_triggers_drive_the_rig_at_a_new_fidelity() {
 fn the_example_recording_still_reads() {
     let _serial = one_at_a_time();
     ensure_mcap_readers();
-    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("recordings/example-shot-preview.mcap");
+    let file =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("recordings/example-shot-preview.mcap");
     assert!(std::fs::metadata(&file).unwrap().len() <= 1_000_000);
     let inf = info(&file);
     let r = readers(&file);
     assert_eq!(r["rosbags_decoded"], inf["messages"]);
     assert_eq!(r["last"]["/rig/target/status"]["state"], "done");
-    assert!(inf["metadata"]["droplet_rig"]["command"].as_str().unwrap().contains("shot --fidelity preview"));
+    assert!(
+        inf["metadata"]["droplet_rig"]["command"]
+            .as_str()
+            .unwrap()
+            .contains("shot --fidelity preview")
+    );
 }

@@ -77,6 +77,10 @@ pub struct ReplayArgs {
     /// Wait up to this long for a subscriber on every topic before playing (s).
     #[arg(long, default_value_t = 3.0)]
     pub wait_for_subscribers_s: f64,
+    /// Instead of ROS 2, convert the recording (after --topics and
+    /// --start-offset-s) to this Rerun .rrd file, at once.
+    #[arg(long)]
+    pub to_rerun: Option<PathBuf>,
     #[command(flatten)]
     pub dds: DdsArgs,
 }
@@ -168,10 +172,31 @@ pub fn run_replay(a: ReplayArgs) -> Result<()> {
         clock: a.clock,
         wait_for_subscribers_s: a.wait_for_subscribers_s,
     };
+    if let Some(rrd) = &a.to_rerun {
+        return to_rerun(&messages, &o, rrd);
+    }
     let stop = stop_flag(a.dds.duration_s)?;
     let ctx = a.dds.context()?;
     let r = replay(&ctx, &messages, &o, &stop)?;
     println!("{}", serde_json::to_string(&r)?);
+    Ok(())
+}
+
+/// Convert the selected messages to an .rrd file.
+fn to_rerun(
+    messages: &[droplet_rig::record::RecordedMessage],
+    o: &ReplayOptions,
+    rrd: &Path,
+) -> Result<()> {
+    use droplet_rig::viz::{RerunSink, SinkOptions, Target};
+    let selected: Vec<_> = droplet_rig::ros::bag::selection(messages, o)
+        .into_iter()
+        .cloned()
+        .collect();
+    let mut sink = RerunSink::new(&[Target::File(rrd.to_path_buf())], SinkOptions::default())?;
+    let report = droplet_rig::viz::from_recording::log_recording(&mut sink, &selected);
+    sink.finish()?;
+    println!("{}", serde_json::to_string(&report)?);
     Ok(())
 }
 

@@ -97,8 +97,14 @@ pub fn run(
     a: LaunchArgs,
     record: Option<Vec<String>>,
     record_out: Option<std::path::PathBuf>,
+    rerun: &super::shot::RerunArgs,
 ) -> Result<()> {
     let mut opts = options(&a)?;
+    opts.rerun_file = !rerun.no_rerun;
+    opts.rerun_live = rerun.targets(std::path::Path::new(""));
+    opts.rerun_live
+        .retain(|t| !matches!(t, droplet_rig::viz::Target::File(_)));
+    opts.rerun_options = rerun.options();
     if let Some(topics) = record {
         opts.record_topics = if topics.iter().any(|t| t == "none") {
             Vec::new()

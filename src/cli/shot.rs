@@ -37,6 +37,58 @@ pub struct ShotArgs {
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
+    #[command(flatten)]
+    pub rerun: RerunArgs,
+}
+
+/// Rerun options of `shot` (and `launch`).
+#[derive(clap::Args, Clone)]
+pub struct RerunArgs {
+    /// Write no .rrd file (and stream nowhere unless --rerun-connect/--rerun-spawn).
+    #[arg(long)]
+    pub no_rerun: bool,
+    /// Also stream to a running Rerun viewer or server (default URL
+    /// rerun+http://127.0.0.1:9876/proxy).
+    #[arg(long, num_args = 0..=1, default_missing_value = droplet_rig::viz::sink::DEFAULT_URL)]
+    pub rerun_connect: Option<String>,
+    /// Also start a Rerun viewer (`rerun` on PATH) and stream to it.
+    #[arg(long)]
+    pub rerun_spawn: bool,
+    /// Most particles per logged snapshot (every k-th beyond it).
+    #[arg(long, default_value_t = 10_000)]
+    pub rerun_max_points: usize,
+    /// What colours the particles.
+    #[arg(long, value_enum, default_value = "pressure")]
+    pub rerun_colour: droplet_rig::viz::ColourBy,
+    /// A snapshot of the particles every this much t*.
+    #[arg(long, default_value_t = 0.25)]
+    pub rerun_every_t_star: f64,
+}
+
+impl RerunArgs {
+    /// The sink's targets: the .rrd file `rrd` unless --no-rerun, plus the live ones.
+    pub fn targets(&self, rrd: &Path) -> Vec<droplet_rig::viz::Target> {
+        use droplet_rig::viz::Target;
+        let mut t = Vec::new();
+        if !self.no_rerun {
+            t.push(Target::File(rrd.to_path_buf()));
+        }
+        if let Some(url) = &self.rerun_connect {
+            t.push(Target::Connect(url.clone()));
+        }
+        if self.rerun_spawn {
+            t.push(Target::Spawn);
+        }
+        t
+    }
+    /// The sink's options.
+    pub fn options(&self) -> droplet_rig::viz::SinkOptions {
+        droplet_rig::viz::SinkOptions {
+            max_points: self.rerun_max_points,
+            colour_by: self.rerun_colour,
+            every_t_star: self.rerun_every_t_star,
+        }
+    }
 }
 
 /// Run the shot, show progress on a terminal, write the outputs.
@@ -67,15 +119,52 @@ pub fn run(a: ShotArgs) -> Result<()> {
         )
         .expect("valid template"),
     );
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let recording = droplet_rig::record::writer::timestamped_path(&a.out, "shot");
+    let rrd = recording.with_extension("rrd");
+    let targets = a.rerun.targets(&rrd);
+    let mut sink = if targets.is_empty() {
+        None
+    } else {
+        Some(droplet_rig::viz::RerunSink::new(
+            &targets,
+            a.rerun.options(),
+        )?)
+    };
     let wall = Instant::now();
-    let result = run_shot(&spec, &mut |f| bar.set_position((f * 1000.0) as u64));
+    let mut progress = |f: f64| bar.set_position((f * 1000.0) as u64);
+    let result = match sink.as_mut() {
+        Some(sink) => run_shot(
+            &spec,
+            &mut droplet_rig::viz::WithProgress {
+                sink,
+                progress: &mut progress,
+            },
+        ),
+        None => run_shot(&spec, &mut progress),
+    };
     bar.finish_and_clear();
     let result = result?;
     let wall_s = wall.elapsed().as_secs_f64();
-    let recording = write_recording(&result, &spec, &a.out)?;
-    write_outputs(&result, wall_s, &a.out, &recording)?;
+    let cameras = droplet_rig::rig::camera::CameraTimings::default().cameras();
+    if let Some(sink) = sink.as_mut() {
+        sink.begin_shot(
+            0,
+            result.energy_j,
+            result.intensity_w_cm2,
+            result.spec.droplet_diameter_m,
+        );
+        sink.end_shot(&result, &cameras);
+        sink.finish()?;
+    }
+    write_recording(&result, &spec, &recording, &cameras)?;
+    let rrd_written = (!a.rerun.no_rerun).then_some(rrd.as_path());
+    write_outputs(&result, wall_s, &a.out, &recording, rrd_written)?;
     let mut s = summary(&result, wall_s);
     s["recording"] = recording.display().to_string().into();
+    if !a.rerun.no_rerun {
+        s["rerun"] = rrd.display().to_string().into();
+    }
     println!("{}", serde_json::to_string_pretty(&s)?);
     Ok(())
 }
@@ -97,10 +186,14 @@ fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
     })
 }
 
-/// The shot as a ROS 2 MCAP recording, `OUT/shot-<UTC time>.mcap`.
-fn write_recording(r: &ShotResult, spec: &ShotSpec, out: &Path) -> Result<std::path::PathBuf> {
+/// The shot as a ROS 2 MCAP recording at `path`.
+fn write_recording(
+    r: &ShotResult,
+    spec: &ShotSpec,
+    path: &Path,
+    cameras: &[droplet_rig::rig::camera::CameraSettings],
+) -> Result<()> {
     use droplet_rig::record::{Provenance, Recorder, TopicFilter, writer};
-    let path = writer::timestamped_path(out, "shot");
     let provenance = Provenance {
         command: std::env::args().collect::<Vec<_>>().join(" "),
         config: serde_json::to_string_pretty(spec)?,
@@ -108,18 +201,26 @@ fn write_recording(r: &ShotResult, spec: &ShotSpec, out: &Path) -> Result<std::p
         fidelity: format!("{:?}", spec.fidelity).to_lowercase(),
         seed: 0,
     };
-    let mut rec = Recorder::create(&path, &provenance, TopicFilter::All)?;
-    let cameras = droplet_rig::rig::camera::CameraTimings::default().cameras();
-    droplet_rig::record::shot::record_shot(&mut rec, "/rig", r, writer::now_ns(), &cameras)?;
+    let mut rec = Recorder::create(path, &provenance, TopicFilter::All)?;
+    droplet_rig::record::shot::record_shot(&mut rec, "/rig", r, writer::now_ns(), cameras)?;
     rec.finish()?;
-    Ok(path)
+    Ok(())
 }
 
-fn write_outputs(r: &ShotResult, wall_s: f64, out: &Path, recording: &Path) -> Result<()> {
+fn write_outputs(
+    r: &ShotResult,
+    wall_s: f64,
+    out: &Path,
+    recording: &Path,
+    rrd: Option<&Path>,
+) -> Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let mut json = serde_json::to_value(r)?;
     json["wall_s"] = wall_s.into();
     json["recording"] = recording.display().to_string().into();
+    if let Some(p) = rrd {
+        json["rerun"] = p.display().to_string().into();
+    }
     std::fs::write(out.join("shot.json"), serde_json::to_string_pretty(&json)?)?;
     for p in &r.profiles {
         let mut f = std::io::BufWriter::new(std::fs::File::create(
@@ -143,6 +244,7 @@ fn write_outputs(r: &ShotResult, wall_s: f64, out: &Path, recording: &Path) -> R
             writeln!(f, "{x},{y},{p:e}")?;
         }
     }
+    droplet_rig::plots::viewer_panel(r, &out.join("viewer.png"))?;
     droplet_rig::plots::axial_profiles(
         &r.profiles,
         "Pressure on the laser axis",

@@ -167,7 +167,9 @@ pub struct ShellVelocities {
     pub rear_longitudinal_m_s: f64,
 }
 
-fn broken_fraction(sim: &Simulation, i: usize) -> f64 {
+/// Broken pairs over pairs within the kernel support of particle `i` (1
+/// for a particle without neighbours).
+pub fn broken_fraction(sim: &Simulation, i: usize) -> f64 {
     let r = &sim.rates()[i];
     if r.neighbours == 0 {
         1.0

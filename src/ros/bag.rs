@@ -247,7 +247,10 @@ pub struct ReplayReport {
 }
 
 /// The messages to play: filtered by topic, from the start offset on.
-fn selection<'a>(messages: &'a [RecordedMessage], o: &ReplayOptions) -> Vec<&'a RecordedMessage> {
+pub fn selection<'a>(
+    messages: &'a [RecordedMessage],
+    o: &ReplayOptions,
+) -> Vec<&'a RecordedMessage> {
     let Some(t0) = messages.iter().map(|m| m.log_time_ns).min() else {
         return Vec::new();
     };

@@ -295,7 +295,9 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let (queue, jobs) = sync_channel::<(PulseEvent, DropletEvent)>(n.opts.queue_capacity);
     let worker = std::thread::spawn(move || {
         while let Ok((pulse, droplet)) = jobs.recv() {
-            if let Some(r) = run_target(&pulse, &droplet, fidelity, end_t_star, &worker_status) {
+            if let Some(r) =
+                run_target(&pulse, &droplet, fidelity, end_t_star, &worker_status, None)
+            {
                 publish_shot(
                     pulse.shot_id,
                     pulse.time_s,

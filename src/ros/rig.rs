@@ -75,6 +75,12 @@ pub struct RigOptions {
     pub record_path: Option<std::path::PathBuf>,
     /// The launch config's text, stored in the recording's metadata.
     pub config_text: String,
+    /// Write a Rerun `.rrd` next to the MCAP recording (when recording).
+    pub rerun_file: bool,
+    /// Live Rerun targets (viewers), whether or not recording.
+    pub rerun_live: Vec<crate::viz::Target>,
+    /// What the Rerun sink logs.
+    pub rerun_options: crate::viz::SinkOptions,
 }
 
 impl RigOptions {
@@ -102,6 +108,9 @@ impl RigOptions {
             record_topics: l.record.clone(),
             record_path: None,
             config_text: String::new(),
+            rerun_file: true,
+            rerun_live: Vec::new(),
+            rerun_options: crate::viz::SinkOptions::default(),
         }
     }
 }
@@ -129,6 +138,9 @@ impl Default for RigOptions {
             record_topics: Vec::new(),
             record_path: None,
             config_text: String::new(),
+            rerun_file: true,
+            rerun_live: Vec::new(),
+            rerun_options: crate::viz::SinkOptions::default(),
         }
     }
 }
@@ -144,6 +156,7 @@ struct Outputs {
     clock: Tapped<Clock>,
     statistics: Tapped<SettingStatistics>,
     cameras: CameraPublishers,
+    rerun: std::cell::RefCell<Option<crate::viz::RerunSink>>,
 }
 
 /// Each camera's image and camera-info publishers (side, then rear).
@@ -182,6 +195,7 @@ pub(crate) fn run_target(
     fidelity: Fidelity,
     end_t_star: f64,
     status: &Tapped<TargetStatus>,
+    sink: Option<&mut crate::viz::RerunSink>,
 ) -> Option<ShotResult> {
     let t = pulse.time_s;
     status.publish(target_status(
@@ -196,12 +210,34 @@ pub(crate) fn run_target(
         ..shot_spec(pulse, droplet, fidelity)
     };
     let mut last = 0.0;
-    let result = run_shot(&spec, &mut |f| {
+    let mut progress = |f: f64| {
         if f - last >= 0.1 {
             last = f;
             status.publish(target_status(t, pulse.shot_id, "running", f, String::new()));
         }
-    });
+    };
+    let result = match sink {
+        Some(sink) => {
+            sink.begin_shot(
+                pulse.shot_id,
+                pulse.energy_j,
+                pulse.intensity_on_droplet_w_m2 * 1e-4,
+                droplet.diameter_m,
+            );
+            let r = run_shot(
+                &spec,
+                &mut crate::viz::WithProgress {
+                    sink,
+                    progress: &mut progress,
+                },
+            );
+            if let Ok(r) = &r {
+                sink.end_shot(r, &crate::rig::camera::CameraTimings::default().cameras());
+            }
+            r
+        }
+        None => run_shot(&spec, &mut progress),
+    };
     match result {
         Ok(r) => Some(r),
         Err(e) => {
@@ -290,13 +326,20 @@ fn process(
     });
     out.droplet.publish(droplet_msg(&droplet));
     out.pulse.publish(pulse_msg(&pulse, &laser_settings));
+    let mut sink = out.rerun.borrow_mut();
     let r = run_target(
         &pulse,
         &droplet,
         opts.fidelity,
         opts.end_t_star,
         &out.status,
+        sink.as_mut(),
     )?;
+    if let Some(s) = sink.as_ref()
+        && let Err(e) = s.finish()
+    {
+        eprintln!("droplet-rig: rerun: {e}");
+    }
     let timings = bench.lock().expect("bench lock").cameras.clone();
     let t_state = t + r.t_end_experiment_s;
     publish_shot(
@@ -449,6 +492,30 @@ fn wiring(opts: &RigOptions) -> Result<Wiring> {
     })
 }
 
+/// The Rerun sink: a `.rrd` next to the MCAP recording (unless turned
+/// off) and the live targets; None when there is neither.
+fn rerun_sink(opts: &RigOptions, wiring: &Wiring) -> Result<Option<crate::viz::RerunSink>> {
+    let mut targets = opts.rerun_live.clone();
+    if opts.rerun_file
+        && let Some(rec) = &wiring.recorder
+    {
+        let path = rec
+            .lock()
+            .map_err(|_| anyhow::anyhow!("recorder lock poisoned"))?
+            .path()
+            .with_extension("rrd");
+        eprintln!("droplet-rig: Rerun recording to {}", path.display());
+        targets.push(crate::viz::Target::File(path));
+    }
+    if targets.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(crate::viz::RerunSink::new(
+        &targets,
+        opts.rerun_options.clone(),
+    )?))
+}
+
 /// Finish the recording, if any, and report it.
 fn finish_recording(wiring: &Wiring) -> Result<()> {
     if let Some(rec) = &wiring.recorder {
@@ -498,6 +565,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         clock: publisher(r, &mut clock_node, "/", "clock")?,
         statistics: publisher(r, &mut sequencer_node, &sub("sequencer"), "statistics")?,
         cameras: camera_publishers(r, &mut cameras_node, ns)?,
+        rerun: std::cell::RefCell::new(rerun_sink(&opts, &wiring)?),
     };
     let trigger_topic = super::wire::full_name(&wiring.remaps, &sub("laser"), "trigger");
     let triggers: ros2_client::dds::Subscription<FireTrigger> =

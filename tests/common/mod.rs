@@ -64,3 +64,74 @@ pub fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
     static SERIAL: std::sync::Mutex<()> = std::sync::Mutex::new(());
     SERIAL.lock().unwrap_or_else(|e| e.into_inner())
 }
+
+/// Assert two JSON numbers equal to 1e-12 relative: values copied
+/// through a file, not recomputed.
+#[track_caller]
+pub fn assert_close(a: &serde_json::Value, b: &serde_json::Value) {
+    let (x, y) = (
+        a.as_f64().unwrap_or_else(|| panic!("{a} is not a number")),
+        b.as_f64().unwrap_or_else(|| panic!("{b} is not a number")),
+    );
+    assert!((x - y).abs() <= 1e-12 * x.abs().max(y.abs()), "{x} != {y}");
+}
+
+/// The droplet-rig binary under test.
+pub fn rig() -> &'static str {
+    env!("CARGO_BIN_EXE_droplet-rig")
+}
+
+/// A fresh, empty temporary directory for test `name` of file `file`.
+pub fn tmp_dir(file: &str, name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("droplet-rig-{file}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Run the Python script `tests/<script>` with `args`; its stdout as JSON.
+pub fn python_json(script: &str, args: &[&std::ffi::OsStr]) -> serde_json::Value {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join(script);
+    let o = Command::new("python3")
+        .arg(&path)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "{script} {args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+/// Write `dir/scan.yaml`: a preview rig (t* = 0.3) on DDS domain `domain`
+/// whose sequencer fires 0.6 and 1.2 mJ, `repetitions` times each;
+/// `launch_extra` is added to the `launch:` block.
+pub fn scan_config(
+    dir: &std::path::Path,
+    domain: u16,
+    repetitions: u32,
+    launch_extra: &str,
+) -> std::path::PathBuf {
+    let cfg = dir.join("scan.yaml");
+    std::fs::write(
+        &cfg,
+        format!(
+            "launch: {{fidelity: preview, end_t_star: 0.3, domain_id: {domain}{launch_extra}}}\n/rig/sequencer:\n  ros__parameters: {{energies_j: [0.6e-3, 1.2e-3], delays_s: [1.0e-6], repetitions: {repetitions}}}\n"
+        ),
+    )
+    .unwrap();
+    cfg
+}
+
+/// A shell snippet that waits (up to 100 s) until the rig's log `log`
+/// reports `n` finished shots.
+pub fn wait_for_shots(log: &std::path::Path, n: u32) -> String {
+    format!(
+        "i=0; while [ $(grep -c 'shot .* done' {log}) -lt {n} ] && [ $i -lt 400 ]; do i=$((i+1)); sleep 0.25; done",
+        log = log.display()
+    )
+}
