@@ -16,6 +16,7 @@ pub mod output;
 pub mod physics;
 pub mod plots;
 pub mod record;
+pub mod render;
 pub mod rig;
 pub mod ros;
 pub mod scene;

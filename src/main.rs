@@ -131,6 +131,10 @@ enum Command {
         #[arg(short, long)]
         out: PathBuf,
     },
+    /// Render an intensity × delay grid of side-camera shadowgraphs as one
+    /// PNG (the seed's Fig. 2): one shot per intensity, the late-time model
+    /// at each delay.
+    ContactSheet(cli::contact_sheet::ContactSheetArgs),
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
     /// against intensity); prints a table and writes validation.json,
@@ -179,6 +183,9 @@ enum Command {
         /// Measure the MCAP recorder's throughput instead of the solver.
         #[arg(long)]
         recording: bool,
+        /// Measure shadowgraph rendering (1024 × 1024 frames) instead of the solver.
+        #[arg(long)]
+        shadowgraph: bool,
     },
 }
 
@@ -214,6 +221,7 @@ fn run() -> Result<()> {
         Command::Node { name, params, rig } => {
             cli::launch::run_one(name, rig.args(params.as_deref()))
         }
+        Command::ContactSheet(a) => cli::contact_sheet::run(a),
         Command::Record(a) => cli::bag::run_record(a),
         Command::Replay(a) => cli::bag::run_replay(a),
         Command::Info { file, json } => cli::bag::run_info(&file, json),
@@ -231,6 +239,11 @@ fn run() -> Result<()> {
             json,
             ..
         } => cli::bench::run_recording(json.as_deref()),
+        Command::Bench {
+            shadowgraph: true,
+            repeats,
+            ..
+        } => cli::bench::run_shadowgraph(repeats),
         Command::Bench {
             particles,
             repeats,

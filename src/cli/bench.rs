@@ -165,3 +165,51 @@ pub fn run_recording(json: Option<&Path>) -> Result<()> {
     }
     Ok(())
 }
+
+/// Shadowgraph rendering of 1024 × 1024 frames (8 sub-frames over 30 ns):
+/// an intact shell and a fragment cloud, best of `repeats`.
+pub fn run_shadowgraph(repeats: usize) -> Result<()> {
+    use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
+    use droplet_rig::render::{ShadowgraphCamera, render};
+    let cases = [
+        (
+            "shell, 50 m/s at 1 us",
+            LateTimeParams::tin(24.5e-6, 50.0, 80.0),
+            1e-6,
+        ),
+        (
+            "fragments, 100 m/s at 4 us",
+            LateTimeParams::tin(24.5e-6, 100.0, 150.0),
+            4e-6,
+        ),
+    ];
+    println!(
+        "{:<30} {:>10} {:>10} {:>10}",
+        "frame 1024x1024, 8 sub-frames", "best_ms", "frames/s", "fragments"
+    );
+    for (what, params, delay) in cases {
+        let model = LateTimeModel::new(params);
+        let cam = ShadowgraphCamera {
+            width: 1024,
+            height: 1024,
+            ..ShadowgraphCamera::side(delay)
+        };
+        let mut best = f64::INFINITY;
+        for _ in 0..repeats.max(1) {
+            let t0 = Instant::now();
+            let f = render(&cam, &model)?;
+            std::hint::black_box(&f);
+            best = best.min(t0.elapsed().as_secs_f64());
+        }
+        let frags = match model.body_at(delay) {
+            droplet_rig::physics::late_time::LateTimeBody::Fragments(f) => f.len(),
+            _ => 0,
+        };
+        println!(
+            "{what:<30} {:>10.1} {:>10.1} {frags:>10}",
+            best * 1e3,
+            1.0 / best
+        );
+    }
+    Ok(())
+}

@@ -1,6 +1,7 @@
 //! Subcommand implementations (I/O and printing live here, not in the library).
 pub mod bag;
 pub mod bench;
+pub mod contact_sheet;
 pub mod launch;
 pub mod shot;
 pub mod sim;

@@ -37,8 +37,85 @@ pub struct ShotArgs {
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
+    /// Shadowgraphs of the late-time droplet at these delays after the
+    /// pulse (s, 0–100 µs), e.g. 1e-7,5e-7,2e-6: one PNG per camera and
+    /// delay under OUT/camera/<view>/, their metadata in shot.json.
+    #[arg(long, value_delimiter = ',')]
+    pub camera_delays_s: Vec<f64>,
+    /// Bits per shadowgraph pixel: 8 or 16.
+    #[arg(long, default_value_t = 8)]
+    pub camera_bit_depth: u8,
     #[command(flatten)]
     pub rerun: RerunArgs,
+}
+
+/// The side and rear shadowgraph cameras at `delay_s`, range-checked.
+fn shadowgraph_cameras(
+    delay_s: f64,
+    bit_depth: u8,
+) -> Result<[droplet_rig::render::ShadowgraphCamera; 2]> {
+    use droplet_rig::render::ShadowgraphCamera;
+    let cams = [
+        ShadowgraphCamera::side(delay_s),
+        ShadowgraphCamera::rear(delay_s),
+    ]
+    .map(|c| ShadowgraphCamera { bit_depth, ..c });
+    for c in &cams {
+        c.validate()
+            .map_err(|e| anyhow::anyhow!("--camera-delays-s / --camera-bit-depth: {e}"))?;
+    }
+    Ok(cams)
+}
+
+/// Render the late-time droplet at each delay; PNGs under OUT/camera/<view>/
+/// and their metadata.
+fn write_shadowgraphs(
+    r: &ShotResult,
+    delays: &[f64],
+    bit_depth: u8,
+    out: &Path,
+) -> Result<serde_json::Value> {
+    use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
+    use droplet_rig::render::{analysis::extents, png::write_png, render};
+    let model = LateTimeModel::new(LateTimeParams::tin(
+        0.5 * r.spec.droplet_diameter_m,
+        r.front_transverse_m_s.max(0.0),
+        r.rear_longitudinal_m_s.max(0.0),
+    ));
+    let mut images = Vec::new();
+    for &d in delays {
+        for cam in shadowgraph_cameras(d, bit_depth)? {
+            let frame = render(&cam, &model)?;
+            let file = out
+                .join("camera")
+                .join(&cam.name)
+                .join(format!("delay_{:.0}ns.png", d * 1e9));
+            write_png(&frame, &file)?;
+            let e = extents(&frame);
+            images.push(serde_json::json!({
+                "camera": cam.name,
+                "delay_s": d,
+                "exposure_s": cam.exposure_s,
+                "pixel_m": cam.object_pixel_m(),
+                "width": cam.width,
+                "height": cam.height,
+                "bit_depth": cam.bit_depth,
+                "numerical_aperture": cam.numerical_aperture,
+                "file": file.display().to_string(),
+                "silhouette_px": e.map(|e| [e.horizontal_px, e.vertical_px]),
+            }));
+        }
+    }
+    Ok(serde_json::json!({
+        "images": images,
+        "late_time": {
+            "omega_1_s": model.params.omega(),
+            "breakup_time_s": model.breakup_time(),
+            "collapse_time_s": model.collapse_time(),
+            "front_velocity_m_s": model.params.front_velocity_m_s,
+            "rear_velocity_m_s": model.params.rear_velocity_m_s,
+        },
+    }))
 }
 
 /// Rerun options of `shot` (and `launch`).
@@ -119,6 +196,9 @@ pub fn run(a: ShotArgs) -> Result<()> {
         )
         .expect("valid template"),
     );
+    for &d in &a.camera_delays_s {
+        shadowgraph_cameras(d, a.camera_bit_depth)?;
+    }
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let recording = droplet_rig::record::writer::timestamped_path(&a.out, "shot");
     let rrd = recording.with_extension("rrd");
@@ -160,6 +240,14 @@ pub fn run(a: ShotArgs) -> Result<()> {
     write_recording(&result, &spec, &recording, &cameras)?;
     let rrd_written = (!a.rerun.no_rerun).then_some(rrd.as_path());
     write_outputs(&result, wall_s, &a.out, &recording, rrd_written)?;
+    if !a.camera_delays_s.is_empty() {
+        let cams = write_shadowgraphs(&result, &a.camera_delays_s, a.camera_bit_depth, &a.out)?;
+        let path = a.out.join("shot.json");
+        let mut j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
+        j["camera_images"] = cams["images"].clone();
+        j["late_time"] = cams["late_time"].clone();
+        std::fs::write(&path, serde_json::to_string_pretty(&j)?)?;
+    }
     let mut s = summary(&result, wall_s);
     s["recording"] = recording.display().to_string().into();
     if !a.rerun.no_rerun {

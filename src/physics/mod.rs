@@ -11,6 +11,7 @@ pub mod fracture;
 pub mod heating;
 pub mod kernel;
 pub mod laser;
+pub mod late_time;
 pub mod lattice;
 pub mod materials;
 pub mod neighbors;

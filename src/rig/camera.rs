@@ -23,6 +23,21 @@ pub enum View {
     Rear,
 }
 
+impl View {
+    /// Image-plane axes (u to the right, v up) and the viewing direction
+    /// (from the camera towards the droplet): the side camera looks
+    /// horizontally at 30° to the laser's horizontal projection (+x), the
+    /// rear camera along −x; v is up (+z, against the droplet's fall).
+    pub fn axes(self) -> (DVec3, DVec3, DVec3) {
+        let up = DVec3::Z;
+        let look = match self {
+            View::Side => DVec3::new(30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0),
+            View::Rear => DVec3::NEG_X,
+        };
+        (look.cross(up).normalize(), up, look)
+    }
+}
+
 /// Camera settings (SI).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -74,14 +89,10 @@ impl CameraSettings {
         Ok(())
     }
 
-    /// Image-plane axes (u to the right, v up) and the viewing direction.
+    /// Image-plane axes (u to the right, v up).
     fn axes(&self) -> (DVec3, DVec3) {
-        let up = DVec3::Z;
-        let look = match self.view {
-            View::Side => DVec3::new(30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0),
-            View::Rear => DVec3::NEG_X,
-        };
-        (look.cross(up).normalize(), up)
+        let (u, v, _) = self.view.axes();
+        (u, v)
     }
 
     /// Pinhole intrinsics K (row-major) for the object-side pixel size:

@@ -1,0 +1,148 @@
+//! `droplet-rig contact-sheet`: an intensity × delay grid of side-camera
+//! shadowgraphs in one PNG, like the seed's Fig. 2. Each row is one shot
+//! (its SPH shell velocities feed the late-time model); each column one
+//! delay.
+
+use anyhow::{Context, Result};
+use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
+use droplet_rig::render::{ShadowgraphCamera, render};
+use droplet_rig::shot::{Fidelity, LaserInput, ShotSpec, run_shot};
+use plotters::prelude::*;
+use std::path::Path;
+
+/// Options of `contact-sheet`.
+#[derive(clap::Args)]
+pub struct ContactSheetArgs {
+    /// Rows: peak intensities I_L (W/cm^2).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "1.1e13,1.5e13,3e13,7.3e13"
+    )]
+    pub intensities_w_cm2: Vec<f64>,
+    /// Columns: delays after the pulse (s).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "1e-8,1e-7,1e-6,3e-6,6e-6"
+    )]
+    pub delays_s: Vec<f64>,
+    /// Resolution of each shot.
+    #[arg(long, value_enum, default_value = "preview")]
+    pub fidelity: Fidelity,
+    /// Frame size (pixels, square) and object pixel (m).
+    #[arg(long, default_value_t = 384)]
+    pub frame_px: u32,
+    /// Object-side pixel size (m).
+    #[arg(long, default_value_t = 1.0e-6)]
+    pub pixel_m: f64,
+    /// Output PNG.
+    #[arg(long, default_value = "recordings/contact_sheet.png")]
+    pub out: std::path::PathBuf,
+}
+
+const GAP: u32 = 6;
+const LEFT: u32 = 150;
+const TOP: u32 = 40;
+
+/// Run the shots, render the grid, write the PNG.
+pub fn run(a: ContactSheetArgs) -> Result<()> {
+    let cam = |d: f64| ShadowgraphCamera {
+        width: a.frame_px,
+        height: a.frame_px,
+        magnification: 5e-6 / a.pixel_m,
+        ..ShadowgraphCamera::side(d)
+    };
+    for &d in &a.delays_s {
+        cam(d)
+            .validate()
+            .map_err(|e| anyhow::anyhow!("--delays-s / --frame-px / --pixel-m: {e}"))?;
+    }
+    let (n_r, n_c) = (a.intensities_w_cm2.len() as u32, a.delays_s.len() as u32);
+    anyhow::ensure!(
+        n_r >= 1 && n_c >= 1,
+        "give at least one intensity and one delay"
+    );
+    let (w, h) = (
+        LEFT + n_c * (a.frame_px + GAP),
+        TOP + n_r * (a.frame_px + GAP),
+    );
+    let mut buf = vec![255u8; (w * h * 3) as usize];
+    for (row, &i) in a.intensities_w_cm2.iter().enumerate() {
+        let spec = ShotSpec {
+            laser: LaserInput::IntensityWCm2(i),
+            fidelity: a.fidelity,
+            allow_out_of_range: true,
+            ..ShotSpec::default()
+        };
+        let r =
+            run_shot(&spec, &mut |_: f64| {}).with_context(|| format!("shot at {i:e} W/cm^2"))?;
+        eprintln!(
+            "{i:.2e} W/cm^2: front {:.1} m/s, rear {:.1} m/s",
+            r.front_transverse_m_s, r.rear_longitudinal_m_s
+        );
+        let model = LateTimeModel::new(LateTimeParams::tin(
+            0.5 * r.spec.droplet_diameter_m,
+            r.front_transverse_m_s.max(0.0),
+            r.rear_longitudinal_m_s.max(0.0),
+        ));
+        for (col, &d) in a.delays_s.iter().enumerate() {
+            let f = render(&cam(d), &model)?;
+            let (x0, y0) = (
+                LEFT + col as u32 * (a.frame_px + GAP),
+                TOP + row as u32 * (a.frame_px + GAP),
+            );
+            for y in 0..a.frame_px {
+                for x in 0..a.frame_px {
+                    let g = (f.value(x as usize, y as usize) * 255.0) as u8;
+                    let k = (((y0 + y) * w + x0 + x) * 3) as usize;
+                    buf[k..k + 3].copy_from_slice(&[g, g, g]);
+                }
+            }
+        }
+    }
+    label(&mut buf, (w, h), &a)?;
+    write_rgb(&buf, w, h, &a.out)?;
+    println!("{}", a.out.display());
+    Ok(())
+}
+
+/// Row and column labels drawn over the grid.
+fn label(buf: &mut [u8], (w, h): (u32, u32), a: &ContactSheetArgs) -> Result<()> {
+    plotters::style::register_font(
+        "sans-serif",
+        plotters::style::FontStyle::Normal,
+        epaint_default_fonts::UBUNTU_LIGHT,
+    )
+    .map_err(|_| anyhow::anyhow!("font registration failed"))?;
+    let area = BitMapBackend::with_buffer(buf, (w, h)).into_drawing_area();
+    let font = ("sans-serif", 18).into_font();
+    let err = |e| anyhow::anyhow!("drawing labels: {e:?}");
+    for (col, d) in a.delays_s.iter().enumerate() {
+        let x = (LEFT + col as u32 * (a.frame_px + GAP) + 8) as i32;
+        let text = if *d < 1e-6 {
+            format!("{:.0} ns", d * 1e9)
+        } else {
+            format!("{:.1} us", d * 1e6)
+        };
+        area.draw(&Text::new(text, (x, 10), font.clone()))
+            .map_err(err)?;
+    }
+    for (row, i) in a.intensities_w_cm2.iter().enumerate() {
+        let y = (TOP + row as u32 * (a.frame_px + GAP) + a.frame_px / 2) as i32;
+        area.draw(&Text::new(format!("{:.2e} W/cm2", i), (6, y), font.clone()))
+            .map_err(err)?;
+    }
+    area.present().map_err(err)
+}
+
+fn write_rgb(buf: &[u8], w: u32, h: u32, path: &Path) -> Result<()> {
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d)?;
+    }
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(std::fs::File::create(path)?), w, h);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.write_header()?.write_image_data(buf)?;
+    Ok(())
+}

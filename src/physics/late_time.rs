@@ -1,0 +1,464 @@
+//! The late-time (µs) evolution of a cavitated droplet, a reduced model
+//! taken from the SPH state once its pressures have relaxed
+//! (PHYSICS.md §7, "Shell model" and "Reduced-order late-time model").
+//!
+//! - **Shell.** The mass m = (4/3)πρR0³ lies in a thin shell with two free
+//!   surfaces; membrane tension 4σ/R on area 4πR² gives m R̈ = −16πσR, a
+//!   harmonic oscillator with ω² = 12σ/(ρR0³):
+//!   R(t) = R0 cos ωt + (v0/ω) sin ωt (exact for each semi-axis here).
+//! - **Shape.** Two half-ellipsoids about the laser axis x, sharing the
+//!   equatorial (transverse) semi-axis b(t): the front (laser side, x < 0)
+//!   with longitudinal semi-axis a_f(t), the rear with a_r(t). b and a_f
+//!   start with the front transverse velocity, a_r with the rear
+//!   longitudinal one; each follows the oscillator with its own v0. A rear
+//!   velocity below [`LateTimeParams::rear_shell_min_m_s`] (no spall layer
+//!   leaving) gives no rear shell: the rear half then stays at R0.
+//! - **Thinning.** Volume conservation, h = R0³/(3 R_eq²) with R_eq the
+//!   radius of the sphere of the same area as the shell (§7, h(R)).
+//! - **Break-up.** Once the Taylor–Culick speed v_TC = √(2σ/(ρh)) exceeds the
+//!   expansion speed, or h falls below [`LateTimeParams::rupture_thickness_m`],
+//!   the shell turns into ballistic fragments of diameter d = 1.9 l_RT,
+//!   l_RT = √(σ/(ρ|R̈|)) at break-up (Rayleigh–Taylor of the decelerating
+//!   rim, Rayleigh–Plateau drops ≈ 1.89 d_l), each carrying the local shell
+//!   velocity; their total volume is the shell's.
+//! - **Collapse.** The thin-shell solution reaches R = 0 at t_collapse =
+//!   (π − atan(ωR0/v0))/ω (§7), but once R is back at R0 (at 2 t_max) the
+//!   wall is R0/3 thick and the shell is no longer thin: the model ends the
+//!   shell there and draws a drop of radius R0 at the centre of mass. (For
+//!   v0 = 5 m/s that is 5.2 µs, against the thin-shell 8.75 µs; the seed
+//!   sees the collapse after about 6 µs.) A droplet without an expanding
+//!   shell (v0 ≤ 0) stays a drop.
+//!
+//! Not modelled: jets and rings, the inner cavities of "acorn" shapes, the
+//! spall layer as a separate body, gas inside the cavity.
+
+use super::materials::tin;
+use glam::DVec3;
+
+/// Parameters of the late-time model (SI).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LateTimeParams {
+    /// Initial droplet radius R0 (m).
+    pub radius_m: f64,
+    /// Liquid density (kg/m³).
+    pub density_kg_m3: f64,
+    /// Surface tension σ (N/m).
+    pub surface_tension_n_m: f64,
+    /// Transverse (and front longitudinal) expansion velocity (m/s).
+    pub front_velocity_m_s: f64,
+    /// Rear longitudinal expansion velocity (m/s).
+    pub rear_velocity_m_s: f64,
+    /// Below this rear velocity no rear shell forms (m/s).
+    pub rear_shell_min_m_s: f64,
+    /// Sheets thinner than this rupture (m), §7: 50–100 nm.
+    pub rupture_thickness_m: f64,
+    /// Centre-of-mass velocity along x (recoil of the ablation, m/s).
+    pub centre_velocity_m_s: f64,
+}
+
+impl LateTimeParams {
+    /// A tin droplet of radius `radius_m` (ρ0 = 6824 kg/m³ and σ = 0.55
+    /// N/m from the seed's Table I), expanding at the given front and rear
+    /// velocities.
+    pub fn tin(radius_m: f64, front_velocity_m_s: f64, rear_velocity_m_s: f64) -> Self {
+        LateTimeParams {
+            radius_m,
+            density_kg_m3: tin::DENSITY_KG_M3,
+            surface_tension_n_m: tin::SURFACE_TENSION_N_M,
+            front_velocity_m_s,
+            rear_velocity_m_s,
+            rear_shell_min_m_s: 5.0,
+            rupture_thickness_m: 75e-9,
+            centre_velocity_m_s: 0.0,
+        }
+    }
+
+    /// ω = √(12σ/(ρR0³)) (1/s).
+    pub fn omega(&self) -> f64 {
+        (12.0 * self.surface_tension_n_m / (self.density_kg_m3 * self.radius_m.powi(3))).sqrt()
+    }
+}
+
+/// One semi-axis on the oscillator: R(t) = R0 cos ωt + (v0/ω) sin ωt.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Oscillator {
+    /// R0 (m).
+    pub r0_m: f64,
+    /// v0 (m/s).
+    pub v0_m_s: f64,
+    /// ω (1/s).
+    pub omega: f64,
+}
+
+impl Oscillator {
+    /// R(t) (m).
+    pub fn radius(&self, t: f64) -> f64 {
+        self.r0_m * (self.omega * t).cos() + self.v0_m_s / self.omega * (self.omega * t).sin()
+    }
+    /// Ṙ(t) (m/s).
+    pub fn velocity(&self, t: f64) -> f64 {
+        -self.r0_m * self.omega * (self.omega * t).sin() + self.v0_m_s * (self.omega * t).cos()
+    }
+    /// R_max = √(R0² + (v0/ω)²).
+    pub fn max_radius(&self) -> f64 {
+        (self.r0_m.powi(2) + (self.v0_m_s / self.omega).powi(2)).sqrt()
+    }
+    /// t_max = atan(v0/(ωR0))/ω.
+    pub fn time_of_max(&self) -> f64 {
+        (self.v0_m_s / (self.omega * self.r0_m)).atan() / self.omega
+    }
+    /// The time R returns to R0 after its maximum, 2 t_max: the shell is
+    /// as thick as a third of R0 again, no longer thin, and the model
+    /// ends it there as a drop.
+    pub fn return_time(&self) -> f64 {
+        2.0 * self.time_of_max()
+    }
+    /// t_collapse = (π − atan(ωR0/v0))/ω, the time R returns to 0.
+    pub fn collapse_time(&self) -> f64 {
+        (std::f64::consts::PI - (self.omega * self.r0_m / self.v0_m_s.max(1e-12)).atan())
+            / self.omega
+    }
+}
+
+/// A ballistic fragment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fragment {
+    /// Position at break-up (m, droplet centre at the origin).
+    pub position_m: DVec3,
+    /// Velocity (m/s).
+    pub velocity_m_s: DVec3,
+    /// Radius (m).
+    pub radius_m: f64,
+}
+
+/// What the droplet is at some time.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LateTimeBody {
+    /// An intact shell: half-ellipsoids about x sharing `transverse_m`.
+    Shell {
+        /// Centre (m).
+        centre_m: DVec3,
+        /// Front (x < 0) longitudinal semi-axis (m).
+        front_m: f64,
+        /// Rear (x > 0) longitudinal semi-axis (m).
+        rear_m: f64,
+        /// Transverse semi-axis (m).
+        transverse_m: f64,
+        /// Wall thickness (m).
+        thickness_m: f64,
+    },
+    /// Fragments after break-up (positions at the time asked for).
+    Fragments(Vec<Fragment>),
+    /// The collapsed shell: a drop of radius R0.
+    Collapsed {
+        /// Centre (m).
+        centre_m: DVec3,
+        /// Radius (m).
+        radius_m: f64,
+    },
+}
+
+/// The late-time model: the three oscillators and the break-up.
+#[derive(Clone, Debug)]
+pub struct LateTimeModel {
+    /// Parameters.
+    pub params: LateTimeParams,
+    transverse: Oscillator,
+    front: Oscillator,
+    rear: Oscillator,
+    breakup: Option<(f64, Vec<Fragment>)>,
+    collapse_s: f64,
+}
+
+/// Fragments sampled at most (their radii keep the shell's volume).
+const MAX_FRAGMENTS: usize = 20_000;
+
+impl LateTimeModel {
+    /// The model for `params`; finds the break-up time (if any) up to the
+    /// collapse, on a 1 ns grid.
+    pub fn new(params: LateTimeParams) -> Self {
+        let w = params.omega();
+        let r0 = params.radius_m;
+        let osc = |v0: f64| Oscillator {
+            r0_m: r0,
+            v0_m_s: v0,
+            omega: w,
+        };
+        let rear_v = if params.rear_velocity_m_s >= params.rear_shell_min_m_s {
+            params.rear_velocity_m_s
+        } else {
+            0.0
+        };
+        let mut m = LateTimeModel {
+            transverse: osc(params.front_velocity_m_s),
+            front: osc(params.front_velocity_m_s),
+            rear: osc(rear_v),
+            breakup: None,
+            collapse_s: f64::INFINITY,
+            params,
+        };
+        // Without an expanding shell (v0 ≤ 0) the droplet stays a drop.
+        m.collapse_s = if m.transverse.v0_m_s > 0.0 {
+            m.transverse.return_time()
+        } else {
+            0.0
+        };
+        m.breakup = m.find_breakup();
+        m
+    }
+
+    /// The semi-axes (front, rear, transverse) at t (m); a rear half
+    /// without its own shell keeps R0 (≥ the oscillator's value there).
+    fn axes(&self, t: f64) -> (f64, f64, f64) {
+        let rear = if self.rear.v0_m_s > 0.0 {
+            self.rear.radius(t)
+        } else {
+            self.params.radius_m.min(self.transverse.radius(t).max(0.0))
+        };
+        (self.front.radius(t), rear, self.transverse.radius(t))
+    }
+
+    /// Shell area of the two half-ellipsoids (m²), Knud Thomsen's formula
+    /// for each (≤ 1.1 % error).
+    fn area(&self, t: f64) -> f64 {
+        let (f, r, b) = self.axes(t);
+        let p = 1.6075;
+        let half = |a: f64| {
+            2.0 * std::f64::consts::PI
+                * (((a * b).powf(p) * 2.0 + b.powf(2.0 * p)) / 3.0).powf(1.0 / p)
+        };
+        half(f.max(0.0)) + half(r.max(0.0))
+    }
+
+    /// Wall thickness h = V / A, V = (4/3)πR0³ (m).
+    pub fn thickness(&self, t: f64) -> f64 {
+        4.0 / 3.0 * std::f64::consts::PI * self.params.radius_m.powi(3) / self.area(t).max(1e-30)
+    }
+
+    /// Taylor–Culick hole speed √(2σ/(ρh)) (m/s).
+    pub fn taylor_culick(&self, t: f64) -> f64 {
+        (2.0 * self.params.surface_tension_n_m / (self.params.density_kg_m3 * self.thickness(t)))
+            .sqrt()
+    }
+
+    /// Break-up: the first time (before collapse) holes outrun the
+    /// expansion or the sheet is thinner than the rupture thickness.
+    fn find_breakup(&self) -> Option<(f64, Vec<Fragment>)> {
+        let end = self.collapse_s.min(100e-6);
+        let mut t = 1e-9;
+        while t < end {
+            let v_exp = self.transverse.velocity(t).max(0.0);
+            if self.thickness(t) < self.params.rupture_thickness_m
+                || (v_exp > 0.0 && self.taylor_culick(t) > v_exp && self.thickness(t) < 1e-6)
+            {
+                return Some((t, self.fragments_at(t)));
+            }
+            t += 1e-9;
+        }
+        None
+    }
+
+    /// Fragments from the shell at t: d = 1.9 l_RT, l_RT = √(σ/(ρ|R̈|)),
+    /// placed on the shell on a Fibonacci lattice with the shell's local
+    /// velocity (each point moves with its semi-axes).
+    fn fragments_at(&self, t: f64) -> Vec<Fragment> {
+        let p = &self.params;
+        let accel = (self.transverse.omega.powi(2) * self.transverse.radius(t)).max(1e-9);
+        let l_rt = (p.surface_tension_n_m / (p.density_kg_m3 * accel)).sqrt();
+        let radius = 0.5 * 1.9 * l_rt;
+        let volume = 4.0 / 3.0 * std::f64::consts::PI * p.radius_m.powi(3);
+        let n_real = volume / (4.0 / 3.0 * std::f64::consts::PI * radius.powi(3));
+        let n = (n_real.round() as usize).clamp(1, MAX_FRAGMENTS);
+        // Fewer samples than real drops: each sample keeps its share of volume.
+        let radius = (volume / n as f64 / (4.0 / 3.0 * std::f64::consts::PI)).cbrt();
+        let (f, r, b) = self.axes(t);
+        let (vf, vr, vb) = (
+            self.front.velocity(t),
+            if self.rear.v0_m_s > 0.0 {
+                self.rear.velocity(t)
+            } else {
+                0.0
+            },
+            self.transverse.velocity(t),
+        );
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        (0..n)
+            .map(|k| {
+                let c = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64; // cos θ from +x
+                let s = (1.0 - c * c).sqrt();
+                let phi = golden * k as f64;
+                let (a, va) = if c >= 0.0 { (r, vr) } else { (f, vf) };
+                let dir = DVec3::new(c * a, s * b * phi.cos(), s * b * phi.sin());
+                let vel = DVec3::new(c * va, s * vb * phi.cos(), s * vb * phi.sin());
+                Fragment {
+                    position_m: dir + DVec3::X * p.centre_velocity_m_s * t,
+                    velocity_m_s: vel + DVec3::X * p.centre_velocity_m_s,
+                    radius_m: radius,
+                }
+            })
+            .collect()
+    }
+
+    /// The break-up time, if the shell breaks up before collapsing.
+    pub fn breakup_time(&self) -> Option<f64> {
+        self.breakup.as_ref().map(|(t, _)| *t)
+    }
+
+    /// The time the shell ends as a drop (R back at R0), if it does not
+    /// break up first.
+    pub fn collapse_time(&self) -> f64 {
+        self.collapse_s
+    }
+
+    /// The droplet at time t after the pulse (s).
+    pub fn body_at(&self, t: f64) -> LateTimeBody {
+        let centre = DVec3::X * self.params.centre_velocity_m_s * t;
+        if let Some((tb, frags)) = &self.breakup
+            && t >= *tb
+        {
+            return LateTimeBody::Fragments(
+                frags
+                    .iter()
+                    .map(|f| Fragment {
+                        position_m: f.position_m + f.velocity_m_s * (t - tb),
+                        ..*f
+                    })
+                    .collect(),
+            );
+        }
+        if t >= self.collapse_s {
+            return LateTimeBody::Collapsed {
+                centre_m: centre,
+                radius_m: self.params.radius_m,
+            };
+        }
+        let (f, r, b) = self.axes(t);
+        LateTimeBody::Shell {
+            centre_m: centre,
+            front_m: f.max(0.0),
+            rear_m: r.max(0.0),
+            transverse_m: b.max(0.0),
+            thickness_m: self.thickness(t),
+        }
+    }
+
+    /// Rear over front extent along the laser axis at t (the seed's
+    /// morphology measure: elongated rear shells at high intensity).
+    pub fn rear_to_front_ratio(&self, t: f64) -> f64 {
+        let (f, r, _) = self.axes(t.min(self.breakup_time().unwrap_or(t)));
+        r.max(0.0) / f.max(1e-12)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn osc(v0: f64) -> Oscillator {
+        Oscillator {
+            r0_m: 24.5e-6,
+            v0_m_s: v0,
+            omega: LateTimeParams::tin(24.5e-6, v0, 0.0).omega(),
+        }
+    }
+
+    /// PHYSICS.md §7's table for R0 = 24.5 µm (σ = 0.55 N/m; its m = 4.20e-10
+    /// kg is ρ = 6820, Table I's 6824):
+    /// ω = 2.565e5 1/s; v0 = 10 m/s: R_max 46.1 µm, t_max 3.94 µs,
+    /// t_collapse 10.06 µs; v0 = 50 m/s: 196.5 µm, 5.64 µs, 11.76 µs.
+    #[test]
+    fn the_oscillator_matches_the_tabulated_shell_times() {
+        let o = osc(10.0);
+        assert!((o.omega / 2.565e5 - 1.0).abs() < 1e-3, "{}", o.omega);
+        for (v0, rmax, tmax, tc) in [
+            (10.0, 46.1e-6, 3.94e-6, 10.06e-6),
+            (50.0, 196.5e-6, 5.64e-6, 11.76e-6),
+        ] {
+            let o = osc(v0);
+            assert!(
+                (o.max_radius() / rmax - 1.0).abs() < 2e-3,
+                "{v0}: {}",
+                o.max_radius()
+            );
+            assert!(
+                (o.time_of_max() / tmax - 1.0).abs() < 3e-3,
+                "{v0}: {}",
+                o.time_of_max()
+            );
+            assert!(
+                (o.collapse_time() / tc - 1.0).abs() < 2e-3,
+                "{v0}: {}",
+                o.collapse_time()
+            );
+            // The closed forms agree with the motion itself.
+            assert!((o.radius(o.time_of_max()) - o.max_radius()).abs() < 1e-12);
+            assert!(o.velocity(o.time_of_max()).abs() < 1e-6);
+            assert!(o.radius(o.collapse_time()).abs() < 1e-12);
+        }
+        // m R'' = -16 pi sigma R: the second derivative by finite differences.
+        let o = osc(20.0);
+        let (t, dt) = (2e-6, 1e-9);
+        let acc = (o.radius(t + dt) - 2.0 * o.radius(t) + o.radius(t - dt)) / dt / dt;
+        let m = 4.0 / 3.0 * std::f64::consts::PI * 6824.0 * 24.5e-6f64.powi(3);
+        assert!((acc * m / (-16.0 * std::f64::consts::PI * 0.55 * o.radius(t)) - 1.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_spherical_shell_thins_as_r0_cubed_over_3r_squared() {
+        let m = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 10.0, 10.0));
+        let t = 1e-6;
+        let r = m.transverse.radius(t);
+        let h = m.thickness(t);
+        // Thomsen's area formula is exact for a sphere.
+        assert!(
+            (h / (24.5e-6f64.powi(3) / (3.0 * r * r)) - 1.0).abs() < 1e-9,
+            "{h}"
+        );
+    }
+
+    #[test]
+    fn slow_shells_collapse_and_fast_ones_break_up_keeping_volume() {
+        let slow = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 5.0, 5.0));
+        assert!(slow.breakup_time().is_none(), "5 m/s: the shell collapses");
+        assert!(matches!(slow.body_at(9e-6), LateTimeBody::Collapsed { .. }));
+        assert!(matches!(slow.body_at(2e-6), LateTimeBody::Shell { .. }));
+        let fast = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 100.0, 200.0));
+        let tb = fast.breakup_time().expect("100 m/s: the shell breaks up");
+        assert!(tb < fast.collapse_time());
+        let LateTimeBody::Fragments(f) = fast.body_at(tb + 1e-6) else {
+            panic!("fragments after break-up")
+        };
+        let v: f64 = f
+            .iter()
+            .map(|x| 4.0 / 3.0 * std::f64::consts::PI * x.radius_m.powi(3))
+            .sum();
+        let v0 = 4.0 / 3.0 * std::f64::consts::PI * 24.5e-6f64.powi(3);
+        assert!((v / v0 - 1.0).abs() < 1e-9);
+    }
+
+    /// The seed's morphology trends, coarsely: with the rear velocity above
+    /// the front one (high intensity) the rear shell is elongated; it
+    /// shrinks as the rear velocity drops, and is gone without a spall
+    /// layer; a slow front expands little and collapses.
+    #[test]
+    fn morphology_follows_the_shell_velocities() {
+        let ratio = |vf: f64, vr: f64| {
+            LateTimeModel::new(LateTimeParams::tin(24.5e-6, vf, vr)).rear_to_front_ratio(2e-6)
+        };
+        let high = ratio(130.0, 500.0);
+        let mid = ratio(60.0, 60.0);
+        let low = ratio(20.0, 2.0);
+        assert!(high > 2.0, "elongated rear at high intensity: {high}");
+        assert!((mid - 1.0).abs() < 1e-9);
+        assert!(low < 0.5, "no rear shell without spall: {low}");
+        let slow = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 2.0, 0.0));
+        let fast = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 30.0, 0.0));
+        let extent = |m: &LateTimeModel| m.transverse.max_radius();
+        assert!(extent(&slow) < 1.1 * 24.5e-6, "{}", extent(&slow));
+        assert!(extent(&fast) > 3.0 * 24.5e-6, "{}", extent(&fast));
+        assert!(
+            slow.breakup_time().is_none() && slow.collapse_time() < 10e-6,
+            "a slow front collapses"
+        );
+    }
+}

@@ -1,0 +1,61 @@
+//! Synthetic shadowgraphs: the camera model (`shadowgraph`) over the
+//! late-time droplet (`physics::late_time`), and image analysis
+//! (`analysis`) as the experiment measures silhouettes.
+
+pub mod analysis;
+pub mod png;
+pub mod shadowgraph;
+
+pub use shadowgraph::{Frame, ShadowgraphCamera, render};
+
+#[cfg(test)]
+mod tests {
+    use super::analysis::{extents, fit_velocity, rear_semi_axis_from_side};
+    use super::*;
+    use crate::physics::late_time::{LateTimeModel, LateTimeParams};
+
+    /// The loop the real rig closes: the shell velocities a shot gives
+    /// (here 80 m/s front, 150 m/s rear) drive the late-time model; a delay
+    /// series of synthetic frames, measured at 50 % of I0, gives back the
+    /// velocities within the pixel-limited error (plus the oscillator's
+    /// deceleration over the series, < 1 m/s here).
+    #[test]
+    fn velocities_measured_from_images_match_the_shells() {
+        let (vf, vr) = (80.0, 150.0);
+        let model = LateTimeModel::new(LateTimeParams::tin(24.5e-6, vf, vr));
+        let delays = [100e-9, 200e-9, 300e-9, 400e-9];
+        let (mut vertical, mut rear_axis) = (Vec::new(), Vec::new());
+        let mut pixel = 0.0;
+        for &d in &delays {
+            let rear = ShadowgraphCamera {
+                width: 768,
+                height: 768,
+                ..ShadowgraphCamera::rear(d)
+            };
+            let side = ShadowgraphCamera {
+                width: 768,
+                height: 768,
+                ..ShadowgraphCamera::side(d)
+            };
+            pixel = rear.object_pixel_m();
+            let er = extents(&render(&rear, &model).unwrap()).unwrap();
+            let es = extents(&render(&side, &model).unwrap()).unwrap();
+            vertical.push(er.vertical_px);
+            let b = 0.5 * er.vertical_px * pixel;
+            rear_axis.push(2.0 * rear_semi_axis_from_side(es.horizontal_px * pixel, b) / pixel);
+        }
+        let front = fit_velocity(&delays, &vertical, pixel).unwrap();
+        let rear = fit_velocity(&delays, &rear_axis, pixel).unwrap();
+        eprintln!("measured from images: front {front:?} (model {vf}), rear {rear:?} (model {vr})");
+        assert!(
+            (front.velocity_m_s - vf).abs() < front.pixel_error_m_s + 1.0,
+            "front: {front:?} vs {vf}"
+        );
+        // The side view foreshortens x by sin 30°: twice the pixel error.
+        assert!(
+            (rear.velocity_m_s - vr).abs()
+                < 2.0 * rear.pixel_error_m_s + 4.0 * front.pixel_error_m_s + 1.0,
+            "rear: {rear:?} vs {vr}"
+        );
+    }
+}

@@ -1,0 +1,512 @@
+//! Back-lit shadowgraphs of the late-time droplet (PHYSICS.md §8):
+//! transmitted intensity I = I0 exp(−t_m/ℓ) from the projected metal
+//! thickness t_m along the view (Beer–Lambert; tin's absorption length
+//! ℓ ≈ 10 nm, so > 30–50 nm of metal is black), averaged over sub-frames
+//! of the back-light pulse (fast debris and the droplet's fall smear),
+//! blurred by the optics' Gaussian PSF (σ = 0.21 λ/NA), with fragments off
+//! the focal plane spread by their defocus (blur diameter 2 Δz NA), then turned into
+//! electrons with shot and read noise, gain and 8- or 16-bit output.
+
+use crate::physics::late_time::{LateTimeBody, LateTimeModel};
+use crate::rig::RangeError;
+use crate::rig::camera::View;
+use glam::DVec3;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// Largest sensor (pixels): the memory cap of one frame.
+pub const MAX_PIXELS: u64 = 64 * 1024 * 1024;
+
+/// A shadowgraph camera (SI).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ShadowgraphCamera {
+    /// Name (`side`, `rear`).
+    pub name: String,
+    /// View.
+    pub view: View,
+    /// Delay after the pulse (s).
+    pub delay_s: f64,
+    /// Back-light pulse length (s).
+    pub exposure_s: f64,
+    /// Sub-frames averaged over the exposure.
+    pub sub_frames: u32,
+    /// Optical magnification.
+    pub magnification: f64,
+    /// Sensor pixel pitch (m).
+    pub pixel_pitch_m: f64,
+    /// Sensor width (pixels).
+    pub width: u32,
+    /// Sensor height (pixels).
+    pub height: u32,
+    /// Numerical aperture.
+    pub numerical_aperture: f64,
+    /// Back-light wavelength (m).
+    pub wavelength_m: f64,
+    /// Absorption length of tin at the wavelength (m).
+    pub absorption_length_m: f64,
+    /// Fall velocity of the droplet (−z, m/s).
+    pub fall_velocity_m_s: f64,
+    /// Electrons at full illumination.
+    pub full_well_e: f64,
+    /// Read noise (electrons rms).
+    pub read_noise_e: f64,
+    /// Output bits: 8 or 16.
+    pub bit_depth: u8,
+    /// Noise seed.
+    pub seed: u64,
+}
+
+impl ShadowgraphCamera {
+    /// The rig's side camera: 10×, 5 µm pixels (0.5 µm at the object),
+    /// 512², NA 0.2 at 532 nm, a 30 ns back-light, 8 sub-frames, 8 bit.
+    pub fn side(delay_s: f64) -> Self {
+        ShadowgraphCamera {
+            name: "side".into(),
+            view: View::Side,
+            delay_s,
+            exposure_s: 30e-9,
+            sub_frames: 8,
+            magnification: 10.0,
+            pixel_pitch_m: 5e-6,
+            width: 512,
+            height: 512,
+            numerical_aperture: 0.2,
+            wavelength_m: 532e-9,
+            absorption_length_m: 10e-9,
+            fall_velocity_m_s: 10.0,
+            full_well_e: 20_000.0,
+            read_noise_e: 5.0,
+            bit_depth: 8,
+            seed: 1,
+        }
+    }
+    /// The rear camera, same optics.
+    pub fn rear(delay_s: f64) -> Self {
+        ShadowgraphCamera {
+            name: "rear".into(),
+            view: View::Rear,
+            ..ShadowgraphCamera::side(delay_s)
+        }
+    }
+
+    /// Pixel size at the object (m).
+    pub fn object_pixel_m(&self) -> f64 {
+        self.pixel_pitch_m / self.magnification
+    }
+
+    /// Check every range.
+    pub fn validate(&self) -> Result<(), RangeError> {
+        use crate::rig::in_range;
+        in_range("delay_s", self.delay_s, 0.0, 100e-6, "s")?;
+        in_range("exposure_s", self.exposure_s, 1e-12, 1e-3, "s")?;
+        in_range("sub_frames", self.sub_frames as f64, 1.0, 256.0, "")?;
+        in_range("magnification", self.magnification, 0.01, 1000.0, "")?;
+        in_range("pixel_pitch_m", self.pixel_pitch_m, 0.1e-6, 100e-6, "m")?;
+        in_range("width", self.width as f64, 8.0, 16384.0, "px")?;
+        in_range("height", self.height as f64, 8.0, 16384.0, "px")?;
+        in_range(
+            "width × height",
+            self.width as f64 * self.height as f64,
+            64.0,
+            MAX_PIXELS as f64,
+            "px",
+        )?;
+        in_range(
+            "numerical_aperture",
+            self.numerical_aperture,
+            0.001,
+            0.95,
+            "",
+        )?;
+        in_range("wavelength_m", self.wavelength_m, 200e-9, 2e-6, "m")?;
+        in_range(
+            "absorption_length_m",
+            self.absorption_length_m,
+            1e-10,
+            1e-6,
+            "m",
+        )?;
+        in_range(
+            "fall_velocity_m_s",
+            self.fall_velocity_m_s,
+            0.0,
+            100.0,
+            "m/s",
+        )?;
+        in_range("full_well_e", self.full_well_e, 100.0, 1e7, "e-")?;
+        in_range("read_noise_e", self.read_noise_e, 0.0, 1e4, "e-")?;
+        in_range("bit_depth", self.bit_depth as f64, 8.0, 16.0, "")?;
+        if self.bit_depth != 8 && self.bit_depth != 16 {
+            return Err(RangeError {
+                field: "bit_depth",
+                value: self.bit_depth as f64,
+                min: 8.0,
+                max: 16.0,
+                unit: "(8 or 16)",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// A rendered frame.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// Columns.
+    pub width: u32,
+    /// Rows.
+    pub height: u32,
+    /// 8 or 16.
+    pub bit_depth: u8,
+    /// Row-major from the top row; 16-bit samples little-endian.
+    pub data: Vec<u8>,
+    /// Noise-free transmitted intensity I/I0 per pixel (after blur).
+    pub transmission: Vec<f32>,
+}
+
+impl Frame {
+    /// The ROS encoding (`mono8` or `mono16`).
+    pub fn encoding(&self) -> &'static str {
+        if self.bit_depth == 8 {
+            "mono8"
+        } else {
+            "mono16"
+        }
+    }
+    /// The value of pixel (col, row) scaled to 0..1.
+    pub fn value(&self, col: usize, row: usize) -> f64 {
+        let i = row * self.width as usize + col;
+        if self.bit_depth == 8 {
+            self.data[i] as f64 / 255.0
+        } else {
+            u16::from_le_bytes([self.data[2 * i], self.data[2 * i + 1]]) as f64 / 65535.0
+        }
+    }
+}
+
+/// Metal path length (m) along the ray `q + s L` (droplet frame) through
+/// the body.
+fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
+    match body {
+        LateTimeBody::Shell {
+            centre_m,
+            front_m,
+            rear_m,
+            transverse_m,
+            thickness_m,
+        } => {
+            let q = q - *centre_m;
+            let b = *transverse_m;
+            let mut path = 0.0;
+            for (a, rear) in [(*front_m, false), (*rear_m, true)] {
+                if a <= 0.0 || b <= 0.0 {
+                    continue;
+                }
+                let inv = DVec3::new(1.0 / a, 1.0 / b, 1.0 / b);
+                let (qq, ll) = (q * inv, look * inv);
+                let (qa, qb, qc) = (ll.dot(ll), 2.0 * qq.dot(ll), qq.dot(qq) - 1.0);
+                let disc = qb * qb - 4.0 * qa * qc;
+                if disc <= 0.0 {
+                    continue;
+                }
+                for s in [
+                    (-qb - disc.sqrt()) / (2.0 * qa),
+                    (-qb + disc.sqrt()) / (2.0 * qa),
+                ] {
+                    let x = q + look * s;
+                    if (x.x >= 0.0) != rear {
+                        continue;
+                    }
+                    let n = (x * inv * inv).normalize();
+                    let cos = n.dot(look).abs().max(1e-6);
+                    // A grazing wall: at most the chord 2√(2 b h) of the wall.
+                    path += (thickness_m / cos).min(2.0 * (2.0 * b * thickness_m).sqrt());
+                }
+            }
+            path
+        }
+        LateTimeBody::Collapsed { centre_m, radius_m } => {
+            let d = q - *centre_m;
+            let rho2 = (d - look * d.dot(look)).length_squared();
+            2.0 * (radius_m * radius_m - rho2).max(0.0).sqrt()
+        }
+        LateTimeBody::Fragments(_) => 0.0,
+    }
+}
+
+/// The camera's image-plane geometry.
+struct Plane {
+    u: DVec3,
+    v: DVec3,
+    look: DVec3,
+    px: f64,
+    w: usize,
+    h: usize,
+}
+
+impl Plane {
+    fn new(cam: &ShadowgraphCamera) -> Self {
+        let (u, v, look) = cam.view.axes();
+        Plane {
+            u,
+            v,
+            look,
+            px: cam.object_pixel_m(),
+            w: cam.width as usize,
+            h: cam.height as usize,
+        }
+    }
+    /// The point on the focal plane (through the origin) at pixel centre.
+    fn point(&self, col: usize, row: usize) -> DVec3 {
+        let x = (col as f64 + 0.5 - 0.5 * self.w as f64) * self.px;
+        let y = (0.5 * self.h as f64 - row as f64 - 0.5) * self.px;
+        self.u * x + self.v * y
+    }
+    /// Fractional pixel (col, row) of a point.
+    fn pixel_of(&self, p: DVec3) -> (f64, f64) {
+        (
+            p.dot(self.u) / self.px + 0.5 * self.w as f64,
+            0.5 * self.h as f64 - p.dot(self.v) / self.px,
+        )
+    }
+}
+
+/// Metal thickness (m) per pixel of one sub-frame (for fragments, the
+/// equivalent thickness −ℓ ln(1 − a) of the light fraction a they block);
+/// the body is shifted by `offset` (the fall).
+///
+/// A fragment in focus blocks exp(−chord/ℓ) (Beer–Lambert). A fragment at
+/// depth Δz from the focal plane is out of focus over a disc of the defocus
+/// blur radius |Δz| NA (diameter 2|Δz| NA); defocus spreads its shadow, not
+/// its metal: it removes the fraction (r/r_blur)² of the light over that
+/// disc, so far fragments turn grey. A fragment smaller than a pixel
+/// removes its cross-section over the pixel's area. (A shell's silhouette
+/// edge, its rim, lies in the focal plane: it gets the in-focus PSF only.)
+fn thickness_map(body: &LateTimeBody, plane: &Plane, offset: DVec3, na: f64, ell: f64) -> Vec<f64> {
+    let mut t = vec![0.0; plane.w * plane.h];
+    let blocked = |a: f64| -ell * (1.0 - a.min(0.999)).ln();
+    match body {
+        LateTimeBody::Fragments(frags) => {
+            let area = plane.px * plane.px;
+            for f in frags {
+                let c = f.position_m + offset;
+                let (cu, cv) = plane.pixel_of(c);
+                let r = f.radius_m;
+                let reach = r.max(c.dot(plane.look).abs() * na);
+                let r_px = reach / plane.px;
+                if r_px < 0.7 {
+                    let (col, row) = (cu.floor(), cv.floor());
+                    if col >= 0.0
+                        && row >= 0.0
+                        && (col as usize) < plane.w
+                        && (row as usize) < plane.h
+                    {
+                        t[row as usize * plane.w + col as usize] +=
+                            blocked(std::f64::consts::PI * r * r / area);
+                    }
+                    continue;
+                }
+                let spread = (r / reach).powi(2);
+                let (c0, c1) = (
+                    (cu - r_px).floor().max(0.0) as usize,
+                    ((cu + r_px).ceil() as usize).min(plane.w),
+                );
+                let (r0, r1) = (
+                    (cv - r_px).floor().max(0.0) as usize,
+                    ((cv + r_px).ceil() as usize).min(plane.h),
+                );
+                for row in r0..r1 {
+                    for col in c0..c1 {
+                        let (du, dv) = (col as f64 + 0.5 - cu, row as f64 + 0.5 - cv);
+                        let rho2 = (du * du + dv * dv) * area;
+                        if rho2 >= reach * reach {
+                            continue;
+                        }
+                        t[row * plane.w + col] += if spread >= 1.0 {
+                            2.0 * (r * r - rho2).max(0.0).sqrt()
+                        } else {
+                            blocked(spread)
+                        };
+                    }
+                }
+            }
+        }
+        _ => {
+            for row in 0..plane.h {
+                for col in 0..plane.w {
+                    t[row * plane.w + col] =
+                        path_through(body, plane.point(col, row) - offset, plane.look);
+                }
+            }
+        }
+    }
+    t
+}
+
+/// Separable Gaussian blur of `img` (w × h) with σ in pixels; the
+/// background beyond the edges is 1 (full transmission).
+fn blur(img: &mut [f32], w: usize, h: usize, sigma_px: f64) {
+    if sigma_px < 0.05 {
+        return;
+    }
+    let r = (3.0 * sigma_px).ceil() as isize;
+    let k: Vec<f32> = (-r..=r)
+        .map(|i| (-(i * i) as f64 / (2.0 * sigma_px * sigma_px)).exp() as f32)
+        .collect();
+    let norm: f32 = k.iter().sum();
+    let at = |img: &[f32], x: isize, y: isize| {
+        if x < 0 || y < 0 || x >= w as isize || y >= h as isize {
+            1.0
+        } else {
+            img[y as usize * w + x as usize]
+        }
+    };
+    let mut tmp = vec![0f32; w * h];
+    for y in 0..h as isize {
+        for x in 0..w as isize {
+            tmp[y as usize * w + x as usize] = (-r..=r)
+                .map(|i| k[(i + r) as usize] * at(img, x + i, y))
+                .sum::<f32>()
+                / norm;
+        }
+    }
+    for y in 0..h as isize {
+        for x in 0..w as isize {
+            img[y as usize * w + x as usize] = (-r..=r)
+                .map(|i| k[(i + r) as usize] * at(&tmp, x, y + i))
+                .sum::<f32>()
+                / norm;
+        }
+    }
+}
+
+/// Render the shadowgraph of `model` seen by `cam` at its delay.
+pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, RangeError> {
+    cam.validate()?;
+    let plane = Plane::new(cam);
+    let n = plane.w * plane.h;
+    let mut trans = vec![0f32; n];
+    for k in 0..cam.sub_frames {
+        let t = (cam.delay_s + cam.exposure_s * ((k as f64 + 0.5) / cam.sub_frames as f64 - 0.5))
+            .max(0.0);
+        let body = model.body_at(t);
+        let offset = DVec3::NEG_Z * cam.fall_velocity_m_s * t;
+        let map = thickness_map(
+            &body,
+            &plane,
+            offset,
+            cam.numerical_aperture,
+            cam.absorption_length_m,
+        );
+        for (o, m) in trans.iter_mut().zip(map) {
+            *o += (-m / cam.absorption_length_m).exp() as f32 / cam.sub_frames as f32;
+        }
+    }
+    let sigma_psf = 0.21 * cam.wavelength_m / cam.numerical_aperture;
+    blur(&mut trans, plane.w, plane.h, sigma_psf / plane.px);
+    Ok(Frame {
+        width: cam.width,
+        height: cam.height,
+        bit_depth: cam.bit_depth,
+        data: digitise(cam, &trans),
+        transmission: trans,
+    })
+}
+
+/// Electrons with shot and read noise, to 8- or 16-bit counts.
+fn digitise(cam: &ShadowgraphCamera, trans: &[f32]) -> Vec<u8> {
+    use rand::RngExt;
+    let mut rng = ChaCha8Rng::seed_from_u64(cam.seed);
+    let mut normal = move || {
+        let u1: f64 = rng.random::<f64>().max(f64::MIN_POSITIVE);
+        let u2: f64 = rng.random();
+        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+    };
+    let full = if cam.bit_depth == 8 { 255.0 } else { 65535.0 };
+    let mut out = Vec::with_capacity(trans.len() * (cam.bit_depth as usize / 8));
+    for &t in trans {
+        let e = cam.full_well_e * t as f64;
+        let e = e + e.max(0.0).sqrt() * normal() + cam.read_noise_e * normal();
+        let dn = (e / cam.full_well_e * full).round().clamp(0.0, full);
+        if cam.bit_depth == 8 {
+            out.push(dn as u8);
+        } else {
+            out.extend_from_slice(&(dn as u16).to_le_bytes());
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::late_time::LateTimeParams;
+
+    fn still() -> LateTimeModel {
+        // No expansion: the 49 µm droplet as a solid sphere after collapse.
+        let mut p = LateTimeParams::tin(24.5e-6, 1e-9, 0.0);
+        p.centre_velocity_m_s = 0.0;
+        LateTimeModel::new(p)
+    }
+
+    #[test]
+    fn an_opaque_sphere_casts_a_disc_of_its_diameter() {
+        let mut cam = ShadowgraphCamera::rear(20e-6);
+        cam.fall_velocity_m_s = 0.0;
+        cam.read_noise_e = 0.0;
+        let f = render(&cam, &still()).unwrap();
+        let dark = f.transmission.iter().filter(|t| **t < 0.5).count() as f64;
+        let px = cam.object_pixel_m();
+        let area = std::f64::consts::PI * 24.5e-6f64.powi(2) / (px * px);
+        assert!((dark / area - 1.0).abs() < 0.02, "{dark} px vs {area}");
+        // Centre black, corner at full illumination within the noise.
+        assert!(f.value(256, 256) < 0.02 && f.value(2, 2) > 0.95);
+    }
+
+    #[test]
+    fn bad_cameras_are_refused_with_the_field() {
+        let mut c = ShadowgraphCamera::side(1e-6);
+        c.magnification = 0.0;
+        assert_eq!(render(&c, &still()).unwrap_err().field, "magnification");
+        let mut c = ShadowgraphCamera::side(-1e-9);
+        c.delay_s = -1e-9;
+        assert_eq!(c.validate().unwrap_err().field, "delay_s");
+        let mut c = ShadowgraphCamera::side(1e-6);
+        c.width = 16384;
+        c.height = 16384;
+        assert_eq!(c.validate().unwrap_err().field, "width × height");
+        let mut c = ShadowgraphCamera::side(1e-6);
+        c.bit_depth = 12;
+        assert_eq!(c.validate().unwrap_err().field, "bit_depth");
+        let mut c = ShadowgraphCamera::side(1e-6);
+        c.exposure_s = 0.0;
+        assert_eq!(c.validate().unwrap_err().field, "exposure_s");
+    }
+
+    #[test]
+    fn a_thin_wall_is_black_and_exposure_smears_a_moving_edge() {
+        // A 100 m/s shell at 0.3 µs: walls ~0.5 µm thick, far above 10 nm.
+        let m = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 100.0, 100.0));
+        let mut cam = ShadowgraphCamera::rear(0.3e-6);
+        cam.fall_velocity_m_s = 0.0;
+        let f = render(&cam, &m).unwrap();
+        assert!(
+            f.transmission[256 * 512 + 256] < 0.01,
+            "two walls on the axis are opaque"
+        );
+        // The edge width (10 %..90 %) grows with the exposure: 100 m/s x 300 ns = 30 µm.
+        let edge = |exposure: f64| {
+            let mut c = cam.clone();
+            c.exposure_s = exposure;
+            let f = render(&c, &m).unwrap();
+            let row = &f.transmission[256 * 512..257 * 512];
+            row.iter().filter(|t| **t > 0.1 && **t < 0.9).count()
+        };
+        assert!(
+            edge(300e-9) > edge(1e-9) + 20,
+            "{} vs {}",
+            edge(300e-9),
+            edge(1e-9)
+        );
+    }
+}
