@@ -86,10 +86,13 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         v["topic_refusal"]
     );
     assert_eq!(v["parameter_service"], "rr/rig/laser/get_parametersReply");
-    assert_eq!(v["image"]["frame_id"], "side_silhouette");
+    assert_eq!(v["image"]["frame_id"], "side_shadowgraph");
     let dark = v["image"]["dark_fraction"].as_f64().unwrap();
-    // A 49 um droplet on a 256 x 128 um field: about pi 24.5^2 / 128^2 = 11 % dark.
-    assert!(dark > 0.05 && dark < 0.5, "dark fraction {dark}");
+    // The late-time droplet at the 1 us default delay on the 256 um field
+    // (512 px of 0.5 um): at least the 49 um drop (pi 24.5^2 / 256^2 = 3 %),
+    // and not the whole field (its size follows the shot's shell
+    // velocities, which depend on the short t* = 0.3-0.5 windows here).
+    assert!(dark > 0.025 && dark < 0.95, "dark fraction {dark}");
     let nodes: Vec<String> = v["nodes"]
         .as_array()
         .unwrap()
@@ -232,9 +235,9 @@ fn standalone_nodes_form_a_rig() {
             .unwrap()
             .contains("[8e-5, 1.66e-3] J")
     );
-    assert_eq!(check["image"]["frame_id"], "side_silhouette");
+    assert_eq!(check["image"]["frame_id"], "side_shadowgraph");
     let dark = check["image"]["dark_fraction"].as_f64().unwrap();
-    assert!(dark > 0.05 && dark < 0.5, "dark fraction {dark}");
+    assert!(dark > 0.025 && dark < 0.95, "dark fraction {dark}");
     let stats = scan["statistics"].as_array().unwrap();
     assert_eq!(stats.len(), 2, "{scan}\n{logs}");
     for (s, e) in stats.iter().zip([0.6e-3, 1.2e-3]) {

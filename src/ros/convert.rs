@@ -206,6 +206,65 @@ pub fn camera_frame(
     (image, info)
 }
 
+/// The shadowgraph camera of the rig's camera `cam` (its view, delay and
+/// exposure; the shadowgraph optics' defaults otherwise).
+pub fn shadowgraph_camera(cam: &CameraSettings) -> crate::render::ShadowgraphCamera {
+    use crate::rig::camera::View;
+    let base = match cam.view {
+        View::Side => crate::render::ShadowgraphCamera::side(cam.delay_s),
+        View::Rear => crate::render::ShadowgraphCamera::rear(cam.delay_s),
+    };
+    crate::render::ShadowgraphCamera {
+        name: cam.name.clone(),
+        exposure_s: cam.exposure_s,
+        ..base
+    }
+}
+
+/// A shadowgraph `Image` of the late-time droplet `model` seen by `cam`
+/// at its delay, with its `CameraInfo`, stamped at the pulse plus the delay.
+pub fn shadowgraph_frame(
+    cam: &crate::render::ShadowgraphCamera,
+    t_pulse_s: f64,
+    model: &crate::physics::late_time::LateTimeModel,
+) -> Result<(Image, CameraInfo), crate::rig::RangeError> {
+    let f = crate::render::render(cam, model)?;
+    let stamp = t_pulse_s + cam.delay_s;
+    let frame_id = format!("{}_shadowgraph", cam.name);
+    let pinhole = CameraSettings {
+        name: cam.name.clone(),
+        view: cam.view,
+        delay_s: cam.delay_s,
+        exposure_s: cam.exposure_s,
+        pixel_m: cam.object_pixel_m(),
+        width: cam.width,
+        height: cam.height,
+    };
+    let (_, mut info) = camera_frame(&pinhole, stamp, &[]);
+    info.header.frame_id.clone_from(&frame_id);
+    let bytes_per_px = u32::from(f.bit_depth / 8);
+    let image = Image {
+        header: header(stamp, &frame_id),
+        height: f.height,
+        width: f.width,
+        encoding: f.encoding().into(),
+        is_bigendian: 0,
+        step: f.width * bytes_per_px,
+        data: f.data,
+    };
+    Ok((image, info))
+}
+
+/// The late-time model of a shot: its droplet and shell velocities.
+pub fn late_time_model(r: &ShotResult) -> crate::physics::late_time::LateTimeModel {
+    use crate::physics::late_time::{LateTimeModel, LateTimeParams};
+    LateTimeModel::new(LateTimeParams::tin(
+        0.5 * r.spec.droplet_diameter_m,
+        r.front_transverse_m_s.max(0.0),
+        r.rear_longitudinal_m_s.max(0.0),
+    ))
+}
+
 /// The time a camera frame shows: the pulse plus the camera delay, capped
 /// at the end of the simulated window (the silhouette is the last
 /// simulated state until the late-time model lands).
@@ -291,5 +350,41 @@ mod tests {
         let mut bad = m;
         bad.fields[3].name = "intensity".into();
         assert!(particles_from_msg(&bad).unwrap_err().contains("radius"));
+    }
+
+    #[test]
+    fn a_shadowgraph_frame_is_a_stamped_mono_image_with_its_intrinsics() {
+        use crate::physics::late_time::{LateTimeModel, LateTimeParams};
+        let model = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 30.0, 60.0));
+        let cam = shadowgraph_camera(&CameraSettings {
+            delay_s: 2e-6,
+            ..CameraSettings::rear()
+        });
+        let (img, info) = shadowgraph_frame(&cam, 0.5, &model).unwrap();
+        assert_eq!(
+            (img.encoding.as_str(), img.width, img.step),
+            ("mono8", 512, 512)
+        );
+        assert_eq!(img.data.len(), 512 * 512);
+        assert_eq!(img.header.frame_id, "rear_shadowgraph");
+        assert_eq!(info.header, img.header);
+        assert!((img.header.stamp.as_secs_f64() - 0.500002).abs() < 1e-9);
+        assert!(
+            (info.k[0] - 1.0 / 0.5e-6).abs() < 1e-3,
+            "fx = 1 / object pixel"
+        );
+        let dark = img.data.iter().filter(|p| **p < 128).count() as f64 / (512.0 * 512.0);
+        // The rear view of a 30 m/s shell at 2 µs: a disc of radius
+        // b = R0 cos ωt + (v0/ω) sin ωt ≈ 78.7 µm on the 256 µm field.
+        let w = model.params.omega();
+        let b = 24.5e-6 * (w * 2e-6).cos() + 30.0 / w * (w * 2e-6).sin();
+        let expected = std::f64::consts::PI * b * b / (256e-6 * 256e-6);
+        assert!((dark - expected).abs() < 0.01, "{dark} vs {expected}");
+        let mut bad = cam.clone();
+        bad.exposure_s = -1.0;
+        assert_eq!(
+            shadowgraph_frame(&bad, 0.0, &model).unwrap_err().field,
+            "exposure_s"
+        );
     }
 }

@@ -351,9 +351,12 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     Ok(())
 }
 
-/// The cameras node: a silhouette of each particle cloud the target
-/// publishes, stamped at its pulse plus each camera's delay.
+/// The cameras node: for each shot's ShellVelocities, the shadowgraph of
+/// its late-time droplet (the droplet's diameter from its Droplet message,
+/// matched through the LaserPulse), stamped at the pulse plus each
+/// camera's delay.
 fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
+    use crate::physics::late_time::{LateTimeModel, LateTimeParams};
     let state = Arc::new(Mutex::new(opts.cameras.clone()));
     let params = live_parameters(
         &opts.cameras,
@@ -367,35 +370,40 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         CameraTimings::validate,
     );
     let mut n = Standalone::new(NodeKind::Cameras, opts, params)?;
+    let droplets = n.droplets()?;
     let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse")?;
-    let clouds: Subscription<PointCloud2> = n.subscription("target", "particles")?;
+    let shells: Subscription<ShellVelocities> = n.subscription("target", "shells")?;
     let ns = n.opts.namespace.clone();
     let publishers = camera_publishers(&n.wiring, &mut n.node, &ns)?;
     spin(&mut n.node)?;
-    let mut pulse_times: VecDeque<f64> = VecDeque::new();
+    let mut diameters: BTreeMap<u64, f64> = BTreeMap::new();
+    let mut shots: BTreeMap<u64, (f64, u64)> = BTreeMap::new();
     while !stop.load(Ordering::Relaxed) {
-        for p in drain(&pulses, "LaserPulse") {
-            pulse_times.push_back(p.header.stamp.as_secs_f64());
-            if pulse_times.len() > DROPLET_MEMORY {
-                pulse_times.pop_front();
+        for d in drain(&droplets, "Droplet") {
+            diameters.insert(d.droplet_id, d.diameter_m);
+            while diameters.len() > DROPLET_MEMORY {
+                diameters.pop_first();
             }
         }
-        for c in drain(&clouds, "PointCloud2") {
-            let t_state = c.header.stamp.as_secs_f64();
-            match particles_from_msg(&c) {
-                Ok(state_now) => {
-                    // The shot's pulse: the latest one before the state.
-                    let t_pulse = pulse_times
-                        .iter()
-                        .copied()
-                        .filter(|t| *t <= t_state)
-                        .last()
-                        .unwrap_or(t_state);
-                    let timings = state.lock().expect("cameras").clone();
-                    publish_images(&publishers, &timings, t_pulse, t_state, &state_now);
-                }
-                Err(e) => eprintln!("droplet-rig cameras: cloud skipped: {e}"),
+        for p in drain(&pulses, "LaserPulse") {
+            shots.insert(p.shot_id, (p.header.stamp.as_secs_f64(), p.droplet_id));
+            while shots.len() > DROPLET_MEMORY {
+                shots.pop_first();
             }
+        }
+        for sv in drain(&shells, "ShellVelocities") {
+            let (t_pulse, droplet) = shots
+                .get(&sv.shot_id)
+                .copied()
+                .unwrap_or((sv.header.stamp.as_secs_f64(), u64::MAX));
+            let diameter = diameters.get(&droplet).copied().unwrap_or(49e-6);
+            let model = LateTimeModel::new(LateTimeParams::tin(
+                0.5 * diameter,
+                sv.front_transverse_m_s.max(0.0),
+                sv.rear_longitudinal_m_s.max(0.0),
+            ));
+            let timings = state.lock().expect("cameras").clone();
+            publish_images(&publishers, &timings, t_pulse, &model);
         }
         std::thread::sleep(Duration::from_millis(5));
     }

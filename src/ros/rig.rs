@@ -281,19 +281,22 @@ pub(crate) fn publish_shot(
     ));
 }
 
-/// Each camera's silhouette of `state` (the droplet at `t_state_s`),
-/// stamped at the pulse plus the camera delay, capped at `t_state_s`.
+/// Each camera's shadowgraph of the shot's late-time droplet at its delay
+/// (`render`), stamped at the pulse plus the delay, with its CameraInfo.
 pub(crate) fn publish_images(
     cameras: &CameraPublishers,
     timings: &CameraTimings,
     t_pulse_s: f64,
-    t_state_s: f64,
-    state: &[(glam::DVec3, f64)],
+    model: &crate::physics::late_time::LateTimeModel,
 ) {
     for (cam, (image, info)) in timings.cameras().iter().zip(cameras) {
-        let (img, ci) = camera_frame(cam, camera_stamp(t_pulse_s, cam.delay_s, t_state_s), state);
-        image.publish(img);
-        info.publish(ci);
+        match shadowgraph_frame(&shadowgraph_camera(cam), t_pulse_s, model) {
+            Ok((img, ci)) => {
+                image.publish(img);
+                info.publish(ci);
+            }
+            Err(e) => eprintln!("droplet-rig: camera {}: {e}", cam.name),
+        }
     }
 }
 
@@ -341,7 +344,6 @@ fn process(
         eprintln!("droplet-rig: rerun: {e}");
     }
     let timings = bench.lock().expect("bench lock").cameras.clone();
-    let t_state = t + r.t_end_experiment_s;
     publish_shot(
         pulse.shot_id,
         t,
@@ -351,7 +353,7 @@ fn process(
         &out.particles,
         &out.status,
     );
-    publish_images(&out.cameras, &timings, t, t_state, &r.final_state);
+    publish_images(&out.cameras, &timings, t, &late_time_model(&r));
     eprintln!(
         "droplet-rig: shot {} done: {:.3e} W/cm^2 on the droplet, front {:.1} m/s, rear {:.1} m/s",
         pulse.shot_id, r.intensity_w_cm2, r.front_transverse_m_s, r.rear_longitudinal_m_s
