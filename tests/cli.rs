@@ -334,3 +334,46 @@ fn node_refuses_bad_params_naming_the_field() {
         "{err}"
     );
 }
+
+/// Camera and viewer options out of range are refused before the shot
+/// runs, naming the field and the range.
+#[test]
+fn shot_refuses_bad_camera_and_viewer_options() {
+    let dir = tmp("shot_bad_camera");
+    for (args, want) in [
+        (
+            vec!["--camera-delays-s=-1e-9"],
+            "`delay_s` must be in [0e0, 1e-4] s",
+        ),
+        (
+            vec!["--camera-delays-s", "1e-6", "--camera-bit-depth", "12"],
+            "`bit_depth`",
+        ),
+        (
+            vec!["--rerun-max-points", "0"],
+            "--rerun-max-points must be ≥ 1",
+        ),
+    ] {
+        let o = bin()
+            .args([
+                "shot",
+                "--fidelity",
+                "preview",
+                "--out",
+                dir.to_str().unwrap(),
+            ])
+            .args(&args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(want), "{args:?}: {err}");
+    }
+    assert!(!dir.join("shot.json").exists(), "no shot ran");
+    let o = bin()
+        .args(["contact-sheet", "--delays-s=-1e-6", "--out"])
+        .arg(dir.join("sheet.png"))
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("delay_s"));
+}

@@ -110,7 +110,7 @@ impl RerunSink {
         anyhow::ensure!(!targets.is_empty(), "a Rerun sink needs a target");
         anyhow::ensure!(
             opts.max_points >= 1 && opts.every_t_star > 0.0,
-            "rerun max points must be ≥ 1 and the snapshot interval > 0 (got {}, {})",
+            "--rerun-max-points must be ≥ 1 and --rerun-every-t-star > 0 (got {}, {})",
             opts.max_points,
             opts.every_t_star
         );
