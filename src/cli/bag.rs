@@ -7,8 +7,6 @@ use droplet_rig::record::{Provenance, Recorder, TopicFilter, inspect, read_messa
 use droplet_rig::ros::bag::{ReplayOptions, is_known_type, record, replay, rig_topics};
 use droplet_rig::ros::wire::context;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
 
 /// DDS flags of `record` and `replay`.
 #[derive(clap::Args)]
@@ -85,20 +83,7 @@ pub struct ReplayArgs {
     pub dds: DdsArgs,
 }
 
-fn stop_flag(duration_s: Option<f64>) -> Result<Arc<AtomicBool>> {
-    let stop = Arc::new(AtomicBool::new(false));
-    for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
-        signal_hook::flag::register(sig, stop.clone())?;
-    }
-    if let Some(d) = duration_s {
-        let s = stop.clone();
-        std::thread::spawn(move || {
-            std::thread::sleep(std::time::Duration::from_secs_f64(d));
-            s.store(true, std::sync::atomic::Ordering::Relaxed);
-        });
-    }
-    Ok(stop)
-}
+use super::launch::stop_flag;
 
 /// (topic, type) of each requested topic.
 fn resolve_topics(topics: &[String], ns: &str) -> Result<Vec<(String, String)>> {

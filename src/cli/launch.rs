@@ -62,7 +62,7 @@ fn options(a: &LaunchArgs) -> Result<RigOptions> {
 }
 
 /// A flag set by SIGINT/SIGTERM or after `duration_s`.
-fn stop_flag(duration_s: Option<f64>) -> Result<Arc<AtomicBool>> {
+pub(crate) fn stop_flag(duration_s: Option<f64>) -> Result<Arc<AtomicBool>> {
     let stop = Arc::new(AtomicBool::new(false));
     for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
         signal_hook::flag::register(sig, stop.clone())?;
