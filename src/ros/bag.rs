@@ -196,7 +196,7 @@ pub fn record(
             }
         }
         if idle {
-            std::thread::sleep(Duration::from_micros(200));
+            std::thread::sleep(Duration::from_millis(1));
         }
     }
     drop(tx);
