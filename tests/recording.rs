@@ -20,6 +20,16 @@ fn readers(file: &Path) -> Value {
     python_json("recording/readers.py", &[file.as_os_str()])
 }
 
+/// Messages Foxglove's reader decoded, over all topics.
+fn mcap_decoded(r: &Value) -> u64 {
+    r["mcap"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|v| v.as_u64().unwrap())
+        .sum()
+}
+
 fn info(file: &Path) -> Value {
     let o = Command::new(rig())
         .args(["info", "--json"])
@@ -61,12 +71,7 @@ fn a_recorded_shot_is_decoded_by_independent_readers() {
     let r = readers(&file);
     assert_eq!(r["profile"], "ros2");
     let inf = info(&file);
-    let total: u64 = r["mcap"]
-        .as_object()
-        .unwrap()
-        .values()
-        .map(|v| v.as_u64().unwrap())
-        .sum();
+    let total = mcap_decoded(&r);
     assert_eq!(
         total,
         inf["messages"].as_u64().unwrap(),
@@ -204,12 +209,7 @@ fn truncated_and_killed_recordings_are_recovered() {
         let k = recover(&cut, &fixed);
         assert!(k > 0 && k < n_full, "{name}: kept {k} of {n_full}");
         let r = readers(&fixed);
-        let decoded: u64 = r["mcap"]
-            .as_object()
-            .unwrap()
-            .values()
-            .map(|v| v.as_u64().unwrap())
-            .sum();
+        let decoded = mcap_decoded(&r);
         assert_eq!(
             (decoded, r["rosbags_decoded"].as_u64().unwrap()),
             (k, k),
