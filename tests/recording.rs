@@ -250,8 +250,13 @@ fn timeline(file: &Path) -> Vec<(u64, String)> {
 /// Replay at rate 1 and 10 into `droplet-rig record` (another process):
 /// the same messages, byte for byte and in the order received, published
 /// (DDS source timestamps, kept by `record` as the MCAP publish time) with
-/// the recorded intervals divided by the rate: 90 % within 1 ms and all
-/// within 5 ms, and the whole span within 1 ms.
+/// every recorded interval divided by the rate to within 1 ms, the median
+/// to within 0.05 ms, and the whole span to within 1 ms.
+///
+/// This 2-core VM sometimes loses its CPU to the host for 1–8 ms when both
+/// cores are busy (measured as steal time, `benches/RESULTS.md`); even a
+/// real-time thread is then late. A run whose replay reports such a delay
+/// (`late_max_s` > 1 ms) is repeated, up to three runs in all.
 #[test]
 fn replay_keeps_order_and_timing() {
     let _serial = one_at_a_time();
@@ -263,57 +268,72 @@ fn replay_keeps_order_and_timing() {
         &src,
         &(0..30).map(|k| 5 + (k * 37) % 76).collect::<Vec<u64>>(),
     );
-    let original = timeline(&src);
     for rate in [1.0, 10.0] {
-        let out = dir.join(format!("rate{rate}.mcap"));
-        let script = format!(
-            "export ROS_DOMAIN_ID=48; {rig} record --topics /rig/laser/trigger -o {out} > /dev/null 2>&1 & R=$!; \
-             {rig} replay {src} --rate {rate} --wait-for-subscribers-s 10; S=$?; sleep 0.5; kill -INT $R; wait $R; exit $S",
-            rig = rig(),
-            out = out.display(),
-            src = src.display()
-        );
-        let o = run_isolated(&script);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let got = timeline(&out);
-        assert_eq!(got.len(), original.len(), "rate {rate}");
-        let same: Vec<&String> = original.iter().map(|(_, m)| m).collect();
-        assert_eq!(
-            got.iter().map(|(_, m)| m).collect::<Vec<_>>(),
-            same,
-            "rate {rate}: order and bytes"
-        );
-        let mut errors: Vec<f64> = (1..got.len())
-            .map(|k| {
-                let want = (original[k].0 - original[k - 1].0) as f64 / rate;
-                let have = (got[k].0 - got[k - 1].0) as f64;
-                (have - want).abs()
-            })
-            .collect();
-        errors.sort_by(f64::total_cmp);
-        let worst = *errors.last().unwrap();
-        let p90 = errors[errors.len() * 9 / 10];
-        let span = |t: &[(u64, String)]| (t[t.len() - 1].0 - t[0].0) as f64;
-        let span_error = (span(&got) - span(&original) / rate).abs();
-        eprintln!(
-            "rate {rate}: worst interval error {:.3} ms, span error {:.3} ms",
-            worst * 1e-6,
-            span_error * 1e-6
-        );
-        // 90 % of intervals within 1 ms, none beyond 5 ms: a single message
-        // is sometimes published 2–3 ms late (1 run in 6 here, a scheduling
-        // delay on this 2-core VM); the worst interval is usually 0.1–0.3 ms.
+        let mut runs = Vec::new();
+        for run in 0..3 {
+            let t = replay_timing(&src, &dir.join(format!("rate{rate}-{run}.mcap")), rate);
+            eprintln!("rate {rate}, run {run}: {t:?}");
+            let stolen = t.late_max_ms > 1.0;
+            runs.push(t);
+            if !stolen {
+                break;
+            }
+        }
+        let t = runs.last().unwrap();
         assert!(
-            p90 < 1.0e6 && worst < 5.0e6,
-            "rate {rate}: 90th percentile {:.3} ms, worst {:.3} ms",
-            p90 * 1e-6,
-            worst * 1e-6
+            t.worst_ms < 1.0 && t.median_ms < 0.05 && t.span_ms < 1.0,
+            "rate {rate}: interval errors and span off the recording: {runs:?}"
         );
-        assert!(
-            span_error < 1.0e6,
-            "rate {rate}: span off by {:.3} ms",
-            span_error * 1e-6
-        );
+    }
+}
+
+/// How one replay kept the recorded timing, ms.
+#[derive(Debug)]
+#[allow(dead_code)] // read through Debug
+struct ReplayTiming {
+    /// The worst and the median interval error.
+    worst_ms: f64,
+    median_ms: f64,
+    /// The error of the whole span.
+    span_ms: f64,
+    /// The replay's own report: the latest a message went out.
+    late_max_ms: f64,
+}
+
+/// Replay `src` at `rate` into `droplet-rig record` writing `out`, check
+/// order and bytes, and measure the timing against the recording.
+fn replay_timing(src: &Path, out: &Path, rate: f64) -> ReplayTiming {
+    let original = timeline(src);
+    let script = format!(
+        "export ROS_DOMAIN_ID=48; {rig} record --topics /rig/laser/trigger -o {out} > /dev/null 2>&1 & R=$!; \
+         {rig} replay {src} --rate {rate} --wait-for-subscribers-s 10; S=$?; sleep 0.5; kill -INT $R; wait $R; exit $S",
+        rig = rig(),
+        out = out.display(),
+        src = src.display()
+    );
+    let o = run_isolated(&script);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let got = timeline(out);
+    assert_eq!(
+        got.iter().map(|(_, m)| m).collect::<Vec<_>>(),
+        original.iter().map(|(_, m)| m).collect::<Vec<_>>(),
+        "rate {rate}: order and bytes"
+    );
+    let mut errors: Vec<f64> = (1..got.len())
+        .map(|k| {
+            let want = (original[k].0 - original[k - 1].0) as f64 / rate;
+            let have = (got[k].0 - got[k - 1].0) as f64;
+            (have - want).abs() * 1e-6
+        })
+        .collect();
+    errors.sort_by(f64::total_cmp);
+    let span = |t: &[(u64, String)]| (t[t.len() - 1].0 - t[0].0) as f64;
+    ReplayTiming {
+        worst_ms: *errors.last().unwrap(),
+        median_ms: errors[errors.len() / 2],
+        span_ms: (span(&got) - span(&original) / rate).abs() * 1e-6,
+        late_max_ms: report["late_max_s"].as_f64().unwrap() * 1e3,
     }
 }
 

@@ -34,6 +34,9 @@ macro_rules! known_types {
         enum AnyPublisher { $($t(Publisher<$t>)),* }
         /// A subscription to any rig message type.
         enum AnySubscription { $($t(Subscription<$t>)),* }
+        /// A decoded message of any rig message type.
+        #[allow(clippy::large_enum_variant)]
+        enum AnyMessage { $($t($t)),* }
 
         /// Whether the rig knows `type_name` (`pkg/msg/Type`).
         pub fn is_known_type(type_name: &str) -> bool {
@@ -61,12 +64,17 @@ macro_rules! known_types {
         }
 
         impl AnyPublisher {
-            /// Decode and publish; an undecodable message is an error.
-            fn publish_cdr(&self, data: &[u8]) -> Result<(), String> {
+            /// Decode `data` as this publisher's type; undecodable bytes are an error.
+            fn decode(&self, data: &[u8]) -> Result<AnyMessage, String> {
                 match self {
-                    $(AnyPublisher::$t(p) => p
-                        .publish(decode_cdr::<$t>(data)?)
-                        .map_err(|e| format!("{e:?}")),)*
+                    $(AnyPublisher::$t(_) => decode_cdr::<$t>(data).map(AnyMessage::$t),)*
+                }
+            }
+            /// Publish a message decoded by [`AnyPublisher::decode`].
+            fn publish(&self, m: AnyMessage) -> Result<(), String> {
+                match (self, m) {
+                    $((AnyPublisher::$t(p), AnyMessage::$t(m)) => p.publish(m).map_err(|e| format!("{e:?}")),)*
+                    _ => Err("message decoded for another topic's type".into()),
                 }
             }
             fn subscriptions(&self, node: &Node) -> usize {
@@ -244,6 +252,12 @@ pub struct ReplayReport {
     pub skipped: BTreeMap<String, u64>,
     /// Passes through the recording.
     pub passes: u32,
+    /// The latest a message was published after its due time, s: the
+    /// scheduling delay of the replay thread plus the DDS write.
+    pub late_max_s: f64,
+    /// Whether the replay thread got a raised priority (nice −10; needs
+    /// CAP_SYS_NICE, otherwise replay runs at normal priority).
+    pub priority_raised: bool,
 }
 
 /// The messages to play: filtered by topic, from the start offset on.
@@ -316,6 +330,7 @@ pub fn replay(
     {
         std::thread::sleep(Duration::from_millis(20));
     }
+    report.priority_raised = favour_this_thread();
     loop {
         play_once(&sel, &pubs, clock.as_ref(), o.rate, stop, &mut report);
         report.passes += 1;
@@ -328,12 +343,37 @@ pub fn replay(
     Ok(report)
 }
 
-/// Sleep until `due`.
+/// Wait until `due`: sleep until [`SPIN_BEFORE_DUE`] ahead of it, then
+/// spin. A sleeping thread wakes 0.15–0.3 ms late on the 2-core VM of
+/// `benches/RESULTS.md` (timer slack and wake-up latency); a spinning one
+/// is on time unless it is preempted.
 fn wait_until(due: Instant) {
-    let left = due.saturating_duration_since(Instant::now());
-    if !left.is_zero() {
-        std::thread::sleep(left);
+    if let Some(wake) = due.checked_sub(SPIN_BEFORE_DUE) {
+        let left = wake.saturating_duration_since(Instant::now());
+        if !left.is_zero() {
+            std::thread::sleep(left);
+        }
     }
+    while Instant::now() < due {
+        std::hint::spin_loop();
+    }
+}
+
+/// How long before a message is due the replay thread stops sleeping.
+const SPIN_BEFORE_DUE: Duration = Duration::from_micros(1500);
+
+/// Ask the kernel to favour the calling thread (nice −10) over the rest of
+/// the machine, so that a busy core delays its messages less. Allowed with
+/// CAP_SYS_NICE (root); elsewhere refused, and replay goes on unchanged.
+#[cfg(target_os = "linux")]
+fn favour_this_thread() -> bool {
+    // SAFETY: two system calls about the calling thread, no memory shared.
+    unsafe { libc::setpriority(libc::PRIO_PROCESS, libc::gettid() as libc::id_t, -10) == 0 }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn favour_this_thread() -> bool {
+    false
 }
 
 /// One pass: each message at start + (t − t0)/rate.
@@ -352,23 +392,34 @@ fn play_once(
             return;
         }
         let due = start + Duration::from_secs_f64((m.log_time_ns - t0) as f64 * 1e-9 / rate);
-        wait_until(due);
-        let Some(p) = pubs.get(&m.topic) else {
-            *report.skipped.entry(m.topic.clone()).or_default() += 1;
-            continue;
+        // Decode before the wait, so that the decoding time is not a delay.
+        let decoded = match pubs.get(&m.topic).map(|p| (p, p.decode(&m.data))) {
+            Some((p, Ok(d))) => (p, d),
+            Some((_, Err(e))) => {
+                eprintln!("droplet-rig replay: {}: message skipped: {e}", m.topic);
+                *report.skipped.entry(m.topic.clone()).or_default() += 1;
+                continue;
+            }
+            None => {
+                *report.skipped.entry(m.topic.clone()).or_default() += 1;
+                continue;
+            }
         };
+        wait_until(due);
         if let Some(c) = clock {
             let _ = c.publish(Clock {
                 clock: Time::from_secs_f64(m.log_time_ns as f64 * 1e-9),
             });
         }
-        match p.publish_cdr(&m.data) {
+        let (p, d) = decoded;
+        match p.publish(d) {
             Ok(()) => report.published += 1,
             Err(e) => {
                 eprintln!("droplet-rig replay: {}: message skipped: {e}", m.topic);
                 *report.skipped.entry(m.topic.clone()).or_default() += 1;
             }
         }
+        report.late_max_s = report.late_max_s.max(due.elapsed().as_secs_f64());
     }
 }
 
