@@ -121,13 +121,27 @@ fn a_recorded_shot_is_decoded_by_independent_readers() {
         16 * cloud["points"].as_u64().unwrap()
     );
     assert!(cloud["points"].as_u64().unwrap() >= shot["particles"].as_u64().unwrap());
+    // The side camera's shadowgraph (512 px, mono8) of the late-time
+    // droplet at its default 1 us delay, stamped at pulse + delay; black
+    // pixels cover at least the 49 um drop (3 % of the 256 um field) and
+    // not the whole field.
     let img = &last["/rig/camera/side/image_raw"];
     assert_eq!(
-        (img["width"].as_u64(), img["encoding"].as_str()),
-        (Some(256), Some("mono8"))
+        (
+            img["width"].as_u64(),
+            img["encoding"].as_str(),
+            img["frame_id"].as_str(),
+            img["stamp_ns"].as_u64()
+        ),
+        (
+            Some(512),
+            Some("mono8"),
+            Some("side_shadowgraph"),
+            Some(1000)
+        )
     );
     let dark = img["dark"].as_f64().unwrap() / img["n"].as_f64().unwrap();
-    assert!(dark > 0.05 && dark < 0.5, "{dark}");
+    assert!(dark > 0.025 && dark < 0.95, "{dark}");
     assert_eq!(last["/rig/target/status"]["state"], "done");
     let meta = &inf["metadata"]["droplet_rig"];
     assert_eq!(meta["fidelity"], "preview");

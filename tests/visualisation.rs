@@ -132,6 +132,15 @@ fn a_shot_writes_an_rrd_that_rerun_reads_back() {
         r["rows"]["/camera/side/image:Image:buffer"].as_u64(),
         Some(1)
     );
+    // Each camera's shadowgraph (512 px) of the late-time droplet, on
+    // sim_time at its default 1 us delay (1000 ns), not at the SPH window.
+    for view in ["side", "rear"] {
+        assert_eq!(
+            r["images"][format!("/camera/{view}/image")],
+            serde_json::json!({"at": [1000], "width": 512, "height": 512}),
+            "{view}"
+        );
+    }
     let last = &r["last_scalar"];
     assert_close(
         &last["/shells/front_transverse_m_s"],

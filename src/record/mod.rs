@@ -44,6 +44,9 @@ pub enum RecordError {
     /// CDR encoding failed.
     #[error("CDR encoding: {0}")]
     Encode(String),
+    /// A message could not be made from its input (e.g. a camera out of range).
+    #[error("{0}")]
+    Input(String),
 }
 
 impl RecordError {

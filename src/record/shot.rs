@@ -12,7 +12,9 @@ use crate::ros::wire::header;
 use crate::shot::ShotResult;
 
 /// Record shot `r` under namespace `ns`, the pulse at `t0_ns` (ns since the
-/// epoch), with the silhouettes of `cameras`.
+/// epoch), with the shadowgraphs of `cameras`: the late-time droplet
+/// ([`late_time_model`]) rendered at each camera's delay and stamped at
+/// the pulse plus the delay, as the rig's camera node publishes them.
 pub fn record_shot(
     rec: &mut Recorder,
     ns: &str,
@@ -68,9 +70,11 @@ pub fn record_shot(
         &particles_msg(t_end, &r.final_state),
         at(t_end),
     )?;
+    let model = late_time_model(r);
     for cam in cameras {
-        let t = camera_stamp(0.0, cam.delay_s, t_end);
-        let (image, info) = camera_frame(cam, t, &r.final_state);
+        let t = cam.delay_s;
+        let (image, info) = shadowgraph_frame(&shadowgraph_camera(cam), 0.0, &model)
+            .map_err(|e| RecordError::Input(format!("camera {}: {e}", cam.name)))?;
         rec.record(
             &format!("{ns}/camera/{}/image_raw", cam.name),
             &image,

@@ -202,8 +202,9 @@ impl RerunSink {
         }
     }
 
-    /// The end of a shot: its final shell velocities, energy drift, camera
-    /// silhouettes and status, at the end of the simulated window.
+    /// The end of a shot: its final shell velocities, energy drift and
+    /// status at the end of the simulated window, and each camera's
+    /// shadowgraph of the late-time droplet at the pulse plus its delay.
     pub fn end_shot(&mut self, r: &ShotResult, cameras: &[CameraSettings]) {
         self.set_times(r.t_end_experiment_s, Some(r.spec.end_t_star));
         self.log(
@@ -218,13 +219,8 @@ impl RerunSink {
             "energy/drift_rel",
             &rerun::Scalars::single(r.energy_drift_rel),
         );
-        for cam in cameras {
-            let img = crate::rig::camera::silhouette(cam, &r.final_state);
-            self.log(
-                &format!("camera/{}/image", cam.name),
-                &rerun::Image::from_l8(img, [cam.width, cam.height]),
-            );
-        }
+        self.log_shadowgraphs(r, cameras);
+        self.set_times(r.t_end_experiment_s, Some(r.spec.end_t_star));
         self.log(
             "rig/events",
             &rerun::TextLog::new(format!(
@@ -240,6 +236,38 @@ impl RerunSink {
                 if r.spall.detected { ", spall" } else { "" }
             )),
         );
+    }
+
+    /// Each camera's shadowgraph (`render::render` of the late-time model)
+    /// on `sim_time` = the camera's delay; 16-bit frames are logged as L16.
+    fn log_shadowgraphs(&mut self, r: &ShotResult, cameras: &[CameraSettings]) {
+        let model = crate::ros::convert::late_time_model(r);
+        for cam in cameras {
+            let sg = crate::ros::convert::shadowgraph_camera(cam);
+            let frame = match crate::render::render(&sg, &model) {
+                Ok(f) => f,
+                Err(e) => {
+                    eprintln!("droplet-rig: rerun camera {}: {e}", cam.name);
+                    continue;
+                }
+            };
+            self.set_times(cam.delay_s, None);
+            let size = [frame.width, frame.height];
+            let image = if frame.bit_depth == 8 {
+                rerun::Image::from_l8(frame.data, size)
+            } else {
+                rerun::Image::from_elements(
+                    &frame
+                        .data
+                        .chunks_exact(2)
+                        .map(|b| u16::from_le_bytes([b[0], b[1]]))
+                        .collect::<Vec<u16>>(),
+                    size,
+                    rerun::ColorModel::L,
+                )
+            };
+            self.log(&format!("camera/{}/image", cam.name), &image);
+        }
     }
 
     /// The recording stream (for loggers of recorded messages).

@@ -27,7 +27,8 @@ with open(path, "rb") as f:
             data = bytes(m.data)
             out["last"][t] = {"width": m.width, "height": m.height, "encoding": m.encoding,
                               "dark": sum(1 for b in data if b == 0), "n": len(data),
-                              "frame_id": m.header.frame_id}
+                              "frame_id": m.header.frame_id,
+                              "stamp_ns": m.header.stamp.sec * 10**9 + m.header.stamp.nanosec}
         elif t.endswith("/particles"):
             out["last"][t] = {"points": m.width * m.height, "fields": [x.name for x in m.fields],
                               "bytes": len(bytes(m.data))}
