@@ -267,10 +267,11 @@ fn timeline(file: &Path) -> Vec<(u64, String)> {
 /// every recorded interval divided by the rate to within 1 ms, the median
 /// to within 0.05 ms, and the whole span to within 1 ms.
 ///
-/// This 2-core VM sometimes loses its CPU to the host for 1–8 ms when both
-/// cores are busy (measured as steal time, `benches/RESULTS.md`); even a
-/// real-time thread is then late. A run whose replay reports such a delay
-/// (`late_max_s` > 1 ms) is repeated, up to three runs in all.
+/// Replay asks for real-time priority (root here). This 2-core VM can
+/// still lose its CPU to the host for 1–8 ms when both cores are busy
+/// (steal time, `benches/RESULTS.md`); even a real-time thread is then
+/// late. A run whose replay reports such a delay (`late_max_s` > 1 ms) is
+/// repeated, up to three runs in all.
 #[test]
 fn replay_keeps_order_and_timing() {
     let _serial = one_at_a_time();

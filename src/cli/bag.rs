@@ -75,6 +75,10 @@ pub struct ReplayArgs {
     /// Wait up to this long for a subscriber on every topic before playing (s).
     #[arg(long, default_value_t = 3.0)]
     pub wait_for_subscribers_s: f64,
+    /// Keep the replay thread at normal priority (by default it asks for
+    /// real-time SCHED_FIFO 1, else nice -10, where the user may).
+    #[arg(long)]
+    pub normal_priority: bool,
     /// Instead of ROS 2, convert the recording (after --topics and
     /// --start-offset-s) to this Rerun .rrd file, at once.
     #[arg(long)]
@@ -156,11 +160,19 @@ pub fn run_replay(a: ReplayArgs) -> Result<()> {
         topics: a.topics.clone(),
         clock: a.clock,
         wait_for_subscribers_s: a.wait_for_subscribers_s,
+        raise_priority: !a.normal_priority,
     };
     if let Some(rrd) = &a.to_rerun {
         return to_rerun(&messages, &o, rrd);
     }
     let stop = stop_flag(a.dds.duration_s)?;
+    // Raised before the DDS context exists, so that its threads inherit
+    // the priority: the replay thread's writes then never wait on a lock
+    // held by a preempted DDS thread (4.8 ms once with the replay thread
+    // alone raised, under load).
+    if o.raise_priority {
+        droplet_rig::ros::bag::raise_priority();
+    }
     let ctx = a.dds.context()?;
     let r = replay(&ctx, &messages, &o, &stop)?;
     println!("{}", serde_json::to_string(&r)?);

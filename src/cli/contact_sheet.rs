@@ -4,7 +4,6 @@
 //! delay.
 
 use anyhow::{Context, Result};
-use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
 use droplet_rig::render::{ShadowgraphCamera, render};
 use droplet_rig::shot::{Fidelity, LaserInput, ShotSpec, run_shot};
 use plotters::prelude::*;
@@ -81,11 +80,7 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
             "{i:.2e} W/cm^2: front {:.1} m/s, rear {:.1} m/s",
             r.front_transverse_m_s, r.rear_longitudinal_m_s
         );
-        let model = LateTimeModel::new(LateTimeParams::tin(
-            0.5 * r.spec.droplet_diameter_m,
-            r.front_transverse_m_s.max(0.0),
-            r.rear_longitudinal_m_s.max(0.0),
-        ));
+        let model = droplet_rig::ros::convert::late_time_model(&r);
         for (col, &d) in a.delays_s.iter().enumerate() {
             let f = render(&cam(d), &model)?;
             let (x0, y0) = (

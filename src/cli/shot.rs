@@ -75,13 +75,8 @@ fn write_shadowgraphs(
     bit_depth: u8,
     out: &Path,
 ) -> Result<serde_json::Value> {
-    use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
     use droplet_rig::render::{analysis::extents, png::write_png, render};
-    let model = LateTimeModel::new(LateTimeParams::tin(
-        0.5 * r.spec.droplet_diameter_m,
-        r.front_transverse_m_s.max(0.0),
-        r.rear_longitudinal_m_s.max(0.0),
-    ));
+    let model = droplet_rig::ros::convert::late_time_model(r);
     let mut images = Vec::new();
     for &d in delays {
         for cam in shadowgraph_cameras(d, bit_depth)? {

@@ -150,6 +150,11 @@ pub struct Spall {
     /// Depth of the crack below the rear pole, (R − x)/R of the outermost
     /// cracked particle (initial positions), if detected.
     pub depth_over_r: Option<f64>,
+    /// Half-angle of the cracked rear cap (rad, from the rear pole): the
+    /// 90th percentile of the initial polar angle of the cracked particles
+    /// in the rear half's outer layer (initial r > 0.6 R, x > 0), if any.
+    /// The spalled layer that becomes the rear shell covers this cap.
+    pub cap_half_angle_rad: Option<f64>,
 }
 
 /// Shell expansion velocities as the seed's Fig. 9 defines them.
@@ -217,9 +222,19 @@ pub fn spall(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Spall {
         .map(|i| initial[i].x)
         .collect();
     let outer = cracked.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let mut angles: Vec<f64> = (0..initial.len())
+        .filter(|&i| {
+            let x = initial[i];
+            x.x > 0.0 && x.length() > 0.6 * radius_m && broken_fraction(sim, i) >= 0.3
+        })
+        .map(|i| (initial[i].x / initial[i].length()).clamp(-1.0, 1.0).acos())
+        .collect();
+    angles.sort_by(f64::total_cmp);
     Spall {
         detected: !cracked.is_empty(),
         depth_over_r: (!cracked.is_empty()).then(|| (radius_m - outer) / radius_m),
+        cap_half_angle_rad: (!cracked.is_empty() && !angles.is_empty())
+            .then(|| angles[(angles.len() * 9 / 10).min(angles.len() - 1)]),
     }
 }
 

@@ -29,6 +29,20 @@
 //!   sees the collapse after about 6 µs.) A droplet without an expanding
 //!   shell (v0 ≤ 0) stays a drop.
 //!
+//! - **Rear shape: ellipsoid or cone** (seed §3, Figs. 3B–E: "the shape of
+//!   the rear shell gradually changes from the elongated ellipsoid into the
+//!   cone-like form" as the intensity falls). The rear half is the quadric
+//!   y² + z² = b²(1 − u)(1 + κu), u = x/a_r ∈ [0, 1], through the rim
+//!   (u = 0, radius b) and the tip (u = 1): κ = 1 is the half-ellipsoid,
+//!   κ = −1 the cone. κ comes from where the spall layer drives the rear:
+//!   a cap of half-angle θ_s about the rear pole (the SPH's
+//!   `Spall::cap_half_angle_rad`; narrower at lower intensity). The rear
+//!   surface moves radially at v(θ) = v_b + (v_r − v_b)·2^(−(θ/θ_s)²); that
+//!   ballistic surface at t, scaled to unit tip and rim, fixes κ by its
+//!   radius at mid-length, ρ̂(½)² = (1 + κ/2)/2 ([`rear_shape_kappa`]). A
+//!   wide cap gives the ellipsoid, a narrow one with v_r > v_b the cone.
+//!   The axes themselves still follow the oscillators.
+//!
 //! Not modelled: jets and rings, the inner cavities of "acorn" shapes, the
 //! spall layer as a separate body, gas inside the cavity.
 
@@ -54,6 +68,9 @@ pub struct LateTimeParams {
     pub rupture_thickness_m: f64,
     /// Centre-of-mass velocity along x (recoil of the ablation, m/s).
     pub centre_velocity_m_s: f64,
+    /// Half-angle θ_s of the spalled rear cap (rad, from the rear pole);
+    /// `None`: the rear half is one half-ellipsoid (κ = 1).
+    pub rear_cap_half_angle_rad: Option<f64>,
 }
 
 impl LateTimeParams {
@@ -70,6 +87,15 @@ impl LateTimeParams {
             rear_shell_min_m_s: 5.0,
             rupture_thickness_m: 75e-9,
             centre_velocity_m_s: 0.0,
+            rear_cap_half_angle_rad: None,
+        }
+    }
+
+    /// The same with the spalled rear cap's half-angle (rad).
+    pub fn with_rear_cap(self, half_angle_rad: Option<f64>) -> Self {
+        LateTimeParams {
+            rear_cap_half_angle_rad: half_angle_rad,
+            ..self
         }
     }
 
@@ -144,6 +170,9 @@ pub enum LateTimeBody {
         rear_m: f64,
         /// Transverse semi-axis (m).
         transverse_m: f64,
+        /// Shape κ of the rear half (1 half-ellipsoid, −1 cone; see the
+        /// module doc).
+        rear_shape: f64,
         /// Wall thickness (m).
         thickness_m: f64,
     },
@@ -218,16 +247,26 @@ impl LateTimeModel {
         (self.front.radius(t), rear, self.transverse.radius(t))
     }
 
-    /// Shell area of the two half-ellipsoids (m²), Knud Thomsen's formula
-    /// for each (≤ 1.1 % error).
+    /// Shell area (m²): the front half-spheroid and the rear half of shape
+    /// κ ([`rear_half_area`]).
     fn area(&self, t: f64) -> f64 {
         let (f, r, b) = self.axes(t);
-        let p = 1.6075;
-        let half = |a: f64| {
-            2.0 * std::f64::consts::PI
-                * (((a * b).powf(p) * 2.0 + b.powf(2.0 * p)) / 3.0).powf(1.0 / p)
-        };
-        half(f.max(0.0)) + half(r.max(0.0))
+        half_spheroid_area(f.max(0.0), b.max(0.0))
+            + rear_half_area(r.max(0.0), b.max(0.0), self.rear_shape(t))
+    }
+
+    /// Shape κ of the rear half at t (1 with no rear cap or no rear shell).
+    pub fn rear_shape(&self, t: f64) -> f64 {
+        match self.params.rear_cap_half_angle_rad {
+            Some(cap) if self.rear.v0_m_s > 0.0 => rear_shape_kappa(
+                self.params.radius_m,
+                self.transverse.v0_m_s,
+                self.rear.v0_m_s,
+                cap,
+                t,
+            ),
+            _ => 1.0,
+        }
     }
 
     /// Wall thickness h = V / A, V = (4/3)πR0³ (m).
@@ -272,6 +311,7 @@ impl LateTimeModel {
         // Fewer samples than real drops: each sample keeps its share of volume.
         let radius = (volume / n as f64 / (4.0 / 3.0 * std::f64::consts::PI)).cbrt();
         let (f, r, b) = self.axes(t);
+        let kappa = self.rear_shape(t);
         let (vf, vr, vb) = (
             self.front.velocity(t),
             if self.rear.v0_m_s > 0.0 {
@@ -287,7 +327,11 @@ impl LateTimeModel {
                 let c = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64; // cos θ from +x
                 let s = (1.0 - c * c).sqrt();
                 let phi = golden * k as f64;
-                let (a, va) = if c >= 0.0 { (r, vr) } else { (f, vf) };
+                let (a, va, s) = if c >= 0.0 {
+                    (r, vr, rear_profile(c, kappa))
+                } else {
+                    (f, vf, s)
+                };
                 let dir = DVec3::new(c * a, s * b * phi.cos(), s * b * phi.sin());
                 let vel = DVec3::new(c * va, s * vb * phi.cos(), s * vb * phi.sin());
                 Fragment {
@@ -338,6 +382,7 @@ impl LateTimeModel {
             front_m: f.max(0.0),
             rear_m: r.max(0.0),
             transverse_m: b.max(0.0),
+            rear_shape: self.rear_shape(t),
             thickness_m: self.thickness(t),
         }
     }
@@ -348,6 +393,82 @@ impl LateTimeModel {
         let (f, r, _) = self.axes(t.min(self.breakup_time().unwrap_or(t)));
         r.max(0.0) / f.max(1e-12)
     }
+}
+
+/// The rear half's radius over b at u = x/a_r: √((1 − u)(1 + κu)).
+pub fn rear_profile(u: f64, kappa: f64) -> f64 {
+    ((1.0 - u) * (1.0 + kappa * u)).max(0.0).sqrt()
+}
+
+/// Area (m²) of half a spheroid with axial semi-axis a and equatorial b:
+/// prolate (e² = 1 − b²/a²) πb² + πab·asin(e)/e, oblate (e² = 1 − a²/b²)
+/// πb² + (πa²/2e)·ln((1 + e)/(1 − e)), 2πb² for the sphere.
+pub fn half_spheroid_area(a: f64, b: f64) -> f64 {
+    let pi = std::f64::consts::PI;
+    if a <= 0.0 || b <= 0.0 {
+        return pi * b.max(0.0).powi(2);
+    }
+    if a > b {
+        let e = (1.0 - (b / a).powi(2)).sqrt();
+        if e < 1e-6 {
+            return 2.0 * pi * b * b;
+        }
+        pi * b * b + pi * a * b * e.asin() / e
+    } else {
+        let e = (1.0 - (a / b).powi(2)).sqrt();
+        if e < 1e-6 {
+            return 2.0 * pi * b * b;
+        }
+        pi * b * b + pi * a * a / (2.0 * e) * ((1.0 + e) / (1.0 - e)).ln()
+    }
+}
+
+/// Area (m²) of the rear half of tip a and rim b with shape κ: the
+/// half-spheroid for κ = 1, otherwise the surface of revolution of ρ =
+/// b·[`rear_profile`] summed over 256 frusta with nodes clustered at the
+/// tip (u = 1 − (1 − k/N)²), where ρ' diverges.
+pub fn rear_half_area(a: f64, b: f64, kappa: f64) -> f64 {
+    if kappa == 1.0 {
+        return half_spheroid_area(a, b);
+    }
+    const N: usize = 256;
+    let point = |k: usize| {
+        let u = 1.0 - (1.0 - k as f64 / N as f64).powi(2);
+        (u * a, b * rear_profile(u, kappa))
+    };
+    (0..N)
+        .map(|k| {
+            let ((x0, r0), (x1, r1)) = (point(k), point(k + 1));
+            std::f64::consts::PI * (r0 + r1) * (x1 - x0).hypot(r1 - r0)
+        })
+        .sum()
+}
+
+/// κ of the rear half at t (module doc, "Rear shape"): the rear surface of
+/// a droplet of radius `r0_m` moves radially at v(θ) = v_b + (v_r −
+/// v_b)·2^(−(θ/θ_s)²) (θ from the rear pole, θ_s = `cap_half_angle_rad`);
+/// its points at t, scaled by the tip (θ = 0) and rim (θ = 90°) radii,
+/// give ρ̂ at x̂ = ½, and κ = 4ρ̂² − 2, clamped to [−1, 1].
+pub fn rear_shape_kappa(r0_m: f64, v_b: f64, v_r: f64, cap_half_angle_rad: f64, t: f64) -> f64 {
+    const N: usize = 128;
+    let cap = cap_half_angle_rad.max(1e-3);
+    let point = |k: usize| {
+        let th = k as f64 / N as f64 * std::f64::consts::FRAC_PI_2;
+        let r = r0_m + (v_b + (v_r - v_b) * 2f64.powf(-(th / cap).powi(2))) * t.max(0.0);
+        (r * th.cos(), r * th.sin())
+    };
+    let (a, b) = (point(0).0, point(N).1);
+    let mut rho = (0.75f64).sqrt();
+    for k in 0..N {
+        let ((x0, y0), (x1, y1)) = (point(k), point(k + 1));
+        let (u0, u1) = (x0 / a, x1 / a);
+        if u0 >= 0.5 && u1 <= 0.5 && u0 > u1 {
+            let f = (u0 - 0.5) / (u0 - u1);
+            rho = (y0 + f * (y1 - y0)) / b;
+            break;
+        }
+    }
+    (4.0 * rho * rho - 2.0).clamp(-1.0, 1.0)
 }
 
 #[cfg(test)]
@@ -409,7 +530,7 @@ mod tests {
         let t = 1e-6;
         let r = m.transverse.radius(t);
         let h = m.thickness(t);
-        // Thomsen's area formula is exact for a sphere.
+        // The spheroid's closed-form area is exact for a sphere.
         assert!(
             (h / (24.5e-6f64.powi(3) / (3.0 * r * r)) - 1.0).abs() < 1e-9,
             "{h}"
@@ -434,6 +555,66 @@ mod tests {
             .sum();
         let v0 = 4.0 / 3.0 * std::f64::consts::PI * 24.5e-6f64.powi(3);
         assert!((v / v0 - 1.0).abs() < 1e-9);
+    }
+
+    /// The rear half's area against closed forms: the cone (κ = −1)
+    /// π b √(a² + b²), the hemisphere (κ = 1, a = b) 2πb², and the prolate
+    /// half-spheroid (κ = 1, a > b) π b² + π a b asin(e)/e, e² = 1 − b²/a².
+    #[test]
+    fn the_rear_half_area_matches_closed_forms() {
+        let (a, b) = (3.0e-5, 2.0e-5);
+        let pi = std::f64::consts::PI;
+        let cone = pi * b * (a * a + b * b).sqrt();
+        let e = (1.0 - b * b / (a * a)).sqrt();
+        let spheroid = pi * b * b + pi * a * b * e.asin() / e;
+        // Oblate half (axis b < equator a), from the prolate one's partner
+        // formula written independently: π a² + π b² atanh(e)/e.
+        let oblate = pi * a * a + pi * b * b * e.atanh() / e;
+        // The frusta sum (κ just below 1) and the closed forms.
+        let k1 = 1.0 - 1e-12;
+        for (got, want, what) in [
+            (rear_half_area(a, b, -1.0), cone, "cone"),
+            (rear_half_area(b, b, k1), 2.0 * pi * b * b, "hemisphere"),
+            (rear_half_area(a, b, k1), spheroid, "half-spheroid"),
+            (half_spheroid_area(a, b), spheroid, "closed-form prolate"),
+            (half_spheroid_area(b, a), oblate, "closed-form oblate"),
+            (rear_half_area(b, a, k1), oblate, "oblate"),
+        ] {
+            assert!((got / want - 1.0).abs() < 2e-4, "{what}: {got} vs {want}");
+        }
+        // Between the two, the area falls monotonically with κ.
+        let areas: Vec<f64> = [-1.0, -0.5, 0.0, 0.5, 1.0]
+            .iter()
+            .map(|&k| rear_half_area(a, b, k))
+            .collect();
+        assert!(areas.windows(2).all(|w| w[0] < w[1]), "{areas:?}");
+    }
+
+    /// κ of a ballistic rear surface: a uniform velocity keeps the sphere
+    /// (κ = 1 at any cap); a wide cap gives the ellipsoid; a narrow cap
+    /// driven faster than the rim a cone; t = 0 is the undisturbed sphere.
+    #[test]
+    fn the_rear_shape_goes_from_ellipsoid_to_cone_as_the_cap_narrows() {
+        let r0 = 24.5e-6;
+        let deg = |d: f64| d.to_radians();
+        assert!((rear_shape_kappa(r0, 50.0, 50.0, deg(10.0), 2e-6) - 1.0).abs() < 1e-3);
+        assert!((rear_shape_kappa(r0, 130.0, 500.0, deg(10.0), 0.0) - 1.0).abs() < 1e-3);
+        // The seed's velocities at 7.3e13 W/cm^2 (front 130, rear 500 m/s)
+        // with the cap half-angles the SPH gives at R/dx = 20: 37 deg at
+        // 7.3e13, 7.8 deg at 4e13 W/cm^2 (README, "Shadowgraphs").
+        let wide = rear_shape_kappa(r0, 130.0, 500.0, deg(37.0), 2e-6);
+        let narrow = rear_shape_kappa(r0, 130.0, 500.0, deg(7.8), 2e-6);
+        assert!(wide > 0.9, "wide cap: ellipsoid, kappa {wide}");
+        assert!(narrow < -0.9, "narrow cap: cone, kappa {narrow}");
+        let m =
+            LateTimeModel::new(LateTimeParams::tin(r0, 130.0, 500.0).with_rear_cap(Some(deg(7.8))));
+        let LateTimeBody::Shell { rear_shape, .. } = m.body_at(1e-6) else {
+            panic!("a shell at 1 us")
+        };
+        assert!(rear_shape < 0.0, "{rear_shape}");
+        // No cap given: the half-ellipsoid of before.
+        let plain = LateTimeModel::new(LateTimeParams::tin(r0, 130.0, 500.0));
+        assert_eq!(plain.rear_shape(1e-6), 1.0);
     }
 
     /// The seed's morphology trends, coarsely: with the rear velocity above

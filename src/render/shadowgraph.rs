@@ -193,32 +193,18 @@ fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
             front_m,
             rear_m,
             transverse_m,
+            rear_shape,
             thickness_m,
         } => {
             let q = q - *centre_m;
             let b = *transverse_m;
             let mut path = 0.0;
-            for (a, rear) in [(*front_m, false), (*rear_m, true)] {
+            for (a, side, kappa) in [(*front_m, -1.0, 1.0), (*rear_m, 1.0, *rear_shape)] {
                 if a <= 0.0 || b <= 0.0 {
                     continue;
                 }
-                let inv = DVec3::new(1.0 / a, 1.0 / b, 1.0 / b);
-                let (qq, ll) = (q * inv, look * inv);
-                let (qa, qb, qc) = (ll.dot(ll), 2.0 * qq.dot(ll), qq.dot(qq) - 1.0);
-                let disc = qb * qb - 4.0 * qa * qc;
-                if disc <= 0.0 {
-                    continue;
-                }
-                for s in [
-                    (-qb - disc.sqrt()) / (2.0 * qa),
-                    (-qb + disc.sqrt()) / (2.0 * qa),
-                ] {
-                    let x = q + look * s;
-                    if (x.x >= 0.0) != rear {
-                        continue;
-                    }
-                    let n = (x * inv * inv).normalize();
-                    let cos = n.dot(look).abs().max(1e-6);
+                for (_, normal) in half_shell_hits(q, look, a, b, kappa, side) {
+                    let cos = normal.normalize().dot(look).abs().max(1e-6);
                     // A grazing wall: at most the chord 2√(2 b h) of the wall.
                     path += (thickness_m / cos).min(2.0 * (2.0 * b * thickness_m).sqrt());
                 }
@@ -232,6 +218,49 @@ fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
         }
         LateTimeBody::Fragments(_) => 0.0,
     }
+}
+
+/// Where the ray `q + s L` crosses one half of the shell, with the
+/// surface normal there: the quadric y² + z² = b²(1 + βX + γX²), X =
+/// side·x ∈ [0, a], β = (κ − 1)/a, γ = −κ/a² (κ = 1 the half-ellipsoid,
+/// −1 the cone; `physics::late_time`, "Rear shape"), side −1 the front half.
+fn half_shell_hits(
+    q: DVec3,
+    look: DVec3,
+    a: f64,
+    b: f64,
+    kappa: f64,
+    side: f64,
+) -> impl Iterator<Item = (DVec3, DVec3)> {
+    let (beta, gamma) = ((kappa - 1.0) / a, -kappa / (a * a));
+    let (xq, lx) = (side * q.x, side * look.x);
+    let b2 = b * b;
+    let qa = look.y * look.y + look.z * look.z - b2 * gamma * lx * lx;
+    let qb = 2.0 * (q.y * look.y + q.z * look.z) - b2 * (beta * lx + 2.0 * gamma * xq * lx);
+    let qc = q.y * q.y + q.z * q.z - b2 * (1.0 + beta * xq + gamma * xq * xq);
+    let roots: [Option<f64>; 2] = if qa == 0.0 {
+        [(qb != 0.0).then(|| -qc / qb), None]
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc <= 0.0 {
+            [None, None]
+        } else {
+            let d = disc.sqrt();
+            [Some((-qb - d) / (2.0 * qa)), Some((-qb + d) / (2.0 * qa))]
+        }
+    };
+    roots.into_iter().flatten().filter_map(move |s| {
+        let x = q + look * s;
+        let big_x = side * x.x;
+        (0.0..=a).contains(&big_x).then(|| {
+            let normal = DVec3::new(
+                -side * b2 * (beta + 2.0 * gamma * big_x),
+                2.0 * x.y,
+                2.0 * x.z,
+            );
+            (x, normal)
+        })
+    })
 }
 
 /// The camera's image-plane geometry.
@@ -441,6 +470,43 @@ fn digitise(cam: &ShadowgraphCamera, trans: &[f32]) -> Vec<u8> {
 mod tests {
     use super::*;
     use crate::physics::late_time::LateTimeParams;
+
+    /// Rays across the rear half at mid-length x = a/2, along z at height
+    /// y: they cross the wall iff y < b·√((1 − ½)(1 + κ/2)), 0.5 b for the
+    /// cone and 0.866 b for the ellipsoid; the front half is unchanged.
+    #[test]
+    fn the_rear_half_is_hit_where_its_quadric_says() {
+        let (a, b, h) = (60e-6, 40e-6, 1e-6);
+        let shell = |kappa: f64| LateTimeBody::Shell {
+            centre_m: DVec3::ZERO,
+            front_m: 30e-6,
+            rear_m: a,
+            transverse_m: b,
+            rear_shape: kappa,
+            thickness_m: h,
+        };
+        let path = |kappa: f64, x: f64, y: f64| {
+            path_through(&shell(kappa), DVec3::new(x, y, -1e-3), DVec3::Z)
+        };
+        for (kappa, edge) in [(-1.0, 0.5), (0.0, 0.5f64.sqrt()), (1.0, 0.75f64.sqrt())] {
+            assert!(
+                path(kappa, a / 2.0, (edge - 0.01) * b) > 2.0 * h * 0.99,
+                "{kappa}"
+            );
+            assert_eq!(path(kappa, a / 2.0, (edge + 0.01) * b), 0.0, "{kappa}");
+        }
+        // Through the axis just behind the rim: the cone's two walls, each
+        // inclined to the ray so that it crosses h·√(1 + b²/a²) of metal;
+        // the ellipsoid's walls there are parallel to the axis (h each).
+        let slant = (1.0 + (b / a).powi(2)).sqrt();
+        assert!((path(-1.0, 1e-9, 0.0) / (2.0 * h * slant) - 1.0).abs() < 1e-6);
+        assert!((path(1.0, 1e-9, 0.0) / (2.0 * h) - 1.0).abs() < 1e-3);
+        assert_eq!(path(-1.0, 1.01 * a, 0.0), 0.0);
+        // The front half-ellipsoid (semi-axis 30 um) is the same for any κ.
+        let f = |kappa: f64| path(kappa, -15e-6, 0.3 * b);
+        assert_eq!(f(-1.0), f(1.0));
+        assert!(f(1.0) > 0.0);
+    }
 
     fn still() -> LateTimeModel {
         // No expansion: the 49 µm droplet as a solid sphere after collapse.

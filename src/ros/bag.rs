@@ -228,6 +228,8 @@ pub struct ReplayOptions {
     pub clock: bool,
     /// Wait up to this long for each topic to have a subscriber before playing.
     pub wait_for_subscribers_s: f64,
+    /// Ask for a raised priority for the replay thread ([`raise_priority`]).
+    pub raise_priority: bool,
 }
 
 impl Default for ReplayOptions {
@@ -238,6 +240,7 @@ impl Default for ReplayOptions {
             repeat: false,
             topics: Vec::new(),
             clock: false,
+            raise_priority: true,
             wait_for_subscribers_s: 3.0,
         }
     }
@@ -255,9 +258,9 @@ pub struct ReplayReport {
     /// The latest a message was published after its due time, s: the
     /// scheduling delay of the replay thread plus the DDS write.
     pub late_max_s: f64,
-    /// Whether the replay thread got a raised priority (nice −10; needs
-    /// CAP_SYS_NICE, otherwise replay runs at normal priority).
-    pub priority_raised: bool,
+    /// The replay thread's priority: "realtime" (SCHED_FIFO 1), "nice"
+    /// (nice −10) or "normal" (refused, or not asked for).
+    pub priority: &'static str,
 }
 
 /// The messages to play: filtered by topic, from the start offset on.
@@ -330,7 +333,11 @@ pub fn replay(
     {
         std::thread::sleep(Duration::from_millis(20));
     }
-    report.priority_raised = favour_this_thread();
+    report.priority = if o.raise_priority {
+        raise_priority()
+    } else {
+        "normal"
+    };
     loop {
         play_once(&sel, &pubs, clock.as_ref(), o.rate, stop, &mut report);
         report.passes += 1;
@@ -362,18 +369,34 @@ fn wait_until(due: Instant) {
 /// How long before a message is due the replay thread stops sleeping.
 const SPIN_BEFORE_DUE: Duration = Duration::from_micros(1500);
 
-/// Ask the kernel to favour the calling thread (nice −10) over the rest of
-/// the machine, so that a busy core delays its messages less. Allowed with
-/// CAP_SYS_NICE (root); elsewhere refused, and replay goes on unchanged.
+/// Ask the kernel to run the calling thread before the rest of the
+/// machine, so that busy cores delay its messages less: real-time
+/// SCHED_FIFO at priority 1, else nice −10. Both need CAP_SYS_NICE (root)
+/// or an rtprio/nice limit; where refused, replay goes on unchanged. The
+/// thread sleeps between messages and spins at most [`SPIN_BEFORE_DUE`]
+/// before each, and the kernel's real-time throttling (95 % by default)
+/// bounds it on a dense recording. Under a load of 5 on 2 cores (a build
+/// beside it) it kept every interval within 0.03 ms, against 1–4 ms
+/// at normal priority (`benches/RESULTS.md`).
 #[cfg(target_os = "linux")]
-fn favour_this_thread() -> bool {
-    // SAFETY: two system calls about the calling thread, no memory shared.
-    unsafe { libc::setpriority(libc::PRIO_PROCESS, libc::gettid() as libc::id_t, -10) == 0 }
+pub fn raise_priority() -> &'static str {
+    // SAFETY: system calls about the calling thread; `param` outlives the call.
+    unsafe {
+        let param = libc::sched_param { sched_priority: 1 };
+        if libc::sched_setscheduler(0, libc::SCHED_FIFO, &param) == 0 {
+            return "realtime";
+        }
+        if libc::setpriority(libc::PRIO_PROCESS, libc::gettid() as libc::id_t, -10) == 0 {
+            return "nice";
+        }
+    }
+    "normal"
 }
 
+/// Elsewhere replay keeps its priority.
 #[cfg(not(target_os = "linux"))]
-fn favour_this_thread() -> bool {
-    false
+pub fn raise_priority() -> &'static str {
+    "normal"
 }
 
 /// One pass: each message at start + (t − t0)/rate.

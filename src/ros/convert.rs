@@ -77,6 +77,7 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
         converged: r.velocities_converged,
         cavitation: r.cavitation.present,
         spall: r.spall.detected,
+        rear_cap_half_angle_rad: r.spall.cap_half_angle_rad.unwrap_or(0.0),
     }
 }
 
@@ -255,14 +256,30 @@ pub fn shadowgraph_frame(
     Ok((image, info))
 }
 
-/// The late-time model of a shot: its droplet and shell velocities.
+/// The late-time model of a shot: its droplet, shell velocities and
+/// spalled rear cap, as [`late_time_from_shells`] builds it from the
+/// shot's `ShellVelocities` (so the standalone cameras node agrees).
 pub fn late_time_model(r: &ShotResult) -> crate::physics::late_time::LateTimeModel {
+    late_time_from_shells(&shells_msg(0.0, 0, r), r.spec.droplet_diameter_m)
+}
+
+/// The late-time model of a droplet of `diameter_m` from its
+/// `ShellVelocities` (negative velocities count as 0; a cap angle of 0,
+/// no spall, leaves the rear half an ellipsoid).
+pub fn late_time_from_shells(
+    sv: &ShellVelocities,
+    diameter_m: f64,
+) -> crate::physics::late_time::LateTimeModel {
     use crate::physics::late_time::{LateTimeModel, LateTimeParams};
-    LateTimeModel::new(LateTimeParams::tin(
-        0.5 * r.spec.droplet_diameter_m,
-        r.front_transverse_m_s.max(0.0),
-        r.rear_longitudinal_m_s.max(0.0),
-    ))
+    let cap = (sv.spall && sv.rear_cap_half_angle_rad > 0.0).then_some(sv.rear_cap_half_angle_rad);
+    LateTimeModel::new(
+        LateTimeParams::tin(
+            0.5 * diameter_m,
+            sv.front_transverse_m_s.max(0.0),
+            sv.rear_longitudinal_m_s.max(0.0),
+        )
+        .with_rear_cap(cap),
+    )
 }
 
 /// The time a camera frame shows: the pulse plus the camera delay, capped

@@ -98,6 +98,8 @@ pub struct ShellVelocities {
     pub cavitation: bool,
     /// Rear spall.
     pub spall: bool,
+    /// Half-angle of the spalled rear cap (rad); 0 without spall.
+    pub rear_cap_half_angle_rad: f64,
 }
 
 /// `droplet_rig_msgs/AxialProfile`.

@@ -356,7 +356,6 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
 /// matched through the LaserPulse), stamped at the pulse plus each
 /// camera's delay.
 fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
-    use crate::physics::late_time::{LateTimeModel, LateTimeParams};
     let state = Arc::new(Mutex::new(opts.cameras.clone()));
     let params = live_parameters(
         &opts.cameras,
@@ -397,11 +396,7 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
                 .copied()
                 .unwrap_or((sv.header.stamp.as_secs_f64(), u64::MAX));
             let diameter = diameters.get(&droplet).copied().unwrap_or(49e-6);
-            let model = LateTimeModel::new(LateTimeParams::tin(
-                0.5 * diameter,
-                sv.front_transverse_m_s.max(0.0),
-                sv.rear_longitudinal_m_s.max(0.0),
-            ));
+            let model = late_time_from_shells(&sv, diameter);
             let timings = state.lock().expect("cameras").clone();
             publish_images(&publishers, &timings, t_pulse, &model);
         }

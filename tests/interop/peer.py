@@ -62,6 +62,7 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
     converged: bool
     cavitation: bool
     spall: bool
+    rear_cap_half_angle_rad: float64
 
 
 @dataclass

@@ -9,3 +9,5 @@ float64 rear_longitudinal_m_s
 bool converged
 bool cavitation
 bool spall
+# Half-angle of the spalled rear cap, from the rear pole (rad); 0 without spall.
+float64 rear_cap_half_angle_rad

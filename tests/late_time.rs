@@ -1,0 +1,64 @@
+//! The late-time droplet from SPH shots: the spalled rear cap that shapes
+//! the rear shell (seed §3, Figs. 3B–G) narrows as the intensity falls and
+//! is gone below the spall threshold, and the late-time model built from
+//! each shot carries it.
+
+use droplet_rig::physics::late_time::LateTimeBody;
+use droplet_rig::ros::convert::late_time_model;
+use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, run_shot};
+
+/// A preview shot at intensity `i` (W/cm²) to t* = 4, past the shock's
+/// reflection at the rear (t* ≈ 2) and the spall.
+fn shot(i: f64) -> ShotResult {
+    run_shot(
+        &ShotSpec {
+            laser: LaserInput::IntensityWCm2(i),
+            fidelity: Fidelity::Preview,
+            end_t_star: 4.0,
+            allow_out_of_range: true,
+            ..ShotSpec::default()
+        },
+        &mut |_: f64| {},
+    )
+    .unwrap()
+}
+
+/// At R/dx = 12: the cap is about 30° at 7.3e13 W/cm², about 5° at 4e13,
+/// and there is no spall at 3e13 (the seed's rear shell survives down to
+/// 1.5e13; README "Shadowgraphs" states the difference).
+#[test]
+fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
+    let high = shot(7.3e13);
+    let mid = shot(4e13);
+    let low = shot(3e13);
+    let cap = |r: &ShotResult| r.spall.cap_half_angle_rad.map(f64::to_degrees);
+    let (ch, cm) = (
+        cap(&high).expect("spall at 7.3e13"),
+        cap(&mid).expect("spall at 4e13"),
+    );
+    assert!(ch > 20.0, "7.3e13: cap {ch} deg");
+    assert!(
+        cm < 0.5 * ch,
+        "4e13: cap {cm} deg against {ch} deg at 7.3e13"
+    );
+    assert!(!low.spall.detected && cap(&low).is_none(), "3e13: no spall");
+    // The model of the unspalled shot has no rear shell: its rear half
+    // stays within R0 (a shell whose rear keeps R0, or the drop itself).
+    let r0 = 0.5 * low.spec.droplet_diameter_m;
+    let m = late_time_model(&low);
+    let rear = match m.body_at(2e-6) {
+        LateTimeBody::Shell { rear_m, .. } => rear_m,
+        LateTimeBody::Collapsed { radius_m, .. } => radius_m,
+        LateTimeBody::Fragments(_) => panic!("3e13: fragments at 2 us"),
+    };
+    assert!(rear <= r0 * (1.0 + 1e-12), "rear {rear} m");
+    assert_eq!(m.rear_shape(2e-6), 1.0);
+    // The spalled shots' models carry their caps (the shape itself depends
+    // on the shells' velocities, tested in physics::late_time).
+    for r in [&high, &mid] {
+        assert_eq!(
+            late_time_model(r).params.rear_cap_half_angle_rad,
+            r.spall.cap_half_angle_rad
+        );
+    }
+}
