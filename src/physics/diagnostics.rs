@@ -139,6 +139,9 @@ pub struct Cavitation {
     pub zone_particles: usize,
     /// Extent of the zone along the axis, initial x/R (min, max), if present.
     pub zone_x_over_r: Option<(f64, f64)>,
+    /// Largest initial distance from the axis of the zone's particles, r⊥/R,
+    /// if present: with `zone_x_over_r`, the cavity's shape.
+    pub zone_transverse_over_r: Option<f64>,
 }
 
 /// Spall at the rear pole: rear-cap particles (initial x > 0.5 R, r⊥ <
@@ -189,10 +192,14 @@ pub fn cavitation(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Cavitat
     let (broken, all) = rates.iter().fold((0u64, 0u64), |a, r| {
         (a.0 + r.broken as u64, a.1 + r.neighbours as u64)
     });
-    let zone: Vec<f64> = (0..initial.len())
+    let members: Vec<usize> = (0..initial.len())
         .filter(|&i| initial[i].length() < 0.85 * radius_m && broken_fraction(sim, i) >= 0.3)
-        .map(|i| initial[i].x / radius_m)
         .collect();
+    let zone: Vec<f64> = members.iter().map(|&i| initial[i].x / radius_m).collect();
+    let transverse = members
+        .iter()
+        .map(|&i| initial[i].y.hypot(initial[i].z) / radius_m)
+        .fold(0.0, f64::max);
     Cavitation {
         present: !zone.is_empty(),
         broken_pair_fraction: if all > 0 {
@@ -207,6 +214,7 @@ pub fn cavitation(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Cavitat
                 zone.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
             )
         }),
+        zone_transverse_over_r: (!zone.is_empty()).then_some(transverse),
     }
 }
 

@@ -43,9 +43,14 @@
 //!   wide cap gives the ellipsoid, a narrow one with v_r > v_b the cone.
 //!   The axes themselves still follow the oscillators.
 //!
-//! Not modelled: jets and rings, the inner cavities of "acorn" shapes, the
-//! spall layer as a separate body, gas inside the cavity.
+//! - **Ring.** At break-up the shell's thick equatorial band (mass fraction
+//!   from the SPH cavity's shape) becomes a torus that expands on and
+//!   breaks by Rayleigh–Plateau later ([`super::equatorial_ring`]).
+//!
+//! Not modelled: jets, the inner cavities of "acorn" shapes, the spall
+//! layer as a separate body, gas inside the cavity.
 
+use super::equatorial_ring::EquatorialRing;
 use super::materials::tin;
 use glam::DVec3;
 
@@ -71,6 +76,9 @@ pub struct LateTimeParams {
     /// Half-angle θ_s of the spalled rear cap (rad, from the rear pole);
     /// `None`: the rear half is one half-ellipsoid (κ = 1).
     pub rear_cap_half_angle_rad: Option<f64>,
+    /// Mass fraction in the thick equatorial band that becomes a ring when
+    /// the shell breaks up ([`super::equatorial_ring`]); 0: no ring.
+    pub ring_mass_fraction: f64,
 }
 
 impl LateTimeParams {
@@ -88,6 +96,15 @@ impl LateTimeParams {
             rupture_thickness_m: 75e-9,
             centre_velocity_m_s: 0.0,
             rear_cap_half_angle_rad: None,
+            ring_mass_fraction: 0.0,
+        }
+    }
+
+    /// The same with a ring mass fraction (0–1).
+    pub fn with_ring(self, mass_fraction: f64) -> Self {
+        LateTimeParams {
+            ring_mass_fraction: mass_fraction.clamp(0.0, 1.0),
+            ..self
         }
     }
 
@@ -196,6 +213,7 @@ pub struct LateTimeModel {
     front: Oscillator,
     rear: Oscillator,
     breakup: Option<(f64, Vec<Fragment>)>,
+    ring: Option<EquatorialRing>,
     collapse_s: f64,
 }
 
@@ -223,6 +241,7 @@ impl LateTimeModel {
             front: osc(params.front_velocity_m_s),
             rear: osc(rear_v),
             breakup: None,
+            ring: None,
             collapse_s: f64::INFINITY,
             params,
         };
@@ -233,7 +252,37 @@ impl LateTimeModel {
             0.0
         };
         m.breakup = m.find_breakup();
+        m.ring = m.form_ring();
         m
+    }
+
+    /// The equatorial ring, formed at the break-up from the shell's
+    /// thick band (none without break-up or without a band).
+    fn form_ring(&self) -> Option<EquatorialRing> {
+        let p = &self.params;
+        let tb = self.breakup_time()?;
+        (p.ring_mass_fraction > 0.0).then(|| EquatorialRing {
+            centre_m: p.centre_velocity_m_s * tb,
+            centre_velocity_m_s: p.centre_velocity_m_s,
+            ..EquatorialRing::form(
+                tb,
+                self.transverse.radius(tb),
+                self.transverse.velocity(tb),
+                p.ring_mass_fraction * self.volume(),
+                p.density_kg_m3,
+                p.surface_tension_n_m,
+            )
+        })
+    }
+
+    /// The droplet's volume (4/3)πR0³ (m³).
+    fn volume(&self) -> f64 {
+        4.0 / 3.0 * std::f64::consts::PI * self.params.radius_m.powi(3)
+    }
+
+    /// The ring, if the shell formed one.
+    pub fn ring(&self) -> Option<&EquatorialRing> {
+        self.ring.as_ref()
     }
 
     /// The semi-axes (front, rear, transverse) at t (m); a rear half
@@ -305,7 +354,8 @@ impl LateTimeModel {
         let accel = (self.transverse.omega.powi(2) * self.transverse.radius(t)).max(1e-9);
         let l_rt = (p.surface_tension_n_m / (p.density_kg_m3 * accel)).sqrt();
         let radius = 0.5 * 1.9 * l_rt;
-        let volume = 4.0 / 3.0 * std::f64::consts::PI * p.radius_m.powi(3);
+        // What the ring takes does not become cap fragments.
+        let volume = self.volume() * (1.0 - p.ring_mass_fraction);
         let n_real = volume / (4.0 / 3.0 * std::f64::consts::PI * radius.powi(3));
         let n = (n_real.round() as usize).clamp(1, MAX_FRAGMENTS);
         // Fewer samples than real drops: each sample keeps its share of volume.
@@ -360,15 +410,17 @@ impl LateTimeModel {
         if let Some((tb, frags)) = &self.breakup
             && t >= *tb
         {
-            return LateTimeBody::Fragments(
-                frags
-                    .iter()
-                    .map(|f| Fragment {
-                        position_m: f.position_m + f.velocity_m_s * (t - tb),
-                        ..*f
-                    })
-                    .collect(),
-            );
+            let mut pieces: Vec<Fragment> = frags
+                .iter()
+                .map(|f| Fragment {
+                    position_m: f.position_m + f.velocity_m_s * (t - tb),
+                    ..*f
+                })
+                .collect();
+            if let Some(ring) = &self.ring {
+                pieces.extend(ring.pieces(t));
+            }
+            return LateTimeBody::Fragments(pieces);
         }
         if t >= self.collapse_s {
             return LateTimeBody::Collapsed {
@@ -615,6 +667,51 @@ mod tests {
         // No cap given: the half-ellipsoid of before.
         let plain = LateTimeModel::new(LateTimeParams::tin(r0, 130.0, 500.0));
         assert_eq!(plain.rear_shape(1e-6), 1.0);
+    }
+
+    /// A shell that breaks up leaves its thick equatorial band as a ring
+    /// in the transverse plane, expanding beyond the cap fragments' rim
+    /// speed and later broken into drops that, with the caps' fragments,
+    /// hold the droplet's volume; a slow shell collapses and leaves none
+    /// (the seed's rear view: a ring at ≥ 1.8e13 W/cm², none at 1.1e13).
+    #[test]
+    fn a_breaking_shell_leaves_a_ring_and_a_collapsing_one_none() {
+        let r0 = 24.5e-6;
+        let m = LateTimeModel::new(LateTimeParams::tin(r0, 100.0, 200.0).with_ring(0.3));
+        let tb = m.breakup_time().expect("100 m/s breaks up");
+        let ring = m.ring().expect("a ring at break-up").clone();
+        assert_eq!(ring.formed_s, tb);
+        assert!((ring.radius_m - m.transverse.radius(tb)).abs() < 1e-15);
+        let t = tb + 0.5 * (ring.breakup_s - tb);
+        let LateTimeBody::Fragments(f) = m.body_at(t) else {
+            panic!("fragments")
+        };
+        let (rr, _) = ring.motion(t);
+        let on_ring = f
+            .iter()
+            .filter(|p| {
+                p.position_m.x.abs() < 1e-12
+                    && (p.position_m.y.hypot(p.position_m.z) - rr).abs() < 1e-12
+            })
+            .count();
+        assert!(on_ring > 100, "{on_ring} ring pieces");
+        let LateTimeBody::Fragments(after) = m.body_at(ring.breakup_s + 1e-6) else {
+            panic!("fragments")
+        };
+        let pi = std::f64::consts::PI;
+        let v: f64 = after
+            .iter()
+            .map(|x| 4.0 / 3.0 * pi * x.radius_m.powi(3))
+            .sum();
+        let v0 = 4.0 / 3.0 * pi * r0.powi(3);
+        let drops = after.len() - m.breakup.as_ref().unwrap().1.len();
+        // The caps' 70 % exactly, the ring's 30 % to one drop's share.
+        assert!(
+            (v / v0 - 1.0).abs() < 0.3 * 1.5 / drops as f64,
+            "{v} of {v0}"
+        );
+        let slow = LateTimeModel::new(LateTimeParams::tin(r0, 5.0, 5.0).with_ring(0.3));
+        assert!(slow.ring().is_none() && slow.breakup_time().is_none());
     }
 
     /// The seed's morphology trends, coarsely: with the rear velocity above

@@ -6,6 +6,7 @@ pub mod boundary;
 pub mod diagnostics;
 pub mod droplet;
 pub mod eos;
+pub mod equatorial_ring;
 pub mod exact;
 pub mod fracture;
 pub mod heating;

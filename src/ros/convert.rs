@@ -78,6 +78,21 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
         cavitation: r.cavitation.present,
         spall: r.spall.detected,
         rear_cap_half_angle_rad: r.spall.cap_half_angle_rad.unwrap_or(0.0),
+        ring_mass_fraction: ring_fraction_of(&r.cavitation),
+    }
+}
+
+/// The ring's mass fraction from the cavity's shape: semi-axes half its
+/// axial extent and its transverse extent ([`ring_mass_fraction`]); 0
+/// without cavitation.
+///
+/// [`ring_mass_fraction`]: crate::physics::equatorial_ring::ring_mass_fraction
+pub fn ring_fraction_of(c: &crate::physics::diagnostics::Cavitation) -> f64 {
+    match (c.zone_x_over_r, c.zone_transverse_over_r) {
+        (Some((lo, hi)), Some(perp)) if c.present => {
+            crate::physics::equatorial_ring::ring_mass_fraction(0.5 * (hi - lo), perp)
+        }
+        _ => 0.0,
     }
 }
 
@@ -278,7 +293,8 @@ pub fn late_time_from_shells(
             sv.front_transverse_m_s.max(0.0),
             sv.rear_longitudinal_m_s.max(0.0),
         )
-        .with_rear_cap(cap),
+        .with_rear_cap(cap)
+        .with_ring(sv.ring_mass_fraction),
     )
 }
 
@@ -318,6 +334,46 @@ pub fn record_scan_shot(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The cavity's extents reach the ring fraction (semi-axes: half the
+    /// axial extent, the transverse extent), and the message carries the
+    /// ring and the rear cap into the model the cameras render.
+    #[test]
+    fn the_cavity_and_the_spalled_cap_reach_the_late_time_model() {
+        use crate::physics::diagnostics::Cavitation;
+        use crate::physics::equatorial_ring::ring_mass_fraction;
+        let cav = Cavitation {
+            present: true,
+            broken_pair_fraction: 0.03,
+            zone_particles: 23,
+            zone_x_over_r: Some((-0.7, 0.72)),
+            zone_transverse_over_r: Some(0.36),
+        };
+        let f = ring_fraction_of(&cav);
+        assert!(f > 0.0);
+        assert_eq!(f, ring_mass_fraction(0.71, 0.36));
+        assert_eq!(
+            ring_fraction_of(&Cavitation {
+                present: false,
+                ..cav.clone()
+            }),
+            0.0
+        );
+        let sv = ShellVelocities {
+            front_transverse_m_s: 100.0,
+            rear_longitudinal_m_s: 200.0,
+            spall: true,
+            rear_cap_half_angle_rad: 0.5,
+            ring_mass_fraction: f,
+            ..ShellVelocities::default()
+        };
+        let m = late_time_from_shells(&sv, 49e-6);
+        assert_eq!(m.params.rear_cap_half_angle_rad, Some(0.5));
+        assert_eq!(m.params.ring_mass_fraction, f);
+        assert!(m.ring().is_some());
+        let no_spall = late_time_from_shells(&ShellVelocities { spall: false, ..sv }, 49e-6);
+        assert_eq!(no_spall.params.rear_cap_half_angle_rad, None);
+    }
 
     #[test]
     fn pulse_and_droplet_survive_the_round_trip() {

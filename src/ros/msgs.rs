@@ -100,6 +100,8 @@ pub struct ShellVelocities {
     pub spall: bool,
     /// Half-angle of the spalled rear cap (rad); 0 without spall.
     pub rear_cap_half_angle_rad: f64,
+    /// Mass fraction in the thick equatorial band (0–1).
+    pub ring_mass_fraction: f64,
 }
 
 /// `droplet_rig_msgs/AxialProfile`.

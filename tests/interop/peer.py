@@ -63,6 +63,7 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
     cavitation: bool
     spall: bool
     rear_cap_half_angle_rad: float64
+    ring_mass_fraction: float64
 
 
 @dataclass

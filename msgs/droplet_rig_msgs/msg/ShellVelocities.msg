@@ -11,3 +11,5 @@ bool cavitation
 bool spall
 # Half-angle of the spalled rear cap, from the rear pole (rad); 0 without spall.
 float64 rear_cap_half_angle_rad
+# Mass fraction in the shell's thick equatorial band, the ring-to-be (0-1).
+float64 ring_mass_fraction
