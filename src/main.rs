@@ -113,6 +113,10 @@ enum Command {
     Record(cli::bag::RecordArgs),
     /// Republish an MCAP recording on ROS 2 with its original timing.
     Replay(cli::bag::ReplayArgs),
+    /// Two-temperature model of the skin layer (seed, Appendices A-B):
+    /// heating depth dR from the absorbed fluence, T_e/T_i profiles at 10
+    /// ps (CSV, PNG with --out), or --rebuild-table for the cached dR table.
+    TwoTemp(cli::two_temp::TwoTempArgs),
     /// Print a recording's topics, types, counts, duration and embedded
     /// configuration.
     Info {
@@ -224,6 +228,7 @@ fn run() -> Result<()> {
         Command::ContactSheet(a) => cli::contact_sheet::run(a),
         Command::Record(a) => cli::bag::run_record(a),
         Command::Replay(a) => cli::bag::run_replay(a),
+        Command::TwoTemp(a) => cli::two_temp::run_cmd(a),
         Command::Info { file, json } => cli::bag::run_info(&file, json),
         Command::Recover { file, out } => cli::bag::run_recover(&file, &out),
         Command::Validate {

@@ -4,6 +4,7 @@
 use crate::physics::diagnostics::{AxialProfile, SliceMap};
 use crate::validate::VelocityPoint;
 use anyhow::{Result, anyhow};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::{FontStyle, register_font};
 use std::path::Path;
@@ -47,27 +48,46 @@ pub fn axial_profiles(profiles: &[AxialProfile], title: &str, path: &Path) -> Re
         .map_err(err)?;
     for (k, p) in profiles.iter().enumerate() {
         let color = Palette99::pick(k).to_rgba();
-        chart
-            .draw_series(LineSeries::new(
-                p.x_over_r
-                    .iter()
-                    .zip(&p.pressure_pa)
-                    .map(|(x, v)| (*x, v / 1e9)),
-                color.stroke_width(2),
-            ))
-            .map_err(err)?
-            .label(format!("t* = {:.2}", p.t_star))
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
+        labelled_line(
+            &mut chart,
+            p.x_over_r
+                .iter()
+                .zip(&p.pressure_pa)
+                .map(|(x, v)| (*x, v / 1e9)),
+            color,
+            format!("t* = {:.2}", p.t_star),
+        )?;
     }
+    legend(&mut chart)?;
+    root.present().map_err(err)
+}
+
+type LineChart<'a, 'b> =
+    ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// One 2-px line with a legend entry.
+fn labelled_line<'a, 'b: 'a>(
+    chart: &mut LineChart<'a, 'b>,
+    points: impl IntoIterator<Item = (f64, f64)>,
+    color: RGBAColor,
+    label: String,
+) -> Result<()> {
+    chart
+        .draw_series(LineSeries::new(points, color.stroke_width(2)))
+        .map_err(err)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+    Ok(())
+}
+
+/// The legend box.
+fn legend<'a, 'b: 'a>(chart: &mut LineChart<'a, 'b>) -> Result<()> {
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()
-        .map_err(err)?;
-    root.present().map_err(err)
+        .map_err(err)
 }
 
 /// Pressure map through the axis (seed Fig. 5), blue = tension, red = compression.
@@ -341,5 +361,68 @@ pub fn viewer_panel(r: &crate::shot::ShotResult, path: &Path) -> Result<()> {
         .border_style(BLACK)
         .draw()
         .map_err(err)?;
+    root.present().map_err(err)
+}
+
+/// T_e and T_i (and the local equilibrium temperature) against the initial
+/// depth at the end of a two-temperature run (like the seed's Fig. 7), down
+/// to `max_depth_m`.
+pub fn two_temp_profiles(
+    r: &crate::physics::two_temp::TwoTempResult,
+    max_depth_m: f64,
+    path: &Path,
+) -> Result<()> {
+    font()?;
+    let p = &r.profiles;
+    let root = BitMapBackend::new(path, (900, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let depth_nm = max_depth_m * 1e9;
+    let t_max = p
+        .te_k
+        .iter()
+        .chain(&p.ti_k)
+        .zip(p.depth0_m.iter().chain(&p.depth0_m))
+        .filter(|(_, d)| **d <= max_depth_m)
+        .map(|(t, _)| *t)
+        .fold(0.0f64, f64::max);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!(
+                "2T model at {:.1} ps: F_abs = {:.3} J/cm^2, dR = {:.1} nm",
+                r.end_time_s * 1e12,
+                r.fluence_j_m2 / 1e4,
+                r.heating_depth_m * 1e9
+            ),
+            ("sans-serif", 22),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0f64..depth_nm, 0f64..(t_max * 1.05))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("initial depth below the surface (nm)")
+        .y_desc("temperature (K)")
+        .draw()
+        .map_err(err)?;
+    let series: [(&str, &Vec<f64>, RGBColor); 3] = [
+        ("T_e", &p.te_k, RED),
+        ("T_i", &p.ti_k, BLUE),
+        ("T_eq", &p.teq_k, BLACK),
+    ];
+    for (name, values, color) in series {
+        labelled_line(
+            &mut chart,
+            p.depth0_m
+                .iter()
+                .zip(values.iter())
+                .filter(|(d, _)| **d <= max_depth_m)
+                .map(|(d, t)| (d * 1e9, *t)),
+            color.to_rgba(),
+            name.to_string(),
+        )?;
+    }
+    legend(&mut chart)?;
     root.present().map_err(err)
 }

@@ -5,5 +5,6 @@ pub mod contact_sheet;
 pub mod launch;
 pub mod shot;
 pub mod sim;
+pub mod two_temp;
 pub mod validate;
 pub mod verify;

@@ -20,5 +20,6 @@ pub mod rates;
 pub mod riemann;
 pub mod solver;
 pub mod sym_tensor;
+pub mod two_temp;
 
 pub use solver::{ConservedTotals, Simulation, SolverConfig, SolverError};
