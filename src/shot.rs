@@ -81,8 +81,12 @@ pub struct ShotSpec {
     pub sim_radius_m: f64,
     /// Resolution.
     pub fidelity: Fidelity,
-    /// Requested skin depth δR (m), 70 nm.
+    /// Requested skin depth δR (m), 70 nm; with `heating_depth` computed,
+    /// replaced by the 2T model's δR before the shot runs.
     pub heating_depth_m: f64,
+    /// Where δR comes from: `heating_depth_m` as given, or the 2T model
+    /// ([`HeatingDepth`]).
+    pub heating_depth: HeatingDepth,
     /// Run until t* = c0 t / R.
     pub end_t_star: f64,
     /// Profiles and slices at these t*.
@@ -106,12 +110,182 @@ impl Default for ShotSpec {
             sim_radius_m: 1e-6,
             fidelity: Fidelity::Standard,
             heating_depth_m: 70e-9,
+            heating_depth: HeatingDepth::Given,
             end_t_star: 5.0,
             profile_t_star: vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0],
             symmetry: Symmetry::Quarter,
             allow_out_of_range: false,
         }
     }
+}
+
+/// How a shot gets its heating depth δR (scene `heating_depth:`, `shot
+/// --heating-depth`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HeatingDepth {
+    /// `heating_depth_m` as given (the seed's fixed 70 nm by default).
+    #[default]
+    Given,
+    /// δR(F_abs) from the cached 2T table
+    /// (`physics::two_temp::table`), F_abs the fluence the laser absorbs at
+    /// the droplet's pole.
+    Computed,
+    /// δR(F_abs) from a fresh 2T run (`physics::two_temp::run`).
+    ComputedFresh,
+}
+
+/// A heating-depth request as a scene or the command line gives it: a
+/// number (m), `computed` (the cached 2T table) or `computed_fresh` (also
+/// `fresh`: a new 2T run). Parsed from text or YAML (number or word).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
+#[serde(try_from = "HeatingDepthYaml")]
+pub struct HeatingDepthRequest {
+    /// The setting.
+    pub setting: HeatingDepth,
+    /// The depth when given (m).
+    pub depth_m: f64,
+}
+
+impl Default for HeatingDepthRequest {
+    /// The seed's fixed 70 nm.
+    fn default() -> Self {
+        HeatingDepthRequest {
+            setting: HeatingDepth::Given,
+            depth_m: 70e-9,
+        }
+    }
+}
+
+impl std::str::FromStr for HeatingDepthRequest {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let setting = match s.trim() {
+            "computed" => HeatingDepth::Computed,
+            "computed_fresh" | "fresh" => HeatingDepth::ComputedFresh,
+            t => {
+                let d: f64 = t.parse().map_err(|_| {
+                    format!("heating_depth: `{t}` is neither a depth in m (e.g. 7e-8) nor `computed` / `computed_fresh`")
+                })?;
+                if !(d > 0.0 && d < 1e-5) {
+                    return Err(format!("heating_depth: must be in (0, 1e-5) m (got {d:e})"));
+                }
+                return Ok(HeatingDepthRequest {
+                    setting: HeatingDepth::Given,
+                    depth_m: d,
+                });
+            }
+        };
+        Ok(HeatingDepthRequest {
+            setting,
+            ..Default::default()
+        })
+    }
+}
+
+/// YAML form of [`HeatingDepthRequest`]: a number or a word.
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum HeatingDepthYaml {
+    Number(f64),
+    Word(String),
+}
+
+impl TryFrom<HeatingDepthYaml> for HeatingDepthRequest {
+    type Error = String;
+    fn try_from(v: HeatingDepthYaml) -> Result<Self, String> {
+        match v {
+            HeatingDepthYaml::Number(d) => d.to_string().parse(),
+            HeatingDepthYaml::Word(w) => w.parse(),
+        }
+    }
+}
+
+impl HeatingDepthRequest {
+    /// Put the request into a shot specification.
+    pub fn apply(self, spec: ShotSpec) -> ShotSpec {
+        ShotSpec {
+            heating_depth: self.setting,
+            heating_depth_m: self.depth_m,
+            ..spec
+        }
+    }
+}
+
+/// The heating depth a shot used and where it came from (`shot.json`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HeatingDepthOrigin {
+    /// The setting.
+    pub setting: HeatingDepth,
+    /// Absorbed fluence at the pole, F_abs = A·I_L·τ_L (J/m²).
+    pub absorbed_fluence_j_m2: f64,
+    /// δR used (m), before the lattice widening.
+    pub depth_m: f64,
+    /// `given`, `table` (with the table's fluence range) or `two_temp_run`.
+    pub source: String,
+}
+
+/// The absorbed fluence at the droplet's pole, F_abs = A·I_L·τ_L (J/m²):
+/// the fluence behind the seed's E = A·3I_Lτ_L/(4ρR) (the absorbed energy
+/// A·I_L·τ_L·πR² over the droplet mass), I_L = 4E/(τπD²) the seed's peak
+/// intensity.
+pub fn absorbed_fluence_j_m2(intensity_w_m2: f64, duration_s: f64, absorption: f64) -> f64 {
+    absorption * intensity_w_m2 * duration_s
+}
+
+/// Resolve `spec.heating_depth` at the fluence of intensity `intensity_w_m2`
+/// (W/m²): the depth to use and its origin.
+pub fn resolve_heating_depth(
+    spec: &ShotSpec,
+    intensity_w_m2: f64,
+) -> Result<(f64, HeatingDepthOrigin), ShotError> {
+    use crate::physics::two_temp::{TwoTempParams, run, table::DepthTable};
+    let f = absorbed_fluence_j_m2(intensity_w_m2, spec.pulse_duration_s, spec.absorption);
+    let fail = |e: crate::physics::two_temp::TwoTempError| {
+        input(
+            "heating_depth",
+            format!("computed from the absorbed fluence A*I_L*tau_L = {f:.4e} J/m^2: {e}"),
+        )
+    };
+    let (depth, source) = match spec.heating_depth {
+        HeatingDepth::Given => (spec.heating_depth_m, "given".to_string()),
+        HeatingDepth::Computed => {
+            let t = DepthTable::cached();
+            let (lo, hi) = t.range();
+            (
+                t.depth_at(f).map_err(fail)?,
+                format!("table [{lo:e}, {hi:e}] J/m^2"),
+            )
+        }
+        HeatingDepth::ComputedFresh => {
+            let p = TwoTempParams {
+                fluence_j_m2: f,
+                pulse_duration_s: spec.pulse_duration_s,
+                ..Default::default()
+            };
+            (
+                run(&p).map_err(fail)?.heating_depth_m,
+                "two_temp_run".to_string(),
+            )
+        }
+    };
+    if spec.heating_depth != HeatingDepth::Given
+        && matches!(spec.laser, LaserInput::SkinAmplitudeJKg(_))
+    {
+        return Err(input(
+            "heating_depth",
+            "a computed depth needs the pulse as an energy or an intensity, not a skin amplitude (which depends on the depth)".into(),
+        ));
+    }
+    Ok((
+        depth,
+        HeatingDepthOrigin {
+            setting: spec.heating_depth,
+            absorbed_fluence_j_m2: f,
+            depth_m: depth,
+            source,
+        },
+    ))
 }
 
 /// A shot that cannot run: the field and the allowed range, or the solver's
@@ -166,6 +340,8 @@ pub struct ShotResult {
     pub heating_depth_requested_m: f64,
     /// Heating depth used on the lattice (m).
     pub heating_depth_used_m: f64,
+    /// Where the requested depth came from.
+    pub heating_depth_origin: HeatingDepthOrigin,
     /// Simulated radius (m).
     pub sim_radius_m: f64,
     /// Lattice spacing (m).
@@ -335,6 +511,11 @@ impl<F: FnMut(f64)> ShotObserver for F {
 pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<ShotResult, ShotError> {
     spec.validate()?;
     let (energy_j, intensity) = spec.laser()?;
+    let (depth, heating_depth_origin) = resolve_heating_depth(spec, intensity)?;
+    let spec = &ShotSpec {
+        heating_depth_m: depth,
+        ..spec.clone()
+    };
     let r_exp = 0.5 * spec.droplet_diameter_m;
     let absorbed = absorbed_specific_energy(
         intensity,
@@ -450,6 +631,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         initial_peak_pressure_pa,
         heating_depth_requested_m: spec.heating_depth_m,
         heating_depth_used_m: heating.depth_m,
+        heating_depth_origin,
         sim_radius_m: r,
         spacing_m: dx,
         particles: n0,
@@ -525,4 +707,60 @@ fn ablate(sim: &mut Simulation, initial: &mut Vec<DVec3>, radius_m: f64) -> (f64
         keep[k - 1]
     });
     sim.remove_particles(&keep)
+}
+
+#[cfg(test)]
+mod heating_depth_tests {
+    use super::*;
+    use crate::physics::two_temp::{TwoTempParams, run, table::DepthTable};
+
+    /// Given, table and fresh depths at F_abs = A I τ = 0.125 × 4e16 W/m² ×
+    /// 800 fs = 4000 J/m².
+    #[test]
+    fn two_temp_heating_depth_resolves_given_table_and_fresh() {
+        let i = 4e16;
+        let spec = ShotSpec::default();
+        let (d, o) = resolve_heating_depth(&spec, i).unwrap();
+        assert_eq!((d, o.source.as_str()), (70e-9, "given"));
+        assert!((o.absorbed_fluence_j_m2 - 4000.0).abs() < 1e-9);
+        let table = DepthTable::cached().depth_at(4000.0).unwrap();
+        let spec = ShotSpec {
+            heating_depth: HeatingDepth::Computed,
+            ..ShotSpec::default()
+        };
+        assert_eq!(resolve_heating_depth(&spec, i).unwrap().0, table);
+        let spec = ShotSpec {
+            heating_depth: HeatingDepth::ComputedFresh,
+            ..ShotSpec::default()
+        };
+        let (d, o) = resolve_heating_depth(&spec, i).unwrap();
+        let fresh = run(&TwoTempParams {
+            fluence_j_m2: 4000.0,
+            ..Default::default()
+        })
+        .unwrap()
+        .heating_depth_m;
+        assert_eq!((d, o.source.as_str()), (fresh, "two_temp_run"));
+        // Above the fits' range: refused, naming the field and the range.
+        let e = resolve_heating_depth(&spec, 1e18).unwrap_err().to_string();
+        assert!(
+            e.contains("heating_depth") && e.contains("(0, 0.8] J/cm^2"),
+            "{e}"
+        );
+        let spec = ShotSpec {
+            laser: LaserInput::SkinAmplitudeJKg(1e6),
+            heating_depth: HeatingDepth::Computed,
+            ..ShotSpec::default()
+        };
+        assert!(resolve_heating_depth(&spec, i).is_err());
+    }
+
+    #[test]
+    fn two_temp_heating_depth_request_parses() {
+        let p = |s: &str| s.parse::<HeatingDepthRequest>();
+        assert_eq!(p("computed").unwrap().setting, HeatingDepth::Computed);
+        assert_eq!(p("fresh").unwrap().setting, HeatingDepth::ComputedFresh);
+        assert_eq!(p("1.2e-7").unwrap().depth_m, 1.2e-7);
+        assert!(p("0").is_err() && p("x").is_err());
+    }
 }

@@ -34,6 +34,10 @@ pub struct ShotArgs {
     /// Accept pulse energies outside the real laser's range.
     #[arg(long)]
     pub allow_out_of_range: bool,
+    /// Heating depth dR: a depth in m, `computed` (the cached 2T table at
+    /// the absorbed fluence A*I_L*tau_L) or `fresh` (a new 2T run).
+    #[arg(long, default_value = "7e-8")]
+    pub heating_depth: droplet_rig::shot::HeatingDepthRequest,
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
@@ -181,7 +185,7 @@ pub fn run(a: ShotArgs) -> Result<()> {
             Symmetry::Quarter
         },
         allow_out_of_range: a.allow_out_of_range,
-        ..ShotSpec::default()
+        ..a.heating_depth.apply(ShotSpec::default())
     };
     if let Some(e) = a.energy_j {
         spec.laser = LaserInput::EnergyJ(e);

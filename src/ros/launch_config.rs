@@ -11,6 +11,7 @@
 //!   service_mapping: enhanced  # enhanced (Fast DDS) | cyclone (rmw_cyclonedds)
 //!   fidelity: preview        # preview | standard | fine
 //!   end_t_star: 3.0          # each shot runs to t* = c0 t / R
+//!   heating_depth: 7.0e-8    # m, or computed (2T table) | computed_fresh (2T run)
 //!   queue_capacity: 8        # triggers that may wait
 //!   seed: 1
 //!   record: []               # topics to record (MCAP, a later issue)
@@ -71,6 +72,8 @@ pub struct LaunchSettings {
     pub fidelity: Fidelity,
     /// Shot length, t*.
     pub end_t_star: f64,
+    /// Heating depth of each shot: a number (m), `computed` or `computed_fresh`.
+    pub heating_depth: crate::shot::HeatingDepthRequest,
     /// Trigger queue length.
     pub queue_capacity: usize,
     /// Random seed of the instruments.
@@ -91,6 +94,7 @@ impl Default for LaunchSettings {
             service_mapping: Mapping::Enhanced,
             fidelity: Fidelity::Preview,
             end_t_star: 3.0,
+            heating_depth: Default::default(),
             queue_capacity: 8,
             seed: 1,
             record: Vec::new(),

@@ -51,6 +51,8 @@ pub struct RigOptions {
     pub fidelity: Fidelity,
     /// End of each shot, t* = c0 t / R.
     pub end_t_star: f64,
+    /// Heating depth of each shot.
+    pub heating_depth: crate::shot::HeatingDepthRequest,
     /// Seed of the instruments' random streams.
     pub seed: u64,
     /// Triggers that may wait for the target.
@@ -96,6 +98,7 @@ impl RigOptions {
             },
             fidelity: l.fidelity,
             end_t_star: l.end_t_star,
+            heating_depth: l.heating_depth,
             seed: l.seed,
             queue_capacity: l.queue_capacity,
             namespace: l.namespace.trim_end_matches('/').to_string(),
@@ -126,6 +129,7 @@ impl Default for RigOptions {
             service_mapping: ServiceMapping::Enhanced,
             fidelity: Fidelity::Preview,
             end_t_star: 3.0,
+            heating_depth: Default::default(),
             seed: 1,
             queue_capacity: 8,
             namespace: "/rig".into(),
@@ -194,6 +198,7 @@ pub(crate) fn run_target(
     droplet: &crate::rig::droplet_generator::DropletEvent,
     fidelity: Fidelity,
     end_t_star: f64,
+    heating_depth: crate::shot::HeatingDepthRequest,
     status: &Tapped<TargetStatus>,
     sink: Option<&mut crate::viz::RerunSink>,
 ) -> Option<ShotResult> {
@@ -207,7 +212,7 @@ pub(crate) fn run_target(
     ));
     let spec = crate::shot::ShotSpec {
         end_t_star,
-        ..shot_spec(pulse, droplet, fidelity)
+        ..heating_depth.apply(shot_spec(pulse, droplet, fidelity))
     };
     let mut last = 0.0;
     let mut progress = |f: f64| {
@@ -335,6 +340,7 @@ fn process(
         &droplet,
         opts.fidelity,
         opts.end_t_star,
+        opts.heating_depth,
         &out.status,
         sink.as_mut(),
     )?;
