@@ -73,6 +73,7 @@ pub fn run_cmd(a: TwoTempArgs) -> Result<()> {
             "fluence_j_m2": r.fluence_j_m2,
             "heating_depth_m": r.heating_depth_m,
             "heating_depth_eulerian_m": r.heating_depth_eulerian_m,
+            "heating_depth_gaussian_m": r.heating_depth_gaussian_m,
             "blown_off_depth_m": r.blown_off_depth_m,
             "energy_error_rel": r.energy_error_rel,
             "energy": r.energy,
@@ -91,10 +92,11 @@ pub fn run_cmd(a: TwoTempArgs) -> Result<()> {
         println!("{v}");
     } else {
         println!(
-            "absorbed fluence {f} J/cm^2: heating depth dR = {:.2} nm (e-fold depth of the equilibrium temperature rise at {:.1} ps, initial depth; {:.2} nm below the surface now), blown-off layer {:.1} nm",
+            "absorbed fluence {f} J/cm^2: heating depth dR = {:.2} nm (e-fold depth of the equilibrium temperature rise at {:.1} ps, initial depth; {:.2} nm below the surface now; Gaussian second-moment depth {:.2} nm), blown-off layer {:.1} nm",
             r.heating_depth_m * 1e9,
             r.end_time_s * 1e12,
             r.heating_depth_eulerian_m * 1e9,
+            r.heating_depth_gaussian_m * 1e9,
             r.blown_off_depth_m * 1e9
         );
         println!(
@@ -171,9 +173,11 @@ fn rebuild(path: &Path) -> Result<()> {
     std::fs::write(path, &text).with_context(|| format!("writing {}", path.display()))?;
     for r in &results {
         println!(
-            "F_abs {:>6.3} J/cm^2  dR {:7.2} nm  peak T_e {:7.0} K  energy error {:.1e}",
+            "F_abs {:>6.3} J/cm^2  dR {:7.2} nm  (Gaussian moment {:7.2} nm, blown off {:5.1} nm)  peak T_e {:7.0} K  energy error {:.1e}",
             r.fluence_j_m2 / 1e4,
             r.heating_depth_m * 1e9,
+            r.heating_depth_gaussian_m * 1e9,
+            r.blown_off_depth_m * 1e9,
             r.peak_te_k,
             r.energy_error_rel
         );

@@ -285,6 +285,11 @@ pub struct TwoTempResult {
     pub heating_depth_m: f64,
     /// The same e-fold depth measured below the surface at the end (m).
     pub heating_depth_eulerian_m: f64,
+    /// The Gaussian-equivalent depth from the second moment of the same
+    /// rise over the condensed cells, √(2 ΣΔT·x² m / ΣΔT·m) with x the
+    /// initial depth (m): δR exactly for ΔT ∝ exp(−x²/δR²), insensitive to a
+    /// thin hot surface skin that sets the maximum.
+    pub heating_depth_gaussian_m: f64,
     /// Initial depth of the blown-off layer (cells with ρ < 0.5 ρ₀ from
     /// the surface at the end), m.
     pub blown_off_depth_m: f64,
@@ -371,10 +376,18 @@ pub fn run(p: &TwoTempParams) -> Result<TwoTempResult, TwoTempError> {
     let (d_lag, max_rise) =
         e_fold_depth(&prof.depth0_m[first..], &rise[first..]).ok_or(shallow.clone())?;
     let (d_eul, _) = e_fold_depth(&prof.x_m[first..], &rise[first..]).ok_or(shallow)?;
+    let (mut w, mut w2) = (0.0, 0.0);
+    for c in first..n {
+        let r = rise[c].max(0.0) * col.m[c];
+        w += r;
+        w2 += r * prof.depth0_m[c] * prof.depth0_m[c];
+    }
+    let heating_depth_gaussian_m = (2.0 * w2 / w).sqrt();
     Ok(TwoTempResult {
         fluence_j_m2: p.fluence_j_m2,
         heating_depth_m: d_lag,
         heating_depth_eulerian_m: d_eul,
+        heating_depth_gaussian_m,
         blown_off_depth_m,
         energy_error_rel,
         energy,
@@ -415,6 +428,21 @@ pub fn e_fold_depth(depth: &[f64], rise: &[f64]) -> Option<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The moment depth √(2⟨x²⟩) of a half-Gaussian exp(−x²/δR²) on a fine
+    /// uniform grid is δR (midpoint rule, error < 1e−4).
+    #[test]
+    fn two_temp_gaussian_moment_depth_of_a_gaussian() {
+        let d = 70e-9;
+        let (mut w, mut w2) = (0.0, 0.0);
+        for k in 0..4000 {
+            let x = (k as f64 + 0.5) * 0.1e-9;
+            let f = (-(x / d).powi(2)).exp();
+            w += f;
+            w2 += f * x * x;
+        }
+        assert!(((2.0 * w2 / w).sqrt() - d).abs() / d < 1e-4);
+    }
 
     #[test]
     fn two_temp_e_fold_depth_of_an_exponential() {
