@@ -377,10 +377,10 @@ pub fn run(p: &TwoTempParams) -> Result<TwoTempResult, TwoTempError> {
         e_fold_depth(&prof.depth0_m[first..], &rise[first..]).ok_or(shallow.clone())?;
     let (d_eul, _) = e_fold_depth(&prof.x_m[first..], &rise[first..]).ok_or(shallow)?;
     let (mut w, mut w2) = (0.0, 0.0);
-    for c in first..n {
-        let r = rise[c].max(0.0) * col.m[c];
+    for ((r, m), x) in rise.iter().zip(&col.m).zip(&prof.depth0_m).skip(first) {
+        let r = r.max(0.0) * m;
         w += r;
-        w2 += r * prof.depth0_m[c] * prof.depth0_m[c];
+        w2 += r * x * x;
     }
     let heating_depth_gaussian_m = (2.0 * w2 / w).sqrt();
     Ok(TwoTempResult {
