@@ -209,6 +209,8 @@ fn two_temp_launch_config_heating_depth() {
     use droplet_rig::shot::HeatingDepth;
     let c = LaunchConfig::from_yaml("launch:\n  heating_depth: computed\n").unwrap();
     assert_eq!(c.launch.heating_depth.setting, HeatingDepth::Computed);
+    let opts = droplet_rig::ros::rig::RigOptions::from_launch(&c);
+    assert_eq!(opts.heating_depth.setting, HeatingDepth::Computed);
     let c = LaunchConfig::from_yaml("launch:\n  heating_depth: computed_fresh\n").unwrap();
     assert_eq!(c.launch.heating_depth.setting, HeatingDepth::ComputedFresh);
     let c = LaunchConfig::from_yaml("launch:\n  heating_depth: 9.0e-8\n").unwrap();

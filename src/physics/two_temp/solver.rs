@@ -402,13 +402,7 @@ impl Column {
         self.heat_step(dt);
         self.t += dt;
         self.steps += 1;
-        let (c, &tmax) = self
-            .te
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(b.1))
-            .expect("cells");
-        let _ = c;
+        let tmax = self.te.iter().cloned().fold(0.0, f64::max);
         if tmax > self.peak_te.0 {
             self.peak_te = (tmax, self.t);
         }
