@@ -466,6 +466,32 @@ mod tests {
         }
     }
 
+    /// A run that passes the fits' 100 000 K although its fluence is inside
+    /// the default range (a thinner skin depth concentrates the source) is
+    /// refused while it runs, with the range; `allow_beyond_fits` runs it.
+    #[test]
+    fn two_temp_refuses_runs_above_the_fits_temperature() {
+        let p = TwoTempParams {
+            fluence_j_m2: MAX_FLUENCE_J_M2,
+            skin_depth_m: 5e-9,
+            surface_cell_m: 0.5e-9,
+            ..Default::default()
+        };
+        match run(&p) {
+            Err(e @ TwoTempError::TooHot { te_k, .. }) => {
+                assert!(te_k > 1e5);
+                assert!(e.to_string().contains("(0, 8e3] J/m^2"), "{e}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let r = run(&TwoTempParams {
+            allow_beyond_fits: true,
+            ..p
+        })
+        .unwrap();
+        assert!(r.fits_exceeded && r.peak_te_k > 1e5);
+    }
+
     /// Full model (hydro, Appendix A coefficients, laser) at 0.4 J/cm²:
     /// laser input = ΔE_e + ΔE_i + E_kin to 1e−10 relative (the scheme is
     /// conservative; measured ≈ 2e−13), and the deposited energy is F_abs to
