@@ -21,5 +21,6 @@ pub mod rates;
 pub mod riemann;
 pub mod solver;
 pub mod sym_tensor;
+pub mod two_temp;
 
 pub use solver::{ConservedTotals, Simulation, SolverConfig, SolverError};
