@@ -100,10 +100,14 @@ impl LateTimeParams {
         }
     }
 
-    /// The same with a ring mass fraction (0–1).
+    /// The same with a ring mass fraction (clamped to 0–1; not finite: 0).
     pub fn with_ring(self, mass_fraction: f64) -> Self {
         LateTimeParams {
-            ring_mass_fraction: mass_fraction.clamp(0.0, 1.0),
+            ring_mass_fraction: if mass_fraction.is_finite() {
+                mass_fraction.clamp(0.0, 1.0)
+            } else {
+                0.0
+            },
             ..self
         }
     }

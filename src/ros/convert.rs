@@ -278,6 +278,42 @@ pub fn late_time_model(r: &ShotResult) -> crate::physics::late_time::LateTimeMod
     late_time_from_shells(&shells_msg(0.0, 0, r), r.spec.droplet_diameter_m)
 }
 
+/// Whether `sv` can drive the late-time model: finite velocities
+/// (|v| ≤ 1e4 m/s), a rear cap in [0, π/2] rad and a ring fraction in
+/// [0, 1]; the error names the field and its range.
+pub fn check_shells(sv: &ShellVelocities) -> Result<(), String> {
+    let fields = [
+        (
+            "front_transverse_m_s",
+            sv.front_transverse_m_s,
+            -1e4,
+            1e4,
+            "m/s",
+        ),
+        (
+            "rear_longitudinal_m_s",
+            sv.rear_longitudinal_m_s,
+            -1e4,
+            1e4,
+            "m/s",
+        ),
+        (
+            "rear_cap_half_angle_rad",
+            sv.rear_cap_half_angle_rad,
+            0.0,
+            std::f64::consts::FRAC_PI_2,
+            "rad",
+        ),
+        ("ring_mass_fraction", sv.ring_mass_fraction, 0.0, 1.0, ""),
+    ];
+    for (name, v, lo, hi, unit) in fields {
+        if !(v >= lo && v <= hi) {
+            return Err(format!("{name} must be in [{lo}, {hi}] {unit} (got {v})"));
+        }
+    }
+    Ok(())
+}
+
 /// The late-time model of a droplet of `diameter_m` from its
 /// `ShellVelocities` (negative velocities count as 0; a cap angle of 0,
 /// no spall, leaves the rear half an ellipsoid).
@@ -371,8 +407,49 @@ mod tests {
         assert_eq!(m.params.rear_cap_half_angle_rad, Some(0.5));
         assert_eq!(m.params.ring_mass_fraction, f);
         assert!(m.ring().is_some());
-        let no_spall = late_time_from_shells(&ShellVelocities { spall: false, ..sv }, 49e-6);
+        assert_eq!(check_shells(&sv), Ok(()));
+        let no_spall = late_time_from_shells(
+            &ShellVelocities {
+                spall: false,
+                ..sv.clone()
+            },
+            49e-6,
+        );
         assert_eq!(no_spall.params.rear_cap_half_angle_rad, None);
+        // Out-of-range fields are refused by name, NaN included.
+        for (bad, field) in [
+            (
+                ShellVelocities {
+                    ring_mass_fraction: f64::NAN,
+                    ..sv.clone()
+                },
+                "ring_mass_fraction",
+            ),
+            (
+                ShellVelocities {
+                    ring_mass_fraction: 1.5,
+                    ..sv.clone()
+                },
+                "ring_mass_fraction",
+            ),
+            (
+                ShellVelocities {
+                    rear_cap_half_angle_rad: -0.1,
+                    ..sv.clone()
+                },
+                "rear_cap_half_angle_rad",
+            ),
+            (
+                ShellVelocities {
+                    front_transverse_m_s: f64::INFINITY,
+                    ..sv.clone()
+                },
+                "front_transverse_m_s",
+            ),
+        ] {
+            let e = check_shells(&bad).unwrap_err();
+            assert!(e.starts_with(field), "{e}");
+        }
     }
 
     #[test]

@@ -398,6 +398,13 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
             }
         }
         for sv in drain(&shells, "ShellVelocities") {
+            if let Err(e) = check_shells(&sv) {
+                eprintln!(
+                    "droplet-rig: cameras: ShellVelocities of shot {} skipped: {e}",
+                    sv.shot_id
+                );
+                continue;
+            }
             let (t_pulse, droplet) = shots
                 .get(&sv.shot_id)
                 .copied()
