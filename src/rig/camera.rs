@@ -89,12 +89,6 @@ impl CameraSettings {
         Ok(())
     }
 
-    /// Image-plane axes (u to the right, v up).
-    fn axes(&self) -> (DVec3, DVec3) {
-        let (u, v, _) = self.view.axes();
-        (u, v)
-    }
-
     /// Pinhole intrinsics K (row-major) for the object-side pixel size:
     /// f = 1 px per pixel_m at unit distance, centre at the image centre.
     pub fn intrinsics(&self) -> [f64; 9] {
@@ -168,98 +162,28 @@ impl CameraTimings {
     }
 }
 
-/// A mono8 silhouette, row-major from the top row.
-pub fn silhouette(cam: &CameraSettings, particles: &[(DVec3, f64)]) -> Vec<u8> {
-    let (w, h) = (cam.width as usize, cam.height as usize);
-    let mut img = vec![255u8; w * h];
-    let (u_axis, v_axis) = cam.axes();
-    let px = cam.pixel_m;
-    for &(x, radius) in particles {
-        let (u, v) = (
-            x.dot(u_axis) / px + 0.5 * w as f64,
-            0.5 * h as f64 - x.dot(v_axis) / px,
-        );
-        let r = (radius / px).max(0.5);
-        let (u0, u1) = (
-            (u - r).floor().max(0.0) as usize,
-            ((u + r).ceil() as usize).min(w),
-        );
-        let (v0, v1) = (
-            (v - r).floor().max(0.0) as usize,
-            ((v + r).ceil() as usize).min(h),
-        );
-        for row in v0..v1 {
-            for col in u0..u1 {
-                let (du, dv) = (col as f64 + 0.5 - u, row as f64 + 0.5 - v);
-                if du * du + dv * dv <= r * r {
-                    img[row * w + col] = 0;
-                }
-            }
-        }
-    }
-    img
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// A sphere of radius 24.5 um made of small discs projects to a dark
-    /// disc of the same radius in both views.
-    #[test]
-    fn a_sphere_projects_to_a_disc_of_its_radius() {
-        let mut pts = Vec::new();
-        let r = 24.5e-6;
-        let n = 60;
-        for i in -n..=n {
-            for j in -n..=n {
-                for k in -n..=n {
-                    let x = DVec3::new(i as f64, j as f64, k as f64) * (r / n as f64);
-                    if x.length() <= r {
-                        pts.push((x, 0.6 * r / n as f64));
-                    }
-                }
-            }
-        }
-        for cam in [CameraSettings::side(), CameraSettings::rear()] {
-            let img = silhouette(&cam, &pts);
-            let dark = img.iter().filter(|p| **p == 0).count() as f64 * cam.pixel_m * cam.pixel_m;
-            let area = std::f64::consts::PI * r * r;
-            assert!(
-                (dark - area).abs() / area < 0.05,
-                "{:?}: {dark:e} vs {area:e}",
-                cam.view
-            );
-            // Centred: the central pixel is dark, the corners are bright.
-            assert_eq!(
-                img[(cam.height as usize / 2) * cam.width as usize + cam.width as usize / 2],
-                0
-            );
-            assert_eq!(img[0], 255);
-        }
-    }
-
     #[test]
     fn side_view_sees_the_laser_axis_foreshortened() {
-        // A thin rod along the laser axis, 40 um long: the rear camera sees
-        // a dot, the side camera (30° off the axis) a bar 40 sin 30° = 20 um.
-        let rod: Vec<(DVec3, f64)> = (0..=80)
-            .map(|k| (DVec3::new(-20e-6 + k as f64 * 0.5e-6, 0.0, 0.0), 0.5e-6))
-            .collect();
-        let width_of = |cam: &CameraSettings| {
-            let img = silhouette(cam, &rod);
-            let row = cam.height as usize / 2;
-            img[row * cam.width as usize..(row + 1) * cam.width as usize]
-                .iter()
-                .filter(|p| **p == 0)
-                .count() as f64
-                * cam.pixel_m
-        };
-        let side = width_of(&CameraSettings::side());
-        let rear = width_of(&CameraSettings::rear());
-        // The side camera looks 30° off the axis: the rod spans 40 um * sin(30°) = 20 um (+ its thickness).
-        assert!((side - 20e-6).abs() < 2.5e-6, "{side:e}");
-        assert!(rear < 3e-6, "{rear:e}");
+        // The laser axis x lies 30° off the side camera's line of sight,
+        // so a length along it appears × sin 30° = 0.5 wide in the image;
+        // the rear camera looks along it and sees it as a point.
+        let (u, v, _) = View::Side.axes();
+        assert!((DVec3::X.dot(u).abs() - 0.5).abs() < 1e-12 && DVec3::X.dot(v).abs() < 1e-12);
+        let (u, v, _) = View::Rear.axes();
+        assert!(DVec3::X.dot(u).abs() < 1e-12 && DVec3::X.dot(v).abs() < 1e-12);
+        // Both image axes are orthonormal.
+        for view in [View::Side, View::Rear] {
+            let (u, v, _) = view.axes();
+            assert!(
+                (u.length() - 1.0).abs() < 1e-12
+                    && (v.length() - 1.0).abs() < 1e-12
+                    && u.dot(v).abs() < 1e-12
+            );
+        }
         assert!(
             CameraSettings {
                 delay_s: -1.0,

@@ -4,7 +4,7 @@
 
 use super::msgs::*;
 use super::wire::header;
-use crate::rig::camera::{CameraSettings, silhouette};
+use crate::rig::camera::CameraSettings;
 use crate::rig::droplet_generator::DropletEvent;
 use crate::rig::laser::{LaserSettings, PulseEvent, beam_profile};
 use crate::rig::sequencer::{ScanShot, Sequencer, SettingStats};
@@ -187,25 +187,12 @@ pub fn particles_from_msg(m: &PointCloud2) -> Result<Vec<(DVec3, f64)>, String> 
         .collect())
 }
 
-/// One camera's silhouette `Image` and its `CameraInfo`, stamped `stamp_s`.
-pub fn camera_frame(
-    cam: &CameraSettings,
-    stamp_s: f64,
-    particles: &[(DVec3, f64)],
-) -> (Image, CameraInfo) {
-    let frame = format!("{}_silhouette", cam.name);
-    let image = Image {
-        header: header(stamp_s, &frame),
-        height: cam.height,
-        width: cam.width,
-        encoding: "mono8".into(),
-        is_bigendian: 0,
-        step: cam.width,
-        data: silhouette(cam, particles),
-    };
+/// The `CameraInfo` of camera `cam` (pinhole intrinsics, no
+/// distortion), stamped `stamp_s` in frame `frame_id`.
+pub fn camera_info(cam: &CameraSettings, stamp_s: f64, frame_id: &str) -> CameraInfo {
     let k = cam.intrinsics();
-    let info = CameraInfo {
-        header: header(stamp_s, &frame),
+    CameraInfo {
+        header: header(stamp_s, frame_id),
         height: cam.height,
         width: cam.width,
         distortion_model: "plumb_bob".into(),
@@ -218,8 +205,7 @@ pub fn camera_frame(
         binning_x: 0,
         binning_y: 0,
         roi: RegionOfInterest::default(),
-    };
-    (image, info)
+    }
 }
 
 /// The shadowgraph camera of the rig's camera `cam` (its view, delay and
@@ -256,8 +242,7 @@ pub fn shadowgraph_frame(
         width: cam.width,
         height: cam.height,
     };
-    let (_, mut info) = camera_frame(&pinhole, stamp, &[]);
-    info.header.frame_id.clone_from(&frame_id);
+    let info = camera_info(&pinhole, stamp, &frame_id);
     let bytes_per_px = u32::from(f.bit_depth / 8);
     let image = Image {
         header: header(stamp, &frame_id),
@@ -332,13 +317,6 @@ pub fn late_time_from_shells(
         .with_rear_cap(cap)
         .with_ring(sv.ring_mass_fraction),
     )
-}
-
-/// The time a camera frame shows: the pulse plus the camera delay, capped
-/// at the end of the simulated window (the silhouette is the last
-/// simulated state until the late-time model lands).
-pub fn camera_stamp(t_pulse_s: f64, delay_s: f64, t_state_s: f64) -> f64 {
-    (t_pulse_s + delay_s).min(t_state_s)
 }
 
 /// `SettingStatistics` of one scan setting.
