@@ -167,7 +167,9 @@ pub fn run_recording(json: Option<&Path>) -> Result<()> {
 }
 
 /// Shadowgraph rendering of 1024 × 1024 frames (8 sub-frames over 30 ns):
-/// an intact shell and a fragment cloud, best of `repeats`.
+/// an intact shell, a cone-shaped rear shell, a fragment cloud and a
+/// ring with cap fragments, best of `repeats`; with the time to build each
+/// late-time model (its break-up search).
 pub fn run_shadowgraph(repeats: usize) -> Result<()> {
     use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
     use droplet_rig::render::{ShadowgraphCamera, render};
@@ -178,17 +180,29 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
             1e-6,
         ),
         (
+            "cone rear, 130/500 m/s, 1 us",
+            LateTimeParams::tin(24.5e-6, 130.0, 500.0).with_rear_cap(Some(7.8f64.to_radians())),
+            1e-6,
+        ),
+        (
             "fragments, 100 m/s at 4 us",
             LateTimeParams::tin(24.5e-6, 100.0, 150.0),
             4e-6,
         ),
+        (
+            "ring + fragments, 5 us",
+            LateTimeParams::tin(24.5e-6, 60.0, 120.0).with_ring(0.3),
+            5e-6,
+        ),
     ];
     println!(
-        "{:<30} {:>10} {:>10} {:>10}",
-        "frame 1024x1024, 8 sub-frames", "best_ms", "frames/s", "fragments"
+        "{:<30} {:>10} {:>10} {:>10} {:>10}",
+        "frame 1024x1024, 8 sub-frames", "best_ms", "frames/s", "fragments", "model_ms"
     );
     for (what, params, delay) in cases {
+        let t0 = Instant::now();
         let model = LateTimeModel::new(params);
+        let model_ms = t0.elapsed().as_secs_f64() * 1e3;
         let cam = ShadowgraphCamera {
             width: 1024,
             height: 1024,
@@ -206,7 +220,7 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
             _ => 0,
         };
         println!(
-            "{what:<30} {:>10.1} {:>10.1} {frags:>10}",
+            "{what:<30} {:>10.1} {:>10.1} {frags:>10} {model_ms:>10.1}",
             best * 1e3,
             1.0 / best
         );

@@ -198,6 +198,12 @@ fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
         } => {
             let q = q - *centre_m;
             let b = *transverse_m;
+            // Rays outside the shell's bounding sphere (most of a frame)
+            // cross no wall: `look` is a unit vector.
+            let reach = front_m.max(*rear_m).max(b);
+            if (q - look * q.dot(look)).length_squared() > reach * reach {
+                return 0.0;
+            }
             let mut path = 0.0;
             for (a, side, kappa) in [(*front_m, -1.0, 1.0), (*rear_m, 1.0, *rear_shape)] {
                 if a <= 0.0 || b <= 0.0 {
