@@ -58,4 +58,44 @@ mod tests {
             "rear: {rear:?} vs {vr}"
         );
     }
+
+    /// The equatorial ring as the rear camera records it: after the shell's
+    /// break-up the dark silhouette is the ring, 2(R + a) across, with R
+    /// and a the model's ring radius and tube radius at that delay (the
+    /// cap fragments inside are defocused and grey); the ring's expansion
+    /// measured from a delay series is its speed.
+    #[test]
+    fn the_rear_camera_records_the_ring_at_its_radius() {
+        let model = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 60.0, 120.0).with_ring(0.3));
+        let ring = model.ring().expect("a ring").clone();
+        let delays: Vec<f64> = (1..=4)
+            .map(|k| ring.formed_s + k as f64 * 0.2 * (ring.breakup_s - ring.formed_s))
+            .collect();
+        let mut across = Vec::new();
+        let mut pixel = 0.0;
+        for &d in &delays {
+            let cam = ShadowgraphCamera {
+                magnification: 2.0,
+                width: 1024,
+                height: 1024,
+                ..ShadowgraphCamera::rear(d)
+            };
+            pixel = cam.object_pixel_m();
+            let e = extents(&render(&cam, &model).unwrap()).unwrap();
+            let (r, _) = ring.motion(d);
+            let want = 2.0 * (r + ring.tube_radius_at(d)) / pixel;
+            assert!(
+                (e.horizontal_px - want).abs() < 3.0,
+                "{d:e} s: {} px across, ring {want:.1} px",
+                e.horizontal_px
+            );
+            across.push(e.horizontal_px);
+        }
+        let v = fit_velocity(&delays, &across, pixel).unwrap();
+        let (_, v_mid) = ring.motion(0.5 * (delays[0] + delays[3]));
+        assert!(
+            (v.velocity_m_s - v_mid).abs() < v.pixel_error_m_s + 1.0,
+            "{v:?} vs {v_mid}"
+        );
+    }
 }
