@@ -207,14 +207,7 @@ impl RerunSink {
     /// shadowgraph of the late-time droplet at the pulse plus its delay.
     pub fn end_shot(&mut self, r: &ShotResult, cameras: &[CameraSettings]) {
         self.set_times(r.t_end_experiment_s, Some(r.spec.end_t_star));
-        self.log(
-            "shells/front_transverse_m_s",
-            &rerun::Scalars::single(r.front_transverse_m_s),
-        );
-        self.log(
-            "shells/rear_longitudinal_m_s",
-            &rerun::Scalars::single(r.rear_longitudinal_m_s),
-        );
+        self.log_shells(r.front_transverse_m_s, r.rear_longitudinal_m_s);
         self.log(
             "energy/drift_rel",
             &rerun::Scalars::single(r.energy_drift_rel),
@@ -235,6 +228,18 @@ impl RerunSink {
                 },
                 if r.spall.detected { ", spall" } else { "" }
             )),
+        );
+    }
+
+    /// The shell velocities (m/s) as the two `shells/*` scalars.
+    fn log_shells(&self, front_transverse_m_s: f64, rear_longitudinal_m_s: f64) {
+        self.log(
+            "shells/front_transverse_m_s",
+            &rerun::Scalars::single(front_transverse_m_s),
+        );
+        self.log(
+            "shells/rear_longitudinal_m_s",
+            &rerun::Scalars::single(rear_longitudinal_m_s),
         );
     }
 
@@ -388,14 +393,7 @@ impl RerunSink {
             s.c0_m_s,
         ));
         let v = diagnostics::shell_velocities(s.sim, s.initial, r, 2.0 * s.spacing_m, s.c0_m_s);
-        self.log(
-            "shells/front_transverse_m_s",
-            &rerun::Scalars::single(v.front_transverse_m_s),
-        );
-        self.log(
-            "shells/rear_longitudinal_m_s",
-            &rerun::Scalars::single(v.rear_longitudinal_m_s),
-        );
+        self.log_shells(v.front_transverse_m_s, v.rear_longitudinal_m_s);
         let e = s.sim.totals().energy + s.ablated_energy_j;
         self.log(
             "energy/drift_rel",
