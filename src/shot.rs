@@ -10,12 +10,13 @@
 //! kept at δR (widened to 2 dx on the lattice), as the seed does.
 
 use crate::physics::diagnostics::{
-    self, AxialProfile, Cavitation, ShellVelocities, SliceMap, Spall,
+    self, AxialProfile, Cavitation, FrontAzimuthal, ShellVelocities, SliceMap, Spall,
 };
 use crate::physics::droplet::{DropletSpec, Heating, Symmetry};
 use crate::physics::eos::{GruneisenModel, MieGruneisen};
 use crate::physics::fracture::TensileStrength;
-use crate::physics::heating::specific_energy_of_field;
+use crate::physics::fresnel::Metal;
+use crate::physics::heating::{AngularAbsorption, specific_energy_of_field};
 use crate::physics::laser::{
     W_CM2, absorbed_specific_energy, intensity_for_specific_energy, intensity_w_m2,
 };
@@ -95,6 +96,102 @@ pub struct ShotSpec {
     pub symmetry: Symmetry,
     /// Accept pulse energies outside the laser's 0.08–1.66 mJ.
     pub allow_out_of_range: bool,
+    /// The pulse's polarisation: how the absorbed fluence varies over the
+    /// lit hemisphere at the same total absorbed energy.
+    pub polarization: Polarization,
+}
+
+/// The laser's polarisation (scene `polarization:`, `shot --polarization`).
+/// The total absorbed energy stays the seed's A·I_L·τ calibration; the
+/// polarisation only redistributes it over the lit hemisphere
+/// ([`AngularAbsorption`], Fresnel absorptance of liquid tin at 800 nm).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Polarization {
+    /// The seed's cos θ deposition ("if one ignores light polarization").
+    #[default]
+    Ignored,
+    /// Linear, the E field at `e_field_angle_deg` from +y towards +z
+    /// (laser along +x).
+    Linear {
+        /// Angle of E from +y (degrees, [0, 180)).
+        e_field_angle_deg: f64,
+    },
+    /// Circular: axially symmetric, (A_p + A_s)/2.
+    Circular,
+}
+
+impl Polarization {
+    /// The E-field unit vector of a linear polarisation.
+    pub fn e_field(self) -> Option<DVec3> {
+        match self {
+            Polarization::Linear { e_field_angle_deg } => {
+                let a = e_field_angle_deg.to_radians();
+                // Exact axes at 0° and 90°, so the quarter domain's check holds.
+                let (s, c) = if e_field_angle_deg == 90.0 {
+                    (1.0, 0.0)
+                } else {
+                    a.sin_cos()
+                };
+                Some(DVec3::new(0.0, c, s))
+            }
+            _ => None,
+        }
+    }
+
+    /// The heating's angular factor.
+    pub fn absorption(self) -> AngularAbsorption {
+        let metal = Metal::liquid_tin_800nm();
+        match (self, self.e_field()) {
+            (Polarization::Linear { .. }, Some(e_field)) => {
+                AngularAbsorption::Linear { metal, e_field }
+            }
+            (Polarization::Circular, _) => AngularAbsorption::Circular { metal },
+            _ => AngularAbsorption::Cosine,
+        }
+    }
+}
+
+impl std::str::FromStr for Polarization {
+    type Err = String;
+    /// `ignored`, `circular`, `linear` (E along +y) or `linear:<deg>`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let bad = || {
+            format!(
+                "polarization: `{s}` is not one of `ignored`, `circular`, `linear`, `linear:<deg>` (E-field angle from +y in [0, 180))"
+            )
+        };
+        match s.trim() {
+            "ignored" => Ok(Polarization::Ignored),
+            "circular" => Ok(Polarization::Circular),
+            "linear" => Ok(Polarization::Linear {
+                e_field_angle_deg: 0.0,
+            }),
+            t => {
+                let deg: f64 = t
+                    .strip_prefix("linear:")
+                    .ok_or_else(bad)?
+                    .trim()
+                    .parse()
+                    .map_err(|_| bad())?;
+                if !(0.0..180.0).contains(&deg) {
+                    return Err(format!(
+                        "polarization: the E-field angle must be in [0, 180) degrees (got {deg})"
+                    ));
+                }
+                Ok(Polarization::Linear {
+                    e_field_angle_deg: deg,
+                })
+            }
+        }
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Polarization {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
+    }
 }
 
 impl Default for ShotSpec {
@@ -115,6 +212,7 @@ impl Default for ShotSpec {
             profile_t_star: vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0],
             symmetry: Symmetry::Quarter,
             allow_out_of_range: false,
+            polarization: Polarization::Ignored,
         }
     }
 }
@@ -358,6 +456,9 @@ pub struct ShotResult {
     pub front_transverse_m_s: f64,
     /// Rear-shell longitudinal expansion velocity at the end (m/s).
     pub rear_longitudinal_m_s: f64,
+    /// The front rim's transverse expansion along and across the E field
+    /// (along and across +y without a linear polarisation) at the end.
+    pub front_azimuthal: FrontAzimuthal,
     /// Both velocities changed by less than 5 % over the last profile interval.
     pub velocities_converged: bool,
     /// Shell velocities at each profile time.
@@ -447,6 +548,25 @@ impl ShotSpec {
                 "sim_radius_m",
                 format!("must be in (0, D/2 = {:e}] m (got {r})", d / 2.0),
             ));
+        }
+        if let Polarization::Linear {
+            e_field_angle_deg: deg,
+        } = self.polarization
+        {
+            if !(0.0..180.0).contains(&deg) {
+                return Err(input(
+                    "polarization",
+                    format!("the E-field angle must be in [0, 180) degrees (got {deg})"),
+                ));
+            }
+            if self.symmetry == Symmetry::Quarter && deg != 0.0 && deg != 90.0 {
+                return Err(input(
+                    "polarization",
+                    format!(
+                        "the quarter droplet (mirror planes y = 0, z = 0) allows E-field angles 0 or 90 degrees only (got {deg}); simulate the full sphere for others"
+                    ),
+                ));
+            }
         }
         if !(self.end_t_star > 0.0 && self.end_t_star <= 50.0) {
             return Err(input(
@@ -540,6 +660,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         symmetry: spec.symmetry,
         fracture: Some(TensileStrength::default()),
         eos,
+        absorption: spec.polarization.absorption(),
     }
     .build()
     .map_err(|e| input(e.field, e.message))?;
@@ -641,6 +762,12 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         front_transverse_m_s: last.front_transverse_m_s,
         rear_longitudinal_m_s: last.rear_longitudinal_m_s,
         velocities_converged: converged,
+        front_azimuthal: diagnostics::front_azimuthal(
+            &sim,
+            &initial,
+            r,
+            spec.polarization.e_field().unwrap_or(DVec3::Y),
+        ),
         shell_history: history,
         cavitation: diagnostics::cavitation(&sim, &initial, r),
         spall: diagnostics::spall(&sim, &initial, r),
@@ -762,5 +889,88 @@ mod heating_depth_tests {
         assert_eq!(p("fresh").unwrap().setting, HeatingDepth::ComputedFresh);
         assert_eq!(p("1.2e-7").unwrap().depth_m, 1.2e-7);
         assert!(p("0").is_err() && p("x").is_err());
+    }
+}
+
+#[cfg(test)]
+mod polarization_tests {
+    use super::*;
+
+    /// Text and YAML forms; bad words and angles are refused by name.
+    #[test]
+    fn polarization_parses_and_refuses_bad_input() {
+        assert_eq!("ignored".parse(), Ok(Polarization::Ignored));
+        assert_eq!("circular".parse(), Ok(Polarization::Circular));
+        assert_eq!(
+            "linear".parse(),
+            Ok(Polarization::Linear {
+                e_field_angle_deg: 0.0
+            })
+        );
+        assert_eq!(
+            "linear:90".parse(),
+            Ok(Polarization::Linear {
+                e_field_angle_deg: 90.0
+            })
+        );
+        for bad in [
+            "elliptic",
+            "linear:",
+            "linear:abc",
+            "linear:180",
+            "linear:-5",
+        ] {
+            let e = bad.parse::<Polarization>().unwrap_err();
+            assert!(e.starts_with("polarization:"), "{bad}: {e}");
+        }
+        let y: Polarization = serde_norway::from_str("linear:90").unwrap();
+        assert_eq!(y.e_field(), Some(DVec3::Z));
+        assert_eq!(Polarization::Circular.e_field(), None);
+    }
+
+    /// The quarter droplet keeps its mirror planes only with E along y or
+    /// z: other angles are refused naming `polarization`, and run on the
+    /// full sphere (checked up to the build, not run).
+    #[test]
+    fn the_quarter_droplet_takes_e_along_y_or_z_only() {
+        let spec = |deg: f64, symmetry| ShotSpec {
+            polarization: Polarization::Linear {
+                e_field_angle_deg: deg,
+            },
+            symmetry,
+            ..ShotSpec::default()
+        };
+        for deg in [0.0, 90.0] {
+            assert!(spec(deg, Symmetry::Quarter).validate().is_ok(), "{deg}");
+        }
+        for deg in [45.0, 30.0] {
+            let e = spec(deg, Symmetry::Quarter).validate().unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    ShotError::Input {
+                        field: "polarization",
+                        ..
+                    }
+                ),
+                "{deg}: {e}"
+            );
+            assert!(
+                spec(deg, Symmetry::Full).validate().is_ok(),
+                "{deg} on the full sphere"
+            );
+        }
+        // The droplet itself refuses a skewed E field in the quarter domain.
+        let d = DropletSpec {
+            radius_m: 1e-6,
+            spacing_m: 1e-7,
+            heating_depth_m: 70e-9,
+            heating: Heating::PerTotalMass(3e5),
+            symmetry: Symmetry::Quarter,
+            fracture: None,
+            eos: MieGruneisen::tin(),
+            absorption: spec(45.0, Symmetry::Full).polarization.absorption(),
+        };
+        assert_eq!(d.validate().unwrap_err().field, "absorption");
     }
 }

@@ -5,6 +5,7 @@ use droplet_rig::physics::diagnostics::{AxialProfile, axial_profile};
 use droplet_rig::physics::droplet::{DropletSpec, Heating, Symmetry};
 use droplet_rig::physics::eos::{GruneisenModel, MieGruneisen};
 use droplet_rig::physics::fracture::TensileStrength;
+use droplet_rig::physics::heating::AngularAbsorption;
 
 fn eos() -> MieGruneisen {
     MieGruneisen {
@@ -22,6 +23,7 @@ fn spec(radius: f64, symmetry: Symmetry, fracture: bool) -> DropletSpec {
         symmetry,
         fracture: fracture.then(TensileStrength::default),
         eos: eos(),
+        absorption: AngularAbsorption::Cosine,
     }
 }
 

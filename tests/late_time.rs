@@ -62,3 +62,62 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
         );
     }
 }
+
+/// A linearly polarised preview shot at 7.3e13 W/cm²: the front rim
+/// expands faster in the plane of the E field (Fresnel p absorption), by
+/// the same contrast whether E lies along y or z (the quarter droplet's two
+/// mirror planes), while the seed's cos θ and circular light leave it
+/// round. The contrast reaches the rig's `ShellVelocities` and the cameras'
+/// late-time model: the rear view's silhouette is wider along E.
+#[test]
+fn linear_polarisation_makes_the_front_rim_elliptical_along_e() {
+    use droplet_rig::render::analysis::extents;
+    use droplet_rig::render::{ShadowgraphCamera, render};
+    use droplet_rig::ros::convert::shells_msg;
+    use droplet_rig::shot::Polarization;
+    let run = |p: Polarization| {
+        run_shot(
+            &ShotSpec {
+                laser: LaserInput::IntensityWCm2(7.3e13),
+                fidelity: Fidelity::Preview,
+                end_t_star: 4.0,
+                allow_out_of_range: true,
+                polarization: p,
+                ..ShotSpec::default()
+            },
+            &mut |_: f64| {},
+        )
+        .unwrap()
+    };
+    let e_y = run(Polarization::Linear {
+        e_field_angle_deg: 0.0,
+    });
+    let e_z = run(Polarization::Linear {
+        e_field_angle_deg: 90.0,
+    });
+    let (cy, cz) = (e_y.front_azimuthal.contrast, e_z.front_azimuthal.contrast);
+    assert!(
+        cy > 0.05,
+        "E along y: contrast {cy} ({:?})",
+        e_y.front_azimuthal
+    );
+    assert!((cy - cz).abs() < 1e-9, "E along y {cy}, along z {cz}");
+    for p in [Polarization::Ignored, Polarization::Circular] {
+        let c = run(p).front_azimuthal.contrast;
+        assert!(c.abs() < 1e-9, "{p:?}: contrast {c}");
+    }
+    let aspect = |r: &ShotResult| {
+        let sv = shells_msg(0.0, 1, r);
+        assert_eq!(sv.front_azimuthal_contrast, r.front_azimuthal.contrast);
+        let m = late_time_model(r);
+        let cam = ShadowgraphCamera {
+            width: 512,
+            height: 512,
+            ..ShadowgraphCamera::rear(1e-6)
+        };
+        let e = extents(&render(&cam, &m).unwrap()).unwrap();
+        e.horizontal_px / e.vertical_px // columns along +y, rows along +z
+    };
+    let (ay, az) = (aspect(&e_y), aspect(&e_z));
+    assert!(ay > 1.05 && az < 1.0 / 1.05, "aspect E∥y {ay}, E∥z {az}");
+}

@@ -38,6 +38,12 @@ pub struct ShotArgs {
     /// the absorbed fluence A*I_L*tau_L) or `fresh` (a new 2T run).
     #[arg(long, default_value = "7e-8")]
     pub heating_depth: droplet_rig::shot::HeatingDepthRequest,
+    /// Polarisation of the pulse: `ignored` (the seed's cos(theta)
+    /// deposition), `circular`, `linear` (E along +y) or `linear:<deg>`
+    /// (E at deg from +y towards +z; 0 or 90 in the quarter droplet).
+    /// Fresnel absorptance of liquid tin; the total absorbed energy is kept.
+    #[arg(long, default_value = "ignored")]
+    pub polarization: droplet_rig::shot::Polarization,
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
@@ -180,6 +186,7 @@ pub fn run(a: ShotArgs) -> Result<()> {
             Symmetry::Quarter
         },
         allow_out_of_range: a.allow_out_of_range,
+        polarization: a.polarization,
         ..a.heating_depth.apply(ShotSpec::default())
     };
     if let Some(e) = a.energy_j {

@@ -175,6 +175,68 @@ pub struct ShellVelocities {
     pub rear_longitudinal_m_s: f64,
 }
 
+/// The front rim's transverse expansion by azimuth about the laser axis:
+/// the [`ShellVelocities::front_transverse_m_s`] selection (initial polar
+/// angle 60–90° from the front pole, initial radius > 0.8 R) split by the
+/// initial azimuth φ from a direction `e` across the axis (the E field of a
+/// linearly polarised pulse, [`super::heating::AngularAbsorption`]).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct FrontAzimuthal {
+    /// Mean outward v⊥ within 30° of `e` (cos²φ > 3/4) (m/s).
+    pub along_m_s: f64,
+    /// Mean outward v⊥ within 30° of the direction across `e` (cos²φ < 1/4) (m/s).
+    pub across_m_s: f64,
+    /// (along − across) / (along + across), clamped to [−1, 1]; 0 when the
+    /// rim hardly expands (along + across < 1 m/s), where it means nothing.
+    pub contrast: f64,
+}
+
+/// [`FrontAzimuthal`] for the unit direction `e` (across the laser axis).
+pub fn front_azimuthal(
+    sim: &Simulation,
+    initial: &[DVec3],
+    radius_m: f64,
+    e: DVec3,
+) -> FrontAzimuthal {
+    let p = &sim.particles;
+    let (mut along, mut across) = ((0.0, 0usize), (0.0, 0usize));
+    for (i, x0) in initial.iter().enumerate() {
+        let r0 = x0.length();
+        let t0 = DVec3::new(0.0, x0.y, x0.z);
+        if !(r0 > 0.8 * radius_m && (0.0..=0.5).contains(&(-x0.x / r0))) || t0.length() == 0.0 {
+            continue;
+        }
+        let x = p.position[i];
+        let rp = (x.y * x.y + x.z * x.z).sqrt();
+        let v = if rp > 0.0 {
+            (p.velocity[i].y * x.y + p.velocity[i].z * x.z) / rp
+        } else {
+            0.0
+        };
+        let c2 = t0.normalize().dot(e).powi(2);
+        let bin = if c2 > 0.75 {
+            &mut along
+        } else if c2 < 0.25 {
+            &mut across
+        } else {
+            continue;
+        };
+        bin.0 += v;
+        bin.1 += 1;
+    }
+    let mean = |b: (f64, usize)| if b.1 > 0 { b.0 / b.1 as f64 } else { 0.0 };
+    let (a, c) = (mean(along), mean(across));
+    FrontAzimuthal {
+        along_m_s: a,
+        across_m_s: c,
+        contrast: if a + c >= 1.0 {
+            ((a - c) / (a + c)).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        },
+    }
+}
+
 /// Broken pairs over pairs within the kernel support of particle `i` (1
 /// for a particle without neighbours).
 pub fn broken_fraction(sim: &Simulation, i: usize) -> f64 {

@@ -5,12 +5,14 @@
 //! front (heated) pole is at x = −R and the rear pole at x = +R. With
 //! `Symmetry::Quarter` only y ≥ 0, z ≥ 0 is simulated, with mirror planes
 //! y = 0 and z = 0 through the laser axis (PHYSICS.md §5.3); the heating is
-//! axisymmetric about x, so this is exact and 4× cheaper.
+//! axisymmetric about x, so this is exact and 4× cheaper. A linearly
+//! polarised pulse ([`AngularAbsorption::Linear`]) keeps both mirror planes
+//! only with its E field along y or z, which the quarter domain requires.
 
 use super::boundary::{Axis, Boundary};
 use super::eos::{Material, MieGruneisen};
 use super::fracture::TensileStrength;
-use super::heating::{SkinHeating, resolvable_depth};
+use super::heating::{AngularAbsorption, SkinHeating, resolvable_depth};
 use super::kernel::Dimension;
 use super::lattice::{Shape, fill};
 use super::particles::Particles;
@@ -54,6 +56,8 @@ pub struct DropletSpec {
     pub fracture: Option<TensileStrength>,
     /// Equation of state.
     pub eos: MieGruneisen,
+    /// Angular factor of the heating (the seed's cos θ, or Fresnel).
+    pub absorption: AngularAbsorption,
 }
 
 /// A built droplet scene.
@@ -116,6 +120,20 @@ impl DropletSpec {
             "heating",
             format!("specific energy must be in [0, 1e9] J/kg (got {e})"),
         )?;
+        if let (Symmetry::Quarter, AngularAbsorption::Linear { e_field, .. }) =
+            (self.symmetry, self.absorption)
+        {
+            check(
+                (e_field.length() - 1.0).abs() < 1e-9
+                    && e_field.x.abs() < 1e-9
+                    && (e_field.y.abs() < 1e-9 || e_field.z.abs() < 1e-9),
+                "absorption",
+                format!(
+                    "a linearly polarised pulse in the quarter droplet needs a unit E field along y or z \
+                     (mirror planes y = 0, z = 0; got {e_field:?}); use the full sphere for other angles"
+                ),
+            )?;
+        }
         if let Some(f) = &self.fracture {
             f.validate().map_err(|m| DropletError {
                 field: "fracture",
@@ -148,6 +166,7 @@ impl DropletSpec {
             depth_m: resolvable_depth(self.heating_depth_m, dx),
             towards_laser: DVec3::NEG_X,
             one_sided: true,
+            absorption: self.absorption,
         };
         let masses = vec![mass; pts.len()];
         heating.amplitude_j_kg = match self.heating {
@@ -201,6 +220,7 @@ mod tests {
             symmetry: Symmetry::Quarter,
             fracture: Some(TensileStrength::default()),
             eos: MieGruneisen::tin(),
+            absorption: AngularAbsorption::Cosine,
         }
     }
 

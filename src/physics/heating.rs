@@ -8,8 +8,63 @@
 //! with r the distance from the droplet centre, R its radius, δR the skin
 //! (heating) depth and θ the angle between the direction towards the laser
 //! and x − centre. Q is an initial specific internal energy (J/kg).
+//!
+//! The seed's cos θ "ignores light polarization". [`AngularAbsorption`]
+//! can replace it by the Fresnel absorptance of the local surface
+//! ([`super::fresnel`]): cos θ · A(θ, φ)/A(0), with φ the angle between the
+//! E field and the plane of incidence, so the pole keeps the seed's value.
 
+use super::fresnel::Metal;
 use glam::DVec3;
+
+/// How the absorbed fluence varies over the lit hemisphere.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AngularAbsorption {
+    /// The seed's cos θ (polarisation ignored).
+    Cosine,
+    /// A linearly polarised pulse: cos θ · [A_p(θ) cos²φ + A_s(θ) sin²φ] / A(0),
+    /// cos φ = E · t̂, t̂ the unit vector of the surface normal's part
+    /// across the laser axis (p light where the plane of incidence holds E).
+    Linear {
+        /// The medium.
+        metal: Metal,
+        /// Unit E-field direction (across the laser axis).
+        e_field: DVec3,
+    },
+    /// Circular polarisation: cos θ · [A_p(θ) + A_s(θ)] / (2 A(0)),
+    /// axially symmetric.
+    Circular {
+        /// The medium.
+        metal: Metal,
+    },
+}
+
+impl AngularAbsorption {
+    /// The angular factor at the unit surface normal `normal` for a laser
+    /// coming from `towards_laser` (0 on the dark side).
+    pub fn factor(&self, normal: DVec3, towards_laser: DVec3) -> f64 {
+        let cos_theta = normal.dot(towards_laser);
+        if cos_theta <= 0.0 {
+            return 0.0;
+        }
+        let theta = cos_theta.min(1.0).acos();
+        match *self {
+            AngularAbsorption::Cosine => cos_theta,
+            AngularAbsorption::Linear { metal, e_field } => {
+                let across = normal - towards_laser * cos_theta;
+                let cos2_phi = if across.length_squared() > 1e-24 {
+                    across.normalize().dot(e_field).powi(2)
+                } else {
+                    0.5
+                };
+                cos_theta * metal.absorptance(theta, cos2_phi) / metal.absorptance_normal()
+            }
+            AngularAbsorption::Circular { metal } => {
+                cos_theta * metal.absorptance(theta, 0.5) / metal.absorptance_normal()
+            }
+        }
+    }
+}
 
 /// The heating field.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,12 +79,16 @@ pub struct SkinHeating {
     pub depth_m: f64,
     /// Unit vector from the centre towards the laser.
     pub towards_laser: DVec3,
-    /// Apply H(π/2 − θ) cos θ (false: heat the whole surface uniformly).
+    /// Apply H(π/2 − θ) and the angular factor (false: heat the whole
+    /// surface uniformly).
     pub one_sided: bool,
+    /// The angular factor on the lit side (the seed's cos θ, or Fresnel).
+    pub absorption: AngularAbsorption,
 }
 
 impl SkinHeating {
-    /// exp(−((r − R)/δR)²) · H(π/2 − θ) cos θ (dimensionless).
+    /// exp(−((r − R)/δR)²) · H(π/2 − θ) · (cos θ or the Fresnel factor)
+    /// (dimensionless).
     pub fn shape(&self, x: DVec3) -> f64 {
         let rel = x - self.centre;
         let r = rel.length();
@@ -37,7 +96,7 @@ impl SkinHeating {
         let angular = if !self.one_sided {
             1.0
         } else if r > 0.0 {
-            (rel.dot(self.towards_laser) / r).max(0.0)
+            self.absorption.factor(rel / r, self.towards_laser)
         } else {
             0.0
         };
@@ -111,6 +170,7 @@ pub fn resolvable_depth(requested_m: f64, spacing_m: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::fresnel::Metal;
     use crate::physics::kernel::Dimension;
     use crate::physics::lattice::{Shape, fill};
 
@@ -130,6 +190,7 @@ mod tests {
             depth_m: 70e-9,
             towards_laser: DVec3::NEG_X,
             one_sided: true,
+            absorption: AngularAbsorption::Cosine,
         };
         let exact = specific_energy_of_field(7.5e6, 70e-9, r);
         let thin = thin_layer_specific_energy(7.5e6, 70e-9, r);
@@ -149,6 +210,47 @@ mod tests {
             (on_lattice - exact).abs() / exact < 0.01,
             "lattice {on_lattice} vs exact {exact}"
         );
+    }
+
+    /// The angular factor: the seed's cos θ; Fresnel p light in the plane
+    /// of E and s light across it, normalised to 1 at the pole; circular the
+    /// mean of the two; nothing on the dark side; rotating E by 90° swaps
+    /// the planes, and mirroring across E's plane changes nothing.
+    #[test]
+    fn angular_factors_follow_the_polarisation() {
+        let metal = Metal::liquid_tin_800nm();
+        let to_laser = DVec3::NEG_X;
+        let th = 60f64.to_radians();
+        // Surface normals at 60° from the front pole in the y and z planes.
+        let in_y = DVec3::new(-th.cos(), th.sin(), 0.0);
+        let in_z = DVec3::new(-th.cos(), 0.0, th.sin());
+        let lin_y = AngularAbsorption::Linear {
+            metal,
+            e_field: DVec3::Y,
+        };
+        let lin_z = AngularAbsorption::Linear {
+            metal,
+            e_field: DVec3::Z,
+        };
+        let circ = AngularAbsorption::Circular { metal };
+        let a0 = metal.absorptance_normal();
+        assert!((AngularAbsorption::Cosine.factor(in_y, to_laser) - 0.5).abs() < 1e-12);
+        for a in [lin_y, lin_z, circ, AngularAbsorption::Cosine] {
+            assert!((a.factor(to_laser, to_laser) - 1.0).abs() < 1e-12);
+            assert_eq!(a.factor(-to_laser, to_laser), 0.0);
+        }
+        let p = 0.5 * metal.absorptance_p(th) / a0;
+        let s = 0.5 * metal.absorptance_s(th) / a0;
+        assert!((lin_y.factor(in_y, to_laser) - p).abs() < 1e-12);
+        assert!((lin_y.factor(in_z, to_laser) - s).abs() < 1e-12);
+        assert!((lin_z.factor(in_z, to_laser) - p).abs() < 1e-12);
+        assert!((lin_z.factor(in_y, to_laser) - s).abs() < 1e-12);
+        assert!((circ.factor(in_y, to_laser) - 0.5 * (p + s)).abs() < 1e-12);
+        assert!((circ.factor(in_z, to_laser) - 0.5 * (p + s)).abs() < 1e-12);
+        let n = DVec3::new(-0.6, 0.48, 0.64).normalize();
+        let mirrored = DVec3::new(n.x, n.y, -n.z);
+        assert!((lin_y.factor(n, to_laser) - lin_y.factor(mirrored, to_laser)).abs() < 1e-12);
+        assert!(p > 3.0 * s, "p {p} s {s}");
     }
 
     #[test]
@@ -174,6 +276,7 @@ mod tests {
             depth_m: depth,
             towards_laser: DVec3::NEG_X,
             one_sided: true,
+            absorption: AngularAbsorption::Cosine,
         };
         heat.amplitude_j_kg = heat.amplitude_for(3e5, &pts, &m);
         assert!((heat.deposited_specific_energy(&pts, &m) - 3e5).abs() < 1e-6);

@@ -47,8 +47,24 @@
 //!   from the SPH cavity's shape) becomes a torus that expands on and
 //!   breaks by Rayleigh–Plateau later ([`super::equatorial_ring`]).
 //!
-//! Not modelled: jets, the inner cavities of "acorn" shapes, the spall
-//! layer as a separate body, gas inside the cavity.
+//! - **Polarisation: an elliptical cross-section.** A linearly polarised
+//!   pulse drives the front rim faster in the plane of its E field than
+//!   across it (Fresnel p/s absorption, [`super::heating::AngularAbsorption`];
+//!   the SPH measures the contrast ε = (v_E − v_⊥)/(v_E + v_⊥),
+//!   [`super::diagnostics::FrontAzimuthal`]). Each azimuth φ (from E) of the
+//!   transverse expansion is its own oscillator with v0(φ) = v̄(1 + ε cos 2φ):
+//!   with no flow along the shell the mass per solid angle, and so ω, is
+//!   the same in every direction, and the section is r(φ, t) = b̄(t) +
+//!   ε v̄ sin(ωt)/ω · cos 2φ, to first order the ellipse of semi-axes
+//!   b̄(1 ± η), η = ε v̄ sin(ωt)/(ω b̄) ([`LateTimeModel::transverse_ellipticity`]).
+//!   The shell keeps the axially symmetric area and thickness (the change
+//!   is of order η²); the fragments carry r(φ) and its rate; the ring stays
+//!   circular. The lobes along E are the m = 2 azimuthal mode that
+//!   Grigoryev et al. 2022 (arXiv:2204.05144) see grow into cruciform jets.
+//!
+//! Not modelled: jets (the lobes are not followed into jets), the inner
+//! cavities of "acorn" shapes, the spall layer as a separate body, gas
+//! inside the cavity.
 
 use super::equatorial_ring::EquatorialRing;
 use super::materials::tin;
@@ -79,6 +95,11 @@ pub struct LateTimeParams {
     /// Mass fraction in the thick equatorial band that becomes a ring when
     /// the shell breaks up ([`super::equatorial_ring`]); 0: no ring.
     pub ring_mass_fraction: f64,
+    /// Contrast ε = (v_E − v_⊥)/(v_E + v_⊥) of the transverse expansion
+    /// along and across the E field (0: axially symmetric).
+    pub transverse_contrast: f64,
+    /// Angle of the E field from +y towards +z (rad).
+    pub e_field_angle_rad: f64,
 }
 
 impl LateTimeParams {
@@ -97,7 +118,33 @@ impl LateTimeParams {
             centre_velocity_m_s: 0.0,
             rear_cap_half_angle_rad: None,
             ring_mass_fraction: 0.0,
+            transverse_contrast: 0.0,
+            e_field_angle_rad: 0.0,
         }
+    }
+
+    /// The same with a transverse contrast ε along the E field at
+    /// `e_field_angle_rad` (ε clamped to ±0.9; not finite: 0).
+    pub fn with_transverse_contrast(self, contrast: f64, e_field_angle_rad: f64) -> Self {
+        LateTimeParams {
+            transverse_contrast: if contrast.is_finite() {
+                contrast.clamp(-0.9, 0.9)
+            } else {
+                0.0
+            },
+            e_field_angle_rad: if e_field_angle_rad.is_finite() {
+                e_field_angle_rad
+            } else {
+                0.0
+            },
+            ..self
+        }
+    }
+
+    /// The E-field unit vector (across the laser axis x).
+    pub fn e_field(&self) -> DVec3 {
+        let (s, c) = self.e_field_angle_rad.sin_cos();
+        DVec3::new(0.0, c, s)
     }
 
     /// The same with a ring mass fraction (clamped to 0–1; not finite: 0).
@@ -196,6 +243,11 @@ pub enum LateTimeBody {
         rear_shape: f64,
         /// Wall thickness (m).
         thickness_m: f64,
+        /// Ellipticity η of the cross-section: semi-axes
+        /// `transverse_m`·(1 ± η) along and across `e_field`.
+        ellipticity: f64,
+        /// The E-field direction (unit, across x).
+        e_field: DVec3,
     },
     /// Fragments after break-up (positions at the time asked for).
     Fragments(Vec<Fragment>),
@@ -376,6 +428,7 @@ impl LateTimeModel {
             self.transverse.velocity(t),
         );
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        let (lobe, lobe_rate) = self.lobe(t);
         (0..n)
             .map(|k| {
                 let c = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64; // cos θ from +x
@@ -386,8 +439,11 @@ impl LateTimeModel {
                 } else {
                     (f, vf, s)
                 };
-                let dir = DVec3::new(c * a, s * b * phi.cos(), s * b * phi.sin());
-                let vel = DVec3::new(c * va, s * vb * phi.cos(), s * vb * phi.sin());
+                // The polarisation lobes: b̄ + δ cos 2(φ − α), and its rate.
+                let m2 = (2.0 * (phi - p.e_field_angle_rad)).cos();
+                let (bk, vbk) = (b + lobe * m2, vb + lobe_rate * m2);
+                let dir = DVec3::new(c * a, s * bk * phi.cos(), s * bk * phi.sin());
+                let vel = DVec3::new(c * va, s * vbk * phi.cos(), s * vbk * phi.sin());
                 Fragment {
                     position_m: dir + DVec3::X * p.centre_velocity_m_s * t,
                     velocity_m_s: vel + DVec3::X * p.centre_velocity_m_s,
@@ -440,7 +496,26 @@ impl LateTimeModel {
             transverse_m: b.max(0.0),
             rear_shape: self.rear_shape(t),
             thickness_m: self.thickness(t),
+            ellipticity: self.transverse_ellipticity(t),
+            e_field: self.params.e_field(),
         }
+    }
+
+    /// The lobe amplitude δ(t) = ε v̄ sin(ωt)/ω (m) and its rate (m/s):
+    /// the transverse radius is b̄(t) + δ(t) cos 2φ (module doc).
+    fn lobe(&self, t: f64) -> (f64, f64) {
+        let (w, v) = (self.transverse.omega, self.transverse.v0_m_s.max(0.0));
+        let eps = self.params.transverse_contrast;
+        (eps * v * (w * t).sin() / w, eps * v * (w * t).cos())
+    }
+
+    /// Ellipticity η(t) = δ(t)/b̄(t) of the cross-section (clamped to ±0.9).
+    pub fn transverse_ellipticity(&self, t: f64) -> f64 {
+        let b = self.transverse.radius(t);
+        if b <= 0.0 {
+            return 0.0;
+        }
+        (self.lobe(t).0 / b).clamp(-0.9, 0.9)
     }
 
     /// Rear over front extent along the laser axis at t (the seed's
@@ -578,6 +653,69 @@ mod tests {
         let acc = (o.radius(t + dt) - 2.0 * o.radius(t) + o.radius(t - dt)) / dt / dt;
         let m = 4.0 / 3.0 * std::f64::consts::PI * 6824.0 * 24.5e-6f64.powi(3);
         assert!((acc * m / (-16.0 * std::f64::consts::PI * 0.55 * o.radius(t)) - 1.0).abs() < 1e-4);
+    }
+
+    /// The section along E is the oscillator at v̄(1 + ε), across it at
+    /// v̄(1 − ε) (each azimuth its own oscillator, the same ω); at break-up
+    /// the fragments near E sit on and move with the along-E radius.
+    #[test]
+    fn the_polarisation_lobes_follow_their_own_oscillators() {
+        let (v, eps, alpha) = (120.0, 0.25, 0.4);
+        let m = LateTimeModel::new(
+            LateTimeParams::tin(24.5e-6, v, 200.0).with_transverse_contrast(eps, alpha),
+        );
+        let along = osc(v * (1.0 + eps));
+        let across = osc(v * (1.0 - eps));
+        for t in [0.1e-6, 0.5e-6, 1e-6] {
+            let LateTimeBody::Shell {
+                transverse_m: b,
+                ellipticity: eta,
+                e_field,
+                ..
+            } = m.body_at(t)
+            else {
+                panic!("a shell at {t}");
+            };
+            assert!(
+                (b * (1.0 + eta) / along.radius(t) - 1.0).abs() < 1e-12,
+                "{t}"
+            );
+            assert!(
+                (b * (1.0 - eta) / across.radius(t) - 1.0).abs() < 1e-12,
+                "{t}"
+            );
+            assert!((e_field - DVec3::new(0.0, alpha.cos(), alpha.sin())).length() < 1e-15);
+        }
+        let tb = m.breakup_time().expect("120 m/s breaks up");
+        let LateTimeBody::Fragments(frags) = m.body_at(tb) else {
+            panic!()
+        };
+        let e = m.params.e_field();
+        let near_e: Vec<_> = frags
+            .iter()
+            .filter(|f| {
+                let t = DVec3::new(0.0, f.position_m.y, f.position_m.z);
+                f.position_m.x.abs() < 0.05 * t.length() && t.normalize().dot(e).abs() > 0.999
+            })
+            .collect();
+        assert!(!near_e.is_empty());
+        for f in near_e {
+            let t = DVec3::new(0.0, f.position_m.y, f.position_m.z).length();
+            assert!(
+                (t / along.radius(tb) - 1.0).abs() < 0.01,
+                "{t} vs {}",
+                along.radius(tb)
+            );
+            let vt = DVec3::new(0.0, f.velocity_m_s.y, f.velocity_m_s.z).length();
+            assert!(
+                (vt / along.velocity(tb) - 1.0).abs() < 0.01,
+                "{vt} vs {}",
+                along.velocity(tb)
+            );
+        }
+        // No contrast: a round section.
+        let round = LateTimeModel::new(LateTimeParams::tin(24.5e-6, v, 200.0));
+        assert_eq!(round.transverse_ellipticity(1e-6), 0.0);
     }
 
     #[test]

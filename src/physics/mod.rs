@@ -9,6 +9,7 @@ pub mod eos;
 pub mod equatorial_ring;
 pub mod exact;
 pub mod fracture;
+pub mod fresnel;
 pub mod heating;
 pub mod kernel;
 pub mod laser;

@@ -59,6 +59,65 @@ mod tests {
         );
     }
 
+    /// A linearly polarised shot's elliptical section in the rear view
+    /// (image columns along +y, rows along +z): with the E field along y the
+    /// silhouette is 2 b_E wide and 2 b_⊥ high, b_E and b_⊥ the transverse
+    /// radii of axially symmetric shells at v̄(1 ± ε) (each azimuth its own
+    /// oscillator); with E along z the two swap. A delay series measured
+    /// across the columns gives v̄(1 + ε), the speed along E.
+    #[test]
+    fn the_rear_camera_sees_the_polarisation_ellipse() {
+        let (v, eps) = (80.0, 0.3);
+        let base = LateTimeParams::tin(24.5e-6, v, 150.0);
+        let round = |v0: f64| LateTimeModel::new(LateTimeParams::tin(24.5e-6, v0, 150.0));
+        let radius = |m: &LateTimeModel, t: f64| match m.body_at(t) {
+            crate::physics::late_time::LateTimeBody::Shell { transverse_m, .. } => transverse_m,
+            other => panic!("not a shell at {t}: {other:?}"),
+        };
+        let (along, across) = (round(v * (1.0 + eps)), round(v * (1.0 - eps)));
+        let delays = [100e-9, 200e-9, 300e-9, 400e-9];
+        for angle in [0.0, std::f64::consts::FRAC_PI_2] {
+            let model = LateTimeModel::new(base.clone().with_transverse_contrast(eps, angle));
+            let mut widths = Vec::new();
+            let mut pixel = 0.0;
+            for &d in &delays {
+                let cam = ShadowgraphCamera {
+                    width: 768,
+                    height: 768,
+                    ..ShadowgraphCamera::rear(d)
+                };
+                pixel = cam.object_pixel_m();
+                let e = extents(&render(&cam, &model).unwrap()).unwrap();
+                let (w_want, h_want) = if angle == 0.0 {
+                    (radius(&along, d), radius(&across, d))
+                } else {
+                    (radius(&across, d), radius(&along, d))
+                };
+                for (got, want, what) in [
+                    (e.horizontal_px, w_want, "width"),
+                    (e.vertical_px, h_want, "height"),
+                ] {
+                    let want = 2.0 * want / pixel;
+                    assert!(
+                        (got - want).abs() < 2.5,
+                        "E at {angle} rad, {d:e} s: {what} {got} px, want {want:.1}"
+                    );
+                }
+                widths.push(if angle == 0.0 {
+                    e.horizontal_px
+                } else {
+                    e.vertical_px
+                });
+            }
+            let fit = fit_velocity(&delays, &widths, pixel).unwrap();
+            assert!(
+                (fit.velocity_m_s - v * (1.0 + eps)).abs() < fit.pixel_error_m_s + 1.0,
+                "E at {angle} rad: {fit:?} vs {}",
+                v * (1.0 + eps)
+            );
+        }
+    }
+
     /// The equatorial ring as the rear camera records it: after the shell's
     /// break-up the dark silhouette is the ring, 2(R + a) across, with R
     /// and a the model's ring radius and tube radius at that delay (the

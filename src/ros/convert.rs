@@ -8,7 +8,7 @@ use crate::rig::camera::CameraSettings;
 use crate::rig::droplet_generator::DropletEvent;
 use crate::rig::laser::{LaserSettings, PulseEvent, beam_profile};
 use crate::rig::sequencer::{ScanShot, Sequencer, SettingStats};
-use crate::shot::ShotResult;
+use crate::shot::{Polarization, ShotResult};
 use glam::DVec3;
 
 /// `Droplet` for a droplet at the focus, stamped at its arrival.
@@ -79,6 +79,14 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
         spall: r.spall.detected,
         rear_cap_half_angle_rad: r.spall.cap_half_angle_rad.unwrap_or(0.0),
         ring_mass_fraction: ring_fraction_of(&r.cavitation),
+        front_azimuthal_contrast: match r.spec.polarization {
+            Polarization::Linear { .. } => r.front_azimuthal.contrast,
+            _ => 0.0,
+        },
+        e_field_angle_rad: match r.spec.polarization {
+            Polarization::Linear { e_field_angle_deg } => e_field_angle_deg.to_radians(),
+            _ => 0.0,
+        },
     }
 }
 
@@ -290,6 +298,20 @@ pub fn check_shells(sv: &ShellVelocities) -> Result<(), String> {
             "rad",
         ),
         ("ring_mass_fraction", sv.ring_mass_fraction, 0.0, 1.0, ""),
+        (
+            "front_azimuthal_contrast",
+            sv.front_azimuthal_contrast,
+            -1.0,
+            1.0,
+            "",
+        ),
+        (
+            "e_field_angle_rad",
+            sv.e_field_angle_rad,
+            0.0,
+            std::f64::consts::PI,
+            "rad",
+        ),
     ];
     for (name, v, lo, hi, unit) in fields {
         if !(v >= lo && v <= hi) {
@@ -315,7 +337,8 @@ pub fn late_time_from_shells(
             sv.rear_longitudinal_m_s.max(0.0),
         )
         .with_rear_cap(cap)
-        .with_ring(sv.ring_mass_fraction),
+        .with_ring(sv.ring_mass_fraction)
+        .with_transverse_contrast(sv.front_azimuthal_contrast, sv.e_field_angle_rad),
     )
 }
 

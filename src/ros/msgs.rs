@@ -102,6 +102,11 @@ pub struct ShellVelocities {
     pub rear_cap_half_angle_rad: f64,
     /// Mass fraction in the thick equatorial band (0–1).
     pub ring_mass_fraction: f64,
+    /// Front rim's transverse contrast along/across E, [−1, 1]; 0 unless
+    /// linearly polarised.
+    pub front_azimuthal_contrast: f64,
+    /// E-field angle from +y towards +z (rad, [0, π)).
+    pub e_field_angle_rad: f64,
 }
 
 /// `droplet_rig_msgs/AxialProfile`.

@@ -8,7 +8,7 @@ use schema::*;
 
 use crate::physics::boundary::Boundary;
 use crate::physics::eos::{EquationOfState, IdealGas, Material, MieGruneisen};
-use crate::physics::heating::SkinHeating;
+use crate::physics::heating::{AngularAbsorption, SkinHeating};
 use crate::physics::kernel::Dimension;
 use crate::physics::lattice::{self, Shape};
 use crate::physics::particles::Particles;
@@ -354,6 +354,7 @@ pub fn energy_at(field: &EnergyField, x: DVec3) -> f64 {
                 depth_m,
                 towards_laser: DVec3::from(towards_laser).normalize(),
                 one_sided,
+                absorption: AngularAbsorption::Cosine,
             };
             base_j_kg + heating.energy(x)
         }
