@@ -101,12 +101,18 @@ pub struct ShotSpec {
     pub polarization: Polarization,
 }
 
-/// The laser's polarisation (scene `polarization:`, `shot --polarization`).
-/// The total absorbed energy stays the seed's A·I_L·τ calibration; the
-/// polarisation only redistributes it over the lit hemisphere
-/// ([`AngularAbsorption`], Fresnel absorptance of liquid tin at 800 nm).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case", tag = "kind")]
+/// The laser's polarisation (scene `polarization:`, `shot --polarization`,
+/// the laser node's `polarization` parameter). The total absorbed energy
+/// stays the seed's A·I_L·τ calibration; the polarisation only
+/// redistributes it over the lit hemisphere ([`AngularAbsorption`], Fresnel
+/// absorptance of liquid tin at 800 nm). Written as text: `ignored`,
+/// `circular`, `linear:<deg>`.
+///
+/// The droplet is symmetric about the laser axis, so a shot with E at α
+/// is the shot with E along y turned by α about x: [`run_shot`] simulates E
+/// along y (in the quarter droplet, whose mirror planes it keeps) and turns
+/// the end state by α.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Polarization {
     /// The seed's cos θ deposition ("if one ignores light polarization").
     #[default]
@@ -139,15 +145,26 @@ impl Polarization {
         }
     }
 
-    /// The heating's angular factor.
-    pub fn absorption(self) -> AngularAbsorption {
+    /// The heating's angular factor, E along y for a linear polarisation
+    /// (the simulated frame; the shot turns the result by the E angle).
+    pub fn simulated_absorption(self) -> AngularAbsorption {
         let metal = Metal::liquid_tin_800nm();
-        match (self, self.e_field()) {
-            (Polarization::Linear { .. }, Some(e_field)) => {
-                AngularAbsorption::Linear { metal, e_field }
-            }
-            (Polarization::Circular, _) => AngularAbsorption::Circular { metal },
-            _ => AngularAbsorption::Cosine,
+        match self {
+            Polarization::Linear { .. } => AngularAbsorption::Linear {
+                metal,
+                e_field: DVec3::Y,
+            },
+            Polarization::Circular => AngularAbsorption::Circular { metal },
+            Polarization::Ignored => AngularAbsorption::Cosine,
+        }
+    }
+
+    /// The angle α (rad) that turns the simulated frame (E along y) into
+    /// the real one; 0 unless linear.
+    pub fn frame_rotation_rad(self) -> f64 {
+        match self {
+            Polarization::Linear { e_field_angle_deg } => e_field_angle_deg.to_radians(),
+            _ => 0.0,
         }
     }
 }
@@ -184,6 +201,22 @@ impl std::str::FromStr for Polarization {
                 })
             }
         }
+    }
+}
+
+impl std::fmt::Display for Polarization {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Polarization::Ignored => write!(f, "ignored"),
+            Polarization::Circular => write!(f, "circular"),
+            Polarization::Linear { e_field_angle_deg } => write!(f, "linear:{e_field_angle_deg}"),
+        }
+    }
+}
+
+impl Serialize for Polarization {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
     }
 }
 
@@ -559,14 +592,6 @@ impl ShotSpec {
                     format!("the E-field angle must be in [0, 180) degrees (got {deg})"),
                 ));
             }
-            if self.symmetry == Symmetry::Quarter && deg != 0.0 && deg != 90.0 {
-                return Err(input(
-                    "polarization",
-                    format!(
-                        "the quarter droplet (mirror planes y = 0, z = 0) allows E-field angles 0 or 90 degrees only (got {deg}); simulate the full sphere for others"
-                    ),
-                ));
-            }
         }
         if !(self.end_t_star > 0.0 && self.end_t_star <= 50.0) {
             return Err(input(
@@ -660,7 +685,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         symmetry: spec.symmetry,
         fracture: Some(TensileStrength::default()),
         eos,
-        absorption: spec.polarization.absorption(),
+        absorption: spec.polarization.simulated_absorption(),
     }
     .build()
     .map_err(|e| input(e.field, e.message))?;
@@ -762,23 +787,32 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         front_transverse_m_s: last.front_transverse_m_s,
         rear_longitudinal_m_s: last.rear_longitudinal_m_s,
         velocities_converged: converged,
-        front_azimuthal: diagnostics::front_azimuthal(
-            &sim,
-            &initial,
-            r,
-            spec.polarization.e_field().unwrap_or(DVec3::Y),
-        ),
+        front_azimuthal: diagnostics::front_azimuthal(&sim, &initial, r, DVec3::Y),
         shell_history: history,
         cavitation: diagnostics::cavitation(&sim, &initial, r),
         spall: diagnostics::spall(&sim, &initial, r),
         ablated_mass_fraction: ablated_mass / total_mass,
         ablated_energy_j: ablated_energy,
         profiles,
-        final_state: full_droplet_state(&sim, spec.symmetry, r_exp / r),
+        final_state: turned_about_x(
+            full_droplet_state(&sim, spec.symmetry, r_exp / r),
+            spec.polarization.frame_rotation_rad(),
+        ),
         final_pressure_pa: mirrored(&sim.pressures(), spec.symmetry),
         slices,
         energy_drift_rel: (e_end - e0).abs() / e0,
     })
+}
+
+/// Positions turned by `angle_rad` about the laser axis x (+y towards +z).
+fn turned_about_x(mut state: Vec<(DVec3, f64)>, angle_rad: f64) -> Vec<(DVec3, f64)> {
+    if angle_rad != 0.0 {
+        let (s, c) = angle_rad.sin_cos();
+        for (x, _) in &mut state {
+            *x = DVec3::new(x.x, c * x.y - s * x.z, s * x.y + c * x.z);
+        }
+    }
+    state
 }
 
 /// A per-particle field in the order of [`full_droplet_state`].
@@ -928,23 +962,31 @@ mod polarization_tests {
         assert_eq!(Polarization::Circular.e_field(), None);
     }
 
-    /// The quarter droplet keeps its mirror planes only with E along y or
-    /// z: other angles are refused naming `polarization`, and run on the
-    /// full sphere (checked up to the build, not run).
+    /// Any E angle in [0, 180) runs (simulated along y, then turned); an
+    /// angle outside it is refused by name; the text form reads back.
     #[test]
-    fn the_quarter_droplet_takes_e_along_y_or_z_only() {
-        let spec = |deg: f64, symmetry| ShotSpec {
+    fn any_e_angle_runs_and_the_droplet_refuses_a_skewed_quarter() {
+        let spec = |deg: f64| ShotSpec {
             polarization: Polarization::Linear {
                 e_field_angle_deg: deg,
             },
-            symmetry,
             ..ShotSpec::default()
         };
-        for deg in [0.0, 90.0] {
-            assert!(spec(deg, Symmetry::Quarter).validate().is_ok(), "{deg}");
+        for deg in [0.0, 45.0, 90.0, 179.0] {
+            assert!(spec(deg).validate().is_ok(), "{deg}");
+            let p = spec(deg).polarization;
+            assert_eq!(p.to_string().parse(), Ok(p));
+            assert!((p.frame_rotation_rad() - deg.to_radians()).abs() < 1e-15);
+            assert_eq!(
+                p.simulated_absorption(),
+                AngularAbsorption::Linear {
+                    metal: Metal::liquid_tin_800nm(),
+                    e_field: DVec3::Y
+                }
+            );
         }
-        for deg in [45.0, 30.0] {
-            let e = spec(deg, Symmetry::Quarter).validate().unwrap_err();
+        for deg in [-1.0, 180.0, f64::NAN] {
+            let e = spec(deg).validate().unwrap_err();
             assert!(
                 matches!(
                     e,
@@ -954,10 +996,6 @@ mod polarization_tests {
                     }
                 ),
                 "{deg}: {e}"
-            );
-            assert!(
-                spec(deg, Symmetry::Full).validate().is_ok(),
-                "{deg} on the full sphere"
             );
         }
         // The droplet itself refuses a skewed E field in the quarter domain.
@@ -969,7 +1007,10 @@ mod polarization_tests {
             symmetry: Symmetry::Quarter,
             fracture: None,
             eos: MieGruneisen::tin(),
-            absorption: spec(45.0, Symmetry::Full).polarization.absorption(),
+            absorption: AngularAbsorption::Linear {
+                metal: Metal::liquid_tin_800nm(),
+                e_field: DVec3::new(0.0, 1.0, 1.0).normalize(),
+            },
         };
         assert_eq!(d.validate().unwrap_err().field, "absorption");
     }

@@ -64,11 +64,12 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
 }
 
 /// A linearly polarised preview shot at 7.3e13 W/cm²: the front rim
-/// expands faster in the plane of the E field (Fresnel p absorption), by
-/// the same contrast whether E lies along y or z (the quarter droplet's two
-/// mirror planes), while the seed's cos θ and circular light leave it
-/// round. The contrast reaches the rig's `ShellVelocities` and the cameras'
-/// late-time model: the rear view's silhouette is wider along E.
+/// expands faster in the plane of the E field (Fresnel p absorption),
+/// while the seed's cos θ and circular light leave it round. E along z is
+/// the E-along-y shot turned by 90° about the laser axis (end state
+/// included). The contrast and the angle reach the rig's `ShellVelocities`
+/// and the cameras' late-time model: the rear view's silhouette is wider
+/// along E.
 #[test]
 fn linear_polarisation_makes_the_front_rim_elliptical_along_e() {
     use droplet_rig::render::analysis::extents;
@@ -101,7 +102,12 @@ fn linear_polarisation_makes_the_front_rim_elliptical_along_e() {
         "E along y: contrast {cy} ({:?})",
         e_y.front_azimuthal
     );
-    assert!((cy - cz).abs() < 1e-9, "E along y {cy}, along z {cz}");
+    assert_eq!(cy, cz, "E along y {cy}, along z {cz}");
+    assert_eq!(e_y.final_state.len(), e_z.final_state.len());
+    for ((p, _), (q, _)) in e_y.final_state.iter().zip(&e_z.final_state) {
+        // (x, y, z) turned by 90° about x: (x, −z, y).
+        assert!((*q - glam::DVec3::new(p.x, -p.z, p.y)).length() < 1e-12 * p.length().max(1e-9));
+    }
     for p in [Polarization::Ignored, Polarization::Circular] {
         let c = run(p).front_azimuthal.contrast;
         assert!(c.abs() < 1e-9, "{p:?}: contrast {c}");

@@ -34,6 +34,7 @@ pub fn record_shot(
         fluence_on_droplet_j_m2: peak_fluence_j_m2(r.energy_j, laser.focal_diameter_m),
         pointing_offset_m: 0.0,
         intensity_on_droplet_w_m2: r.intensity_w_cm2 * 1e4,
+        polarization: r.spec.polarization,
     };
     rec.record(
         &format!("{ns}/laser/pulse"),

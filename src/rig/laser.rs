@@ -11,6 +11,7 @@ use super::attenuator::Attenuator;
 use super::droplet_generator::DropletEvent;
 use super::{RangeError, in_range, normal};
 use crate::physics::laser::intensity_w_m2;
+use crate::shot::Polarization;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -33,6 +34,9 @@ pub struct LaserSettings {
     pub energy_jitter_rel: f64,
     /// Pointing jitter of the beam axis at the focus (m, 1σ per axis).
     pub pointing_jitter_m: f64,
+    /// Polarisation (`ignored`: the seed's cos θ deposition; `circular`;
+    /// `linear:<deg>`, E at deg from +y towards +z).
+    pub polarization: Polarization,
 }
 
 impl Default for LaserSettings {
@@ -44,6 +48,7 @@ impl Default for LaserSettings {
             focal_diameter_m: 60e-6,
             energy_jitter_rel: 0.03,
             pointing_jitter_m: 2e-6,
+            polarization: Polarization::Ignored,
         }
     }
 }
@@ -63,6 +68,9 @@ impl LaserSettings {
         in_range("focal_diameter_m", self.focal_diameter_m, 1e-6, 1e-3, "m")?;
         in_range("energy_jitter_rel", self.energy_jitter_rel, 0.0, 0.5, "")?;
         in_range("pointing_jitter_m", self.pointing_jitter_m, 0.0, 1e-3, "m")?;
+        if let Polarization::Linear { e_field_angle_deg } = self.polarization {
+            in_range("polarization", e_field_angle_deg, 0.0, 179.999_999, "deg")?;
+        }
         Ok(())
     }
 }
@@ -87,6 +95,8 @@ pub struct PulseEvent {
     /// I_L reduced by the Gaussian profile at the offset (W/m²): what the
     /// droplet's pole receives, used by the target.
     pub intensity_on_droplet_w_m2: f64,
+    /// The laser's polarisation.
+    pub polarization: Polarization,
 }
 
 /// The Gaussian focus at `offset_m` from the beam axis, relative to the
@@ -200,6 +210,7 @@ impl Laser {
             fluence_on_droplet_j_m2: peak_fluence_j_m2(energy, d) * profile,
             pointing_offset_m: offset,
             intensity_on_droplet_w_m2: intensity * profile,
+            polarization: s.polarization,
         })
     }
 }

@@ -17,6 +17,7 @@ pub fn shot_spec(pulse: &PulseEvent, droplet: &DropletEvent, fidelity: Fidelity)
         // The offset can lower the intensity below the range of an on-axis
         // pulse; the laser already enforced its energy range.
         allow_out_of_range: true,
+        polarization: pulse.polarization,
         ..ShotSpec::default()
     }
 }
@@ -24,6 +25,7 @@ pub fn shot_spec(pulse: &PulseEvent, droplet: &DropletEvent, fidelity: Fidelity)
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::shot::Polarization;
 
     #[test]
     fn the_offset_and_droplet_enter_the_shot() {
@@ -37,8 +39,12 @@ mod tests {
             fluence_on_droplet_j_m2: 0.0,
             pointing_offset_m: 30e-6,
             intensity_on_droplet_w_m2: 2e17,
+            polarization: Polarization::Linear {
+                e_field_angle_deg: 90.0,
+            },
         };
         let s = shot_spec(&p, &d, Fidelity::Preview);
+        assert_eq!(s.polarization, p.polarization);
         assert_eq!(s.laser, LaserInput::IntensityWCm2(2e13));
         assert_eq!(s.droplet_diameter_m, 50e-6);
         assert_eq!(s.fidelity, Fidelity::Preview);

@@ -47,14 +47,44 @@ pub fn pulse_msg(p: &PulseEvent, s: &LaserSettings) -> LaserPulse {
         intensity_w_m2: p.intensity_w_m2,
         fluence_on_droplet_j_m2: p.fluence_on_droplet_j_m2,
         pointing_offset_m: p.pointing_offset_m,
+        polarization: match p.polarization {
+            Polarization::Ignored => LaserPulse::POLARIZATION_IGNORED,
+            Polarization::Linear { .. } => LaserPulse::POLARIZATION_LINEAR,
+            Polarization::Circular => LaserPulse::POLARIZATION_CIRCULAR,
+        },
+        e_field_angle_rad: p.polarization.frame_rotation_rad(),
+    }
+}
+
+/// The polarisation a `LaserPulse` names; an unknown code or an angle
+/// outside [0, π) is refused by field.
+pub fn pulse_polarization(m: &LaserPulse) -> Result<Polarization, String> {
+    match m.polarization {
+        LaserPulse::POLARIZATION_IGNORED => Ok(Polarization::Ignored),
+        LaserPulse::POLARIZATION_CIRCULAR => Ok(Polarization::Circular),
+        LaserPulse::POLARIZATION_LINEAR => {
+            let a = m.e_field_angle_rad;
+            if (0.0..std::f64::consts::PI).contains(&a) {
+                Ok(Polarization::Linear {
+                    e_field_angle_deg: a.to_degrees(),
+                })
+            } else {
+                Err(format!(
+                    "e_field_angle_rad must be in [0, pi) rad (got {a})"
+                ))
+            }
+        }
+        c => Err(format!(
+            "polarization must be 0 (IGNORED), 1 (LINEAR) or 2 (CIRCULAR) (got {c})"
+        )),
     }
 }
 
 /// The pulse a `LaserPulse` describes; the intensity on the droplet is
 /// I_L times the Gaussian focus at the recorded offset, as the laser
-/// computed it.
-pub fn pulse_event(m: &LaserPulse) -> PulseEvent {
-    PulseEvent {
+/// computed it. A bad polarisation is refused ([`pulse_polarization`]).
+pub fn pulse_event(m: &LaserPulse) -> Result<PulseEvent, String> {
+    Ok(PulseEvent {
         shot_id: m.shot_id,
         droplet_id: m.droplet_id,
         time_s: m.header.stamp.as_secs_f64(),
@@ -64,7 +94,8 @@ pub fn pulse_event(m: &LaserPulse) -> PulseEvent {
         pointing_offset_m: m.pointing_offset_m,
         intensity_on_droplet_w_m2: m.intensity_w_m2
             * beam_profile(m.pointing_offset_m, m.focal_diameter_m),
-    }
+        polarization: pulse_polarization(m)?,
+    })
 }
 
 /// `ShellVelocities` of a finished shot.
@@ -466,8 +497,39 @@ mod tests {
             // Half the FWHM off axis: half the peak intensity.
             pointing_offset_m: 30e-6,
             intensity_on_droplet_w_m2: 2e17,
+            polarization: Polarization::Linear {
+                e_field_angle_deg: 30.0,
+            },
         };
-        let back = pulse_event(&pulse_msg(&p, &s));
+        let back = pulse_event(&pulse_msg(&p, &s)).unwrap();
+        assert_eq!(
+            pulse_msg(&p, &s).polarization,
+            LaserPulse::POLARIZATION_LINEAR
+        );
+        match back.polarization {
+            Polarization::Linear { e_field_angle_deg } => {
+                assert!((e_field_angle_deg - 30.0).abs() < 1e-12)
+            }
+            other => panic!("{other:?}"),
+        }
+        // Unknown codes and angles outside [0, π) are refused by name.
+        for (code, angle, field) in [
+            (3u8, 0.0, "polarization"),
+            (LaserPulse::POLARIZATION_LINEAR, 4.0, "e_field_angle_rad"),
+            (
+                LaserPulse::POLARIZATION_LINEAR,
+                f64::NAN,
+                "e_field_angle_rad",
+            ),
+        ] {
+            let bad = LaserPulse {
+                polarization: code,
+                e_field_angle_rad: angle,
+                ..pulse_msg(&p, &s)
+            };
+            let e = pulse_event(&bad).unwrap_err();
+            assert!(e.starts_with(field), "{e}");
+        }
         assert_eq!(back.shot_id, 4);
         assert!((back.intensity_on_droplet_w_m2 / p.intensity_on_droplet_w_m2 - 1.0).abs() < 1e-12);
         assert!((back.time_s - 0.5).abs() < 1e-9);

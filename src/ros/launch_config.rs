@@ -251,6 +251,36 @@ mod tests {
         );
     }
 
+    /// The laser's polarisation is a parameter: text form, and a bad
+    /// word is refused naming the parameter.
+    #[test]
+    fn the_laser_takes_a_polarisation() {
+        let c = LaunchConfig::from_yaml(
+            "/rig/laser:\n  ros__parameters: {polarization: \"linear:90\"}\n",
+        )
+        .unwrap();
+        assert_eq!(
+            c.laser.polarization,
+            crate::shot::Polarization::Linear {
+                e_field_angle_deg: 90.0
+            }
+        );
+        assert_eq!(
+            LaunchConfig::from_yaml("/rig/laser:\n  ros__parameters: {}\n")
+                .unwrap()
+                .laser
+                .polarization,
+            crate::shot::Polarization::Ignored
+        );
+        let e =
+            LaunchConfig::from_yaml("/rig/laser:\n  ros__parameters: {polarization: elliptic}\n")
+                .unwrap_err();
+        assert!(
+            e.contains("/rig/laser.ros__parameters") && e.contains("polarization"),
+            "{e}"
+        );
+    }
+
     #[test]
     fn bad_configs_name_the_field() {
         let e =

@@ -79,6 +79,19 @@ pub struct LaserPulse {
     pub fluence_on_droplet_j_m2: f64,
     /// Beam-axis offset from the droplet centre (m).
     pub pointing_offset_m: f64,
+    /// `POLARIZATION_IGNORED` (0), `_LINEAR` (1) or `_CIRCULAR` (2).
+    pub polarization: u8,
+    /// E-field angle from +y towards +z (rad, [0, π)); 0 unless linear.
+    pub e_field_angle_rad: f64,
+}
+
+impl LaserPulse {
+    /// The seed's cos θ deposition.
+    pub const POLARIZATION_IGNORED: u8 = 0;
+    /// Linear, E at `e_field_angle_rad`.
+    pub const POLARIZATION_LINEAR: u8 = 1;
+    /// Circular.
+    pub const POLARIZATION_CIRCULAR: u8 = 2;
 }
 
 /// `droplet_rig_msgs/ShellVelocities`.

@@ -326,11 +326,19 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
                 known.pop_first();
             }
         }
-        waiting.extend(
-            drain(&pulses, "LaserPulse")
-                .iter()
-                .map(|p| (pulse_event(p), Instant::now())),
-        );
+        for p in drain(&pulses, "LaserPulse") {
+            match pulse_event(&p) {
+                Ok(e) => waiting.push((e, Instant::now())),
+                // A bad pulse is refused by field; the node keeps running.
+                Err(m) => status.publish(target_status(
+                    p.header.stamp.as_secs_f64(),
+                    p.shot_id,
+                    "refused",
+                    0.0,
+                    format!("LaserPulse: {m}"),
+                )),
+            }
+        }
         waiting.retain(|(p, since)| {
             let refuse = |m: String| {
                 status.publish(target_status(p.time_s, p.shot_id, "refused", 0.0, m));

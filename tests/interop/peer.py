@@ -51,6 +51,8 @@ class LaserPulse(IdlStruct, typename="droplet_rig_msgs::msg::dds_::LaserPulse_")
     intensity_w_m2: float64
     fluence_on_droplet_j_m2: float64
     pointing_offset_m: float64
+    polarization: uint8
+    e_field_angle_rad: float64
 
 
 @dataclass

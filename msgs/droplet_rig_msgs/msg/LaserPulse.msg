@@ -15,3 +15,12 @@ float64 intensity_w_m2
 float64 fluence_on_droplet_j_m2
 # Offset of the beam axis from the droplet centre (m).
 float64 pointing_offset_m
+# Polarisation: how the absorbed energy is spread over the lit hemisphere.
+# IGNORED is the seed's cos(theta) deposition; LINEAR and CIRCULAR use the
+# Fresnel absorptance of liquid tin.
+uint8 POLARIZATION_IGNORED=0
+uint8 POLARIZATION_LINEAR=1
+uint8 POLARIZATION_CIRCULAR=2
+uint8 polarization
+# Angle of the E field from +y towards +z, laser along +x (rad, [0, pi)); 0 unless LINEAR.
+float64 e_field_angle_rad
