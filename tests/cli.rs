@@ -353,6 +353,11 @@ fn shot_refuses_bad_camera_and_viewer_options() {
             vec!["--rerun-max-points", "0"],
             "--rerun-max-points must be ≥ 1",
         ),
+        (
+            vec!["--polarization", "elliptic"],
+            "polarization: `elliptic`",
+        ),
+        (vec!["--polarization", "linear:200"], "[0, 180) degrees"),
     ] {
         let o = bin()
             .args([
@@ -376,4 +381,51 @@ fn shot_refuses_bad_camera_and_viewer_options() {
         .unwrap();
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("delay_s"));
+}
+
+/// A rear-view contact sheet of one linearly polarised shot: one frame of
+/// the requested size (plus the label margins), and the elliptical
+/// section's silhouette is wider along E (+y, the rear view's columns)
+/// than across it.
+#[test]
+fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
+    let dir = tmp("contact_rear");
+    let out = dir.join("sheet.png");
+    let o = bin()
+        .args([
+            "contact-sheet",
+            "--view",
+            "rear",
+            "--polarization",
+            "linear",
+            "--intensities-w-cm2",
+            "7.3e13",
+            "--delays-s",
+            "1e-6",
+            "--frame-px",
+            "200",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let dec = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).unwrap()));
+    let mut reader = dec.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    // LEFT 150 + one frame 200 + gap 6; TOP 40 + 200 + 6.
+    assert_eq!((info.width, info.height), (356, 246));
+    // The frame's dark pixels (RGB grey < 128): wider than tall.
+    let (mut c0, mut c1, mut r0, mut r1) = (u32::MAX, 0, u32::MAX, 0);
+    for r in 40..240 {
+        for c in 150..350 {
+            if buf[((r * info.width + c) * 3) as usize] < 128 {
+                (c0, c1, r0, r1) = (c0.min(c), c1.max(c), r0.min(r), r1.max(r));
+            }
+        }
+    }
+    assert!(c0 < c1 && r0 < r1, "a silhouette");
+    let (wide, tall) = ((c1 - c0 + 1) as f64, (r1 - r0 + 1) as f64);
+    assert!(wide > 1.05 * tall, "{wide} x {tall} px");
 }

@@ -1,11 +1,12 @@
-//! `droplet-rig contact-sheet`: an intensity × delay grid of side-camera
-//! shadowgraphs in one PNG, like the seed's Fig. 2. Each row is one shot
-//! (its SPH shell velocities feed the late-time model); each column one
-//! delay.
+//! `droplet-rig contact-sheet`: an intensity × delay grid of shadowgraphs
+//! in one PNG, like the seed's Fig. 2 (side camera) or Fig. 4 (`--view
+//! rear`). Each row is one shot (its SPH shell velocities feed the
+//! late-time model); each column one delay.
 
 use anyhow::{Context, Result};
 use droplet_rig::render::{ShadowgraphCamera, render};
-use droplet_rig::shot::{Fidelity, LaserInput, ShotSpec, run_shot};
+use droplet_rig::rig::camera::View;
+use droplet_rig::shot::{Fidelity, LaserInput, Polarization, ShotSpec, run_shot};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -35,6 +36,12 @@ pub struct ContactSheetArgs {
     /// Object-side pixel size (m).
     #[arg(long, default_value_t = 1.0e-6)]
     pub pixel_m: f64,
+    /// Camera: `side` (seed Fig. 2) or `rear` (along the laser, Fig. 4).
+    #[arg(long, value_enum, default_value = "side")]
+    pub view: View,
+    /// Polarisation of every shot (as `shot --polarization`).
+    #[arg(long, default_value = "ignored")]
+    pub polarization: Polarization,
     /// Output PNG.
     #[arg(long, default_value = "recordings/contact_sheet.png")]
     pub out: std::path::PathBuf,
@@ -50,7 +57,10 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
         width: a.frame_px,
         height: a.frame_px,
         magnification: 5e-6 / a.pixel_m,
-        ..ShadowgraphCamera::side(d)
+        ..match a.view {
+            View::Side => ShadowgraphCamera::side(d),
+            View::Rear => ShadowgraphCamera::rear(d),
+        }
     };
     for &d in &a.delays_s {
         cam(d)
@@ -72,6 +82,7 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
             laser: LaserInput::IntensityWCm2(i),
             fidelity: a.fidelity,
             allow_out_of_range: true,
+            polarization: a.polarization,
             ..ShotSpec::default()
         };
         let r =

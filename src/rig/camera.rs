@@ -14,7 +14,9 @@ use super::{RangeError, in_range};
 use glam::DVec3;
 
 /// Which camera.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum View {
     /// Horizontal, 30° to the laser's horizontal projection.
