@@ -1,5 +1,6 @@
-//! Instrument settings as live ROS 2 parameters: every numeric field of an
-//! instrument's settings struct is declared as a parameter of its node; a
+//! Instrument settings as live ROS 2 parameters: every numeric or text
+//! field of an instrument's settings struct (the laser's `polarization` is
+//! text) is declared as a parameter of its node; a
 //! `ros2 param set` is checked against the instrument's ranges before it is
 //! applied, and a refusal carries the field and the allowed range.
 
@@ -39,13 +40,19 @@ where
     }))
 }
 
-/// The numeric fields of `settings` as (name, value) parameters.
+/// The numeric (double) and text (string) fields of `settings` as
+/// (name, value) parameters.
 pub fn declared<S: Serialize>(settings: &S) -> Vec<(String, ParameterValue)> {
     let v = serde_json::to_value(settings).expect("settings serialise");
     v.as_object()
         .map(|m| {
             m.iter()
-                .filter_map(|(k, v)| v.as_f64().map(|x| (k.clone(), ParameterValue::Double(x))))
+                .filter_map(|(k, v)| {
+                    v.as_f64()
+                        .map(ParameterValue::Double)
+                        .or_else(|| v.as_str().map(|s| ParameterValue::String(s.to_string())))
+                        .map(|p| (k.clone(), p))
+                })
                 .collect()
         })
         .unwrap_or_default()
@@ -62,29 +69,39 @@ where
     S: Serialize + DeserializeOwned,
     E: std::fmt::Display,
 {
-    let x = match value {
-        ParameterValue::Double(x) => *x,
-        ParameterValue::Integer(i) => *i as f64,
-        other => {
-            return Err(format!(
-                "parameter `{name}` must be a number (got {other:?})"
-            ));
-        }
-    };
     let mut v = serde_json::to_value(settings).map_err(|e| e.to_string())?;
     let obj = v.as_object_mut().ok_or("settings are not a struct")?;
-    match obj.get(name) {
-        Some(old) if old.is_number() => {}
+    let new_value = match (obj.get(name), value) {
+        (Some(old), ParameterValue::String(t)) if old.is_string() => {
+            serde_json::Value::String(t.clone())
+        }
+        (Some(old), other) if old.is_string() => {
+            return Err(format!(
+                "parameter `{name}` must be a string (got {other:?})"
+            ));
+        }
+        (Some(old), _) if old.is_number() => {
+            let x = match value {
+                ParameterValue::Double(x) => *x,
+                ParameterValue::Integer(i) => *i as f64,
+                other => {
+                    return Err(format!(
+                        "parameter `{name}` must be a number (got {other:?})"
+                    ));
+                }
+            };
+            serde_json::Number::from_f64(x)
+                .map(serde_json::Value::Number)
+                .ok_or_else(|| format!("parameter `{name}` must be finite (got {x})"))?
+        }
         _ => {
             return Err(format!(
                 "unknown parameter `{name}`; known: {}",
                 obj.keys().cloned().collect::<Vec<_>>().join(", ")
             ));
         }
-    }
-    let num = serde_json::Number::from_f64(x)
-        .ok_or_else(|| format!("parameter `{name}` must be finite (got {x})"))?;
-    obj.insert(name.to_string(), serde_json::Value::Number(num));
+    };
+    obj.insert(name.to_string(), new_value);
     let new: S = serde_json::from_value(v).map_err(|e| format!("parameter `{name}`: {e}"))?;
     validate(&new).map_err(|e| e.to_string())?;
     Ok(new)
@@ -142,6 +159,30 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.contains("must be a number"), "{e}");
+    }
+
+    /// The laser's polarisation is a string parameter: declared as one,
+    /// set by its text form, a bad word or a number refused by name.
+    #[test]
+    fn the_laser_polarisation_is_a_string_parameter() {
+        let s = LaserSettings::default();
+        assert!(declared(&s).contains(&(
+            "polarization".to_string(),
+            ParameterValue::String("ignored".into())
+        )));
+        let set =
+            |v: ParameterValue| with_parameter(&s, "polarization", &v, LaserSettings::validate);
+        let ok = set(ParameterValue::String("linear:90".into())).unwrap();
+        assert_eq!(
+            ok.polarization,
+            crate::shot::Polarization::Linear {
+                e_field_angle_deg: 90.0
+            }
+        );
+        let e = set(ParameterValue::String("elliptic".into())).unwrap_err();
+        assert!(e.contains("polarization") && e.contains("elliptic"), "{e}");
+        let e = set(ParameterValue::Double(1.0)).unwrap_err();
+        assert!(e.contains("must be a string"), "{e}");
     }
 
     #[test]
