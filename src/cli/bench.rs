@@ -167,7 +167,8 @@ pub fn run_recording(json: Option<&Path>) -> Result<()> {
 }
 
 /// Shadowgraph rendering of 1024 × 1024 frames (8 sub-frames over 30 ns):
-/// an intact shell, a cone-shaped rear shell, a fragment cloud and a
+/// an intact shell, the same with a polarisation-elliptical section, a
+/// cone-shaped rear shell, a fragment cloud and a
 /// ring with cap fragments, best of `repeats`; with the time to build each
 /// late-time model (its break-up search).
 pub fn run_shadowgraph(repeats: usize) -> Result<()> {
@@ -177,6 +178,11 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
         (
             "shell, 50 m/s at 1 us",
             LateTimeParams::tin(24.5e-6, 50.0, 80.0),
+            1e-6,
+        ),
+        (
+            "elliptic shell (eps 0.3), 1 us",
+            LateTimeParams::tin(24.5e-6, 50.0, 80.0).with_transverse_contrast(0.3, 0.0),
             1e-6,
         ),
         (

@@ -210,7 +210,12 @@ fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
             // (1 + η) along E, (1 − η) across it: solve in the round frame
             // (q' = S⁻¹q, L' = S⁻¹L keep the ray parameter s), and map the
             // normal back by S⁻ᵀ = S⁻¹.
+            // A round section (η = 0, the usual case) skips the map.
+            let round = *ellipticity == 0.0;
             let unstretch = |v: DVec3| {
+                if round {
+                    return v;
+                }
                 let along = *e_field * v.dot(*e_field);
                 let across = DVec3::new(0.0, v.y, v.z) - along;
                 DVec3::new(v.x, 0.0, 0.0)
