@@ -127,3 +127,60 @@ fn linear_polarisation_makes_the_front_rim_elliptical_along_e() {
     let (ay, az) = (aspect(&e_y), aspect(&e_z));
     assert!(ay > 1.05 && az < 1.0 / 1.05, "aspect E∥y {ay}, E∥z {az}");
 }
+
+/// The seed's rear-shell trend at the finest fidelity the suite affords
+/// (R/dx = 32, about 1 + 2 minutes here): at 3e13 W/cm² the rear still
+/// spalls and runs ahead of the front (rear 58, front 18 m/s when this was
+/// written), and its late-time rear half has left the elongated ellipsoid
+/// (κ < 0.5 at 2 µs; 1 at 7.3e13); at 1.5e13 nothing spalls and the model
+/// has no rear shell. The seed's rear shell shrinks at 1.5e13 and is gone
+/// at 1.1e13; at R/dx = 12–20 it is gone already at 3e13 (README
+/// "Shadowgraphs").
+#[test]
+fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
+    let fine = |i: f64| {
+        run_shot(
+            &ShotSpec {
+                laser: LaserInput::IntensityWCm2(i),
+                fidelity: Fidelity::Fine,
+                allow_out_of_range: true,
+                ..ShotSpec::default()
+            },
+            &mut |_: f64| {},
+        )
+        .unwrap()
+    };
+    let mid = fine(3e13);
+    assert!(mid.spall.detected, "3e13: spall");
+    assert!(
+        mid.rear_longitudinal_m_s > 2.0 * mid.front_transverse_m_s
+            && mid.front_transverse_m_s > 5.0,
+        "3e13: front {} rear {} m/s",
+        mid.front_transverse_m_s,
+        mid.rear_longitudinal_m_s
+    );
+    let m = late_time_model(&mid);
+    let r0 = 0.5 * mid.spec.droplet_diameter_m;
+    match m.body_at(2e-6) {
+        LateTimeBody::Shell {
+            rear_m, rear_shape, ..
+        } => {
+            assert!(rear_m > 1.1 * r0, "3e13: rear semi-axis {rear_m}");
+            assert!(rear_shape < 0.5, "3e13: rear shape κ {rear_shape}");
+        }
+        other => panic!("3e13: not a shell at 2 us: {other:?}"),
+    }
+    let low = fine(1.5e13);
+    assert!(!low.spall.detected, "1.5e13: no spall");
+    assert!(
+        low.rear_longitudinal_m_s < 5.0,
+        "1.5e13: rear {} m/s",
+        low.rear_longitudinal_m_s
+    );
+    let rear = match late_time_model(&low).body_at(2e-6) {
+        LateTimeBody::Shell { rear_m, .. } => rear_m,
+        LateTimeBody::Collapsed { radius_m, .. } => radius_m,
+        LateTimeBody::Fragments(_) => panic!("1.5e13: fragments at 2 us"),
+    };
+    assert!(rear <= r0 * (1.0 + 1e-12), "1.5e13: rear {rear} m");
+}
