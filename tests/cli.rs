@@ -252,9 +252,12 @@ fn shot_writes_shot_json_and_profiles() {
         "sim_radius_m",
         "particles",
         "wall_s",
+        "front_azimuthal",
     ] {
         assert!(!shot[key].is_null(), "shot.json lacks {key}");
     }
+    // The seed's cos θ deposition by default, written in its text form.
+    assert_eq!(shot["spec"]["polarization"], "ignored");
     // Default pulse: 1.66 mJ, 800 fs, 60 um FWHM -> 7.34e13 W/cm^2.
     assert!((shot["intensity_w_cm2"].as_f64().unwrap() - 7.34e13).abs() < 0.01e13);
     // Absorbed: 0.125 * 3 I tau / (4 * 6980 * 24.5e-6) = 3.22e5 J/kg.

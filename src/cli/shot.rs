@@ -272,6 +272,8 @@ fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
         "initial_peak_pressure_gpa": r.initial_peak_pressure_pa / 1e9,
         "front_transverse_m_s": r.front_transverse_m_s,
         "rear_longitudinal_m_s": r.rear_longitudinal_m_s,
+        "polarization": r.spec.polarization.to_string(),
+        "front_azimuthal_contrast": r.front_azimuthal.contrast,
         "velocities_converged": r.velocities_converged,
         "cavitation": r.cavitation.present,
         "spall": r.spall.detected,

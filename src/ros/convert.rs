@@ -448,8 +448,41 @@ mod tests {
             49e-6,
         );
         assert_eq!(no_spall.params.rear_cap_half_angle_rad, None);
+        // The polarisation contrast and angle reach the model.
+        let polarised = ShellVelocities {
+            front_azimuthal_contrast: 0.3,
+            e_field_angle_rad: 1.0,
+            ..sv.clone()
+        };
+        assert_eq!(check_shells(&polarised), Ok(()));
+        let m = late_time_from_shells(&polarised, 49e-6);
+        assert_eq!(
+            (m.params.transverse_contrast, m.params.e_field_angle_rad),
+            (0.3, 1.0)
+        );
         // Out-of-range fields are refused by name, NaN included.
         for (bad, field) in [
+            (
+                ShellVelocities {
+                    front_azimuthal_contrast: 1.5,
+                    ..sv.clone()
+                },
+                "front_azimuthal_contrast",
+            ),
+            (
+                ShellVelocities {
+                    front_azimuthal_contrast: f64::NAN,
+                    ..sv.clone()
+                },
+                "front_azimuthal_contrast",
+            ),
+            (
+                ShellVelocities {
+                    e_field_angle_rad: -0.5,
+                    ..sv.clone()
+                },
+                "e_field_angle_rad",
+            ),
             (
                 ShellVelocities {
                     ring_mass_fraction: f64::NAN,
