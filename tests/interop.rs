@@ -21,15 +21,24 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     let rig = env!("CARGO_BIN_EXE_droplet-rig");
     let peer = root.join("tests/interop/peer.py");
     let log = std::env::temp_dir().join(format!("droplet-rig-interop-{}.log", std::process::id()));
+    // The laser linearly polarised at 90°: the new LaserPulse and
+    // ShellVelocities fields must read back in an independent DDS.
+    let cfg = std::env::temp_dir().join(format!("droplet-rig-interop-{}.yaml", std::process::id()));
+    std::fs::write(
+        &cfg,
+        "/rig/laser:\n  ros__parameters:\n    polarization: \"linear:90\"\n",
+    )
+    .unwrap();
     // Domain 42 keeps the test apart from anything on the default domain.
     let script = format!(
-        "ROS_DOMAIN_ID=42 {rig} launch --service-mapping cyclone --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
+        "ROS_DOMAIN_ID=42 {rig} launch {cfg} --service-mapping cyclone --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
          ROS_DOMAIN_ID=42 timeout 60 python3 {peer} leave || exit 3; \
          ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; \
          [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 110 python3 {peer} burst; S=$?; }}; \
          kill -0 $RIG || S=4; grep -E '^VmHWM' /proc/$RIG/status; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; exit $S",
         log = log.display(),
-        peer = peer.display()
+        peer = peer.display(),
+        cfg = cfg.display()
     );
     let out = run_isolated(&script);
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -78,6 +87,15 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     assert_eq!(v["ok"], true);
     // Shot 0 was the vanished peer's; then the topic and the service shots.
     assert_eq!(v["topic_shot"]["shot_id"], 1);
+    let shot = &v["topic_shot"];
+    assert_eq!(shot["polarization"], 1, "POLARIZATION_LINEAR: {shot}");
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    for key in ["e_field_angle_rad", "shells_e_field_angle_rad"] {
+        let a = shot[key].as_f64().unwrap();
+        assert!((a - half_pi).abs() < 1e-12, "{key} {a}");
+    }
+    let c = shot["front_azimuthal_contrast"].as_f64().unwrap();
+    assert!((-1.0..=1.0).contains(&c), "contrast {c}");
     assert_eq!(v["service_shot"]["shot_id"], 2);
     assert!(v["refusal"].as_str().unwrap().contains("[8e-5, 1.66e-3] J"));
     assert!(

@@ -269,7 +269,10 @@ def main():
         fail("bad Image", encoding=img.encoding, width=img.width, height=img.height, n=len(data), dark=dark)
     result["image"] = {"frame_id": img.header.frame_id, "width": img.width, "height": img.height, "dark_fraction": dark / len(data)}
     result["topic_shot"] = {"shot_id": p.shot_id, "energy_j": p.energy_j, "intensity_w_m2": p.intensity_w_m2,
-                            "front_m_s": sv.front_transverse_m_s, "rear_m_s": sv.rear_longitudinal_m_s}
+                            "front_m_s": sv.front_transverse_m_s, "rear_m_s": sv.rear_longitudinal_m_s,
+                            "polarization": p.polarization, "e_field_angle_rad": p.e_field_angle_rad,
+                            "shells_e_field_angle_rad": sv.e_field_angle_rad,
+                            "front_azimuthal_contrast": sv.front_azimuthal_contrast}
     # 2. Trigger by service (Cyclone mapping), then an out-of-range request.
     guid = 0x1234_5678
     req.write(FireRequest(client_guid=guid, seq=1, energy_j=0.8e-3))
