@@ -119,6 +119,8 @@ fn write_shadowgraphs(
             "collapse_time_s": model.collapse_time(),
             "front_velocity_m_s": model.params.front_velocity_m_s,
             "rear_velocity_m_s": model.params.rear_velocity_m_s,
+            "transverse_contrast": model.params.transverse_contrast,
+            "lobe_nonlinear_s": model.lobe_nonlinear_s(),
         },
     }))
 }

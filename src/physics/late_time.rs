@@ -51,16 +51,21 @@
 //!   pulse drives the front rim faster in the plane of its E field than
 //!   across it (Fresnel p/s absorption, [`super::heating::AngularAbsorption`];
 //!   the SPH measures the contrast ε = (v_E − v_⊥)/(v_E + v_⊥),
-//!   [`super::diagnostics::FrontAzimuthal`]). Each azimuth φ (from E) of the
-//!   transverse expansion is its own oscillator with v0(φ) = v̄(1 + ε cos 2φ):
-//!   with no flow along the shell the mass per solid angle, and so ω, is
-//!   the same in every direction, and the section is r(φ, t) = b̄(t) +
-//!   ε v̄ sin(ωt)/ω · cos 2φ, to first order the ellipse of semi-axes
-//!   b̄(1 ± η), η = ε v̄ sin(ωt)/(ω b̄) ([`LateTimeModel::transverse_ellipticity`]).
+//!   [`super::diagnostics::FrontAzimuthal`]). The lobes are the ℓ = 2 shape
+//!   mode Y = sin²θ cos 2φ (φ from E) of the membrane, started with
+//!   δ̇ = ε v̄ at the equator and no flow along the shell, and integrated on
+//!   the transverse oscillator ([`super::shell_lobes`]: the curvature
+//!   restores the lobes and the tension draws mass into them). At first δ
+//!   = ε v̄ sin(ωt)/ω, the limit in which every azimuth is its own
+//!   oscillator; by 2 µs (50 m/s) δ is 13 % below that. The equatorial
+//!   section r(φ, t) = b̄(t) + δ(t) cos 2φ is to first order the ellipse of
+//!   semi-axes b̄(1 ± η), η = δ/b̄ ([`LateTimeModel::transverse_ellipticity`]).
 //!   The shell keeps the axially symmetric area and thickness (the change
 //!   is of order η²); the fragments carry r(φ) and its rate; the ring stays
-//!   circular. The lobes along E are the m = 2 azimuthal mode that
-//!   Grigoryev et al. 2022 (arXiv:2204.05144) see grow into cruciform jets.
+//!   circular. When the lobes hold half again the mean mass per solid angle
+//!   ([`LateTimeModel::lobe_nonlinear_s`]) the linear model ends; the lobes
+//!   along E are the m = 2 mode that Grigoryev et al. 2022
+//!   (arXiv:2204.05144) see grow into cruciform jets.
 //!
 //! Not modelled: jets (the lobes are not followed into jets), the inner
 //! cavities of "acorn" shapes, the spall layer as a separate body, gas
@@ -68,6 +73,7 @@
 
 use super::equatorial_ring::EquatorialRing;
 use super::materials::tin;
+use super::shell_lobes::ShellMode;
 use glam::DVec3;
 
 /// Parameters of the late-time model (SI).
@@ -271,6 +277,7 @@ pub struct LateTimeModel {
     breakup: Option<(f64, Vec<Fragment>)>,
     ring: Option<EquatorialRing>,
     collapse_s: f64,
+    lobes: Option<ShellMode>,
 }
 
 /// Fragments sampled at most (their radii keep the shell's volume).
@@ -299,6 +306,7 @@ impl LateTimeModel {
             breakup: None,
             ring: None,
             collapse_s: f64::INFINITY,
+            lobes: None,
             params,
         };
         // Without an expanding shell (v0 ≤ 0) the droplet stays a drop.
@@ -307,6 +315,7 @@ impl LateTimeModel {
         } else {
             0.0
         };
+        m.lobes = m.integrate_lobes();
         m.breakup = m.find_breakup();
         m.ring = m.form_ring();
         m
@@ -501,12 +510,56 @@ impl LateTimeModel {
         }
     }
 
-    /// The lobe amplitude δ(t) = ε v̄ sin(ωt)/ω (m) and its rate (m/s):
-    /// the transverse radius is b̄(t) + δ(t) cos 2φ (module doc).
+    /// The polarisation lobes as the ℓ = 2 membrane mode
+    /// ([`ShellMode`], Y = sin²θ cos 2φ) on the transverse oscillator,
+    /// started at t = 0 with δ = 0, δ̇ = ε v̄ and no flow along the shell;
+    /// None without a contrast or an expanding shell.
+    fn integrate_lobes(&self) -> Option<ShellMode> {
+        let (eps, v) = (self.params.transverse_contrast, self.transverse.v0_m_s);
+        if eps == 0.0 || v <= 0.0 {
+            return None;
+        }
+        let base = |t: f64| (self.transverse.radius(t), self.transverse.velocity(t));
+        let end = self.collapse_s.min(100e-6);
+        Some(ShellMode::integrate(
+            2,
+            self.transverse.omega,
+            base,
+            [0.0, eps * v, 0.0, 0.0],
+            end,
+            1e-9,
+        ))
+    }
+
+    /// The lobe amplitude δ(t) (m) and its rate (m/s): the transverse
+    /// radius is b̄(t) + δ(t) cos 2φ at the equator (module doc).
     fn lobe(&self, t: f64) -> (f64, f64) {
-        let (w, v) = (self.transverse.omega, self.transverse.v0_m_s.max(0.0));
-        let eps = self.params.transverse_contrast;
-        (eps * v * (w * t).sin() / w, eps * v * (w * t).cos())
+        match &self.lobes {
+            Some(m) => {
+                let [d, dd, _] = m.at(t);
+                (d, dd)
+            }
+            None => (0.0, 0.0),
+        }
+    }
+
+    /// The lobes' fractional mass excess −D(t) at their crest (0 without
+    /// lobes): the share of extra mass the tension has drawn along the
+    /// shell into them.
+    pub fn lobe_mass_excess(&self, t: f64) -> f64 {
+        self.lobes.as_ref().map_or(0.0, |m| -m.at(t)[2])
+    }
+
+    /// The first time the lobes hold half again the mean mass per solid
+    /// angle (|D| = 1/2), where the linear lobe model stops applying and
+    /// the seed's "convexities" would begin; None if it does not happen
+    /// before the shell ends.
+    pub fn lobe_nonlinear_s(&self) -> Option<f64> {
+        let end = self.breakup_time().unwrap_or(self.collapse_s);
+        self.lobes
+            .as_ref()
+            .and_then(|m| m.first_divergence_above(0.5))
+            .filter(|t| *t < end)
     }
 
     /// Ellipticity η(t) = δ(t)/b̄(t) of the cross-section (clamped to ±0.9).
@@ -655,17 +708,19 @@ mod tests {
         assert!((acc * m / (-16.0 * std::f64::consts::PI * 0.55 * o.radius(t)) - 1.0).abs() < 1e-4);
     }
 
-    /// The section along E is the oscillator at v̄(1 + ε), across it at
-    /// v̄(1 − ε) (each azimuth its own oscillator, the same ω); at break-up
-    /// the fragments near E sit on and move with the along-E radius.
+    /// The section along E starts as the oscillator at v̄(1 + ε) and
+    /// across it at v̄(1 − ε) (to 1e-4 at 0.1 µs), then stays between the
+    /// round section and those oscillators (the ℓ = 2 curvature restores
+    /// the lobes) while mass flows into the lobes; at break-up the
+    /// fragments near E sit on the along-E radius b̄(1 + η) and move at
+    /// ḃ̄ + δ̇.
     #[test]
-    fn the_polarisation_lobes_follow_their_own_oscillators() {
+    fn the_polarisation_lobes_are_the_membrane_mode() {
         let (v, eps, alpha) = (120.0, 0.25, 0.4);
         let m = LateTimeModel::new(
             LateTimeParams::tin(24.5e-6, v, 200.0).with_transverse_contrast(eps, alpha),
         );
-        let along = osc(v * (1.0 + eps));
-        let across = osc(v * (1.0 - eps));
+        let (along, across, round) = (osc(v * (1.0 + eps)), osc(v * (1.0 - eps)), osc(v));
         for t in [0.1e-6, 0.5e-6, 1e-6] {
             let LateTimeBody::Shell {
                 transverse_m: b,
@@ -676,17 +731,24 @@ mod tests {
             else {
                 panic!("a shell at {t}");
             };
+            assert!((b / round.radius(t) - 1.0).abs() < 1e-12, "{t}");
+            let (b_e, b_p) = (b * (1.0 + eta), b * (1.0 - eta));
+            if t == 0.1e-6 {
+                assert!((b_e / along.radius(t) - 1.0).abs() < 1e-4, "{t}: {b_e}");
+                assert!((b_p / across.radius(t) - 1.0).abs() < 1e-4, "{t}: {b_p}");
+            } else {
+                assert!(b < b_e && b_e < along.radius(t), "{t}: {b_e}");
+                assert!(b > b_p && b_p > across.radius(t), "{t}: {b_p}");
+            }
             assert!(
-                (b * (1.0 + eta) / along.radius(t) - 1.0).abs() < 1e-12,
-                "{t}"
-            );
-            assert!(
-                (b * (1.0 - eta) / across.radius(t) - 1.0).abs() < 1e-12,
-                "{t}"
+                m.lobe_mass_excess(t) > 0.0,
+                "{t}: mass flows into the lobes"
             );
             assert!((e_field - DVec3::new(0.0, alpha.cos(), alpha.sin())).length() < 1e-15);
         }
         let tb = m.breakup_time().expect("120 m/s breaks up");
+        let (lobe, lobe_rate) = m.lobe(tb);
+        let (want_r, want_v) = (round.radius(tb) + lobe, round.velocity(tb) + lobe_rate);
         let LateTimeBody::Fragments(frags) = m.body_at(tb) else {
             panic!()
         };
@@ -701,21 +763,33 @@ mod tests {
         assert!(!near_e.is_empty());
         for f in near_e {
             let t = DVec3::new(0.0, f.position_m.y, f.position_m.z).length();
-            assert!(
-                (t / along.radius(tb) - 1.0).abs() < 0.01,
-                "{t} vs {}",
-                along.radius(tb)
-            );
+            assert!((t / want_r - 1.0).abs() < 0.01, "{t} vs {want_r}");
             let vt = DVec3::new(0.0, f.velocity_m_s.y, f.velocity_m_s.z).length();
-            assert!(
-                (vt / along.velocity(tb) - 1.0).abs() < 0.01,
-                "{vt} vs {}",
-                along.velocity(tb)
-            );
+            assert!((vt / want_v - 1.0).abs() < 0.01, "{vt} vs {want_v}");
         }
         // No contrast: a round section.
-        let round = LateTimeModel::new(LateTimeParams::tin(24.5e-6, v, 200.0));
-        assert_eq!(round.transverse_ellipticity(1e-6), 0.0);
+        let plain = LateTimeModel::new(LateTimeParams::tin(24.5e-6, v, 200.0));
+        assert_eq!(plain.transverse_ellipticity(1e-6), 0.0);
+        assert_eq!(plain.lobe_nonlinear_s(), None);
+    }
+
+    /// A slow, collapsing shell (10 m/s, ε = 0.3): the tension draws half
+    /// again the mean mass into the lobes after about 4 µs, before the
+    /// shell is back at R0 (7.9 µs): the linear model ends where the seed
+    /// sees convexities grow into jets at low intensity (from about 4 µs).
+    #[test]
+    fn a_collapsing_polarised_shell_gathers_its_mass_into_the_lobes() {
+        let m = LateTimeModel::new(
+            LateTimeParams::tin(24.5e-6, 10.0, 0.0).with_transverse_contrast(0.3, 0.0),
+        );
+        assert!(m.breakup_time().is_none());
+        let t = m.lobe_nonlinear_s().expect("the lobes go nonlinear");
+        assert!(
+            t > 3e-6 && t < m.collapse_time(),
+            "{t} (collapse {})",
+            m.collapse_time()
+        );
+        assert!((m.lobe_mass_excess(t) - 0.5).abs() < 0.01);
     }
 
     #[test]

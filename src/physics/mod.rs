@@ -20,6 +20,7 @@ pub mod neighbors;
 pub mod particles;
 pub mod rates;
 pub mod riemann;
+pub mod shell_lobes;
 pub mod solver;
 pub mod sym_tensor;
 pub mod two_temp;
