@@ -128,23 +128,6 @@ pub enum Polarization {
 }
 
 impl Polarization {
-    /// The E-field unit vector of a linear polarisation.
-    pub fn e_field(self) -> Option<DVec3> {
-        match self {
-            Polarization::Linear { e_field_angle_deg } => {
-                let a = e_field_angle_deg.to_radians();
-                // Exact axes at 0° and 90°, so the quarter domain's check holds.
-                let (s, c) = if e_field_angle_deg == 90.0 {
-                    (1.0, 0.0)
-                } else {
-                    a.sin_cos()
-                };
-                Some(DVec3::new(0.0, c, s))
-            }
-            _ => None,
-        }
-    }
-
     /// The heating's angular factor, E along y for a linear polarisation
     /// (the simulated frame; the shot turns the result by the E angle).
     pub fn simulated_absorption(self) -> AngularAbsorption {
@@ -585,13 +568,12 @@ impl ShotSpec {
         if let Polarization::Linear {
             e_field_angle_deg: deg,
         } = self.polarization
+            && !(0.0..180.0).contains(&deg)
         {
-            if !(0.0..180.0).contains(&deg) {
-                return Err(input(
-                    "polarization",
-                    format!("the E-field angle must be in [0, 180) degrees (got {deg})"),
-                ));
-            }
+            return Err(input(
+                "polarization",
+                format!("the E-field angle must be in [0, 180) degrees (got {deg})"),
+            ));
         }
         if !(self.end_t_star > 0.0 && self.end_t_star <= 50.0) {
             return Err(input(
@@ -958,8 +940,8 @@ mod polarization_tests {
             assert!(e.starts_with("polarization:"), "{bad}: {e}");
         }
         let y: Polarization = serde_norway::from_str("linear:90").unwrap();
-        assert_eq!(y.e_field(), Some(DVec3::Z));
-        assert_eq!(Polarization::Circular.e_field(), None);
+        assert!((y.frame_rotation_rad() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        assert_eq!(Polarization::Circular.frame_rotation_rad(), 0.0);
     }
 
     /// Any E angle in [0, 180) runs (simulated along y, then turned); an

@@ -198,20 +198,11 @@ pub fn front_azimuthal(
     radius_m: f64,
     e: DVec3,
 ) -> FrontAzimuthal {
-    let p = &sim.particles;
     let (mut along, mut across) = ((0.0, 0usize), (0.0, 0usize));
     for (i, x0) in initial.iter().enumerate() {
-        let r0 = x0.length();
         let t0 = DVec3::new(0.0, x0.y, x0.z);
-        if !(r0 > 0.8 * radius_m && (0.0..=0.5).contains(&(-x0.x / r0))) || t0.length() == 0.0 {
+        let Some(v) = front_rim_speed(sim, x0, i, radius_m).filter(|_| t0.length() > 0.0) else {
             continue;
-        }
-        let x = p.position[i];
-        let rp = (x.y * x.y + x.z * x.z).sqrt();
-        let v = if rp > 0.0 {
-            (p.velocity[i].y * x.y + p.velocity[i].z * x.z) / rp
-        } else {
-            0.0
         };
         let c2 = t0.normalize().dot(e).powi(2);
         let bin = if c2 > 0.75 {
@@ -235,6 +226,23 @@ pub fn front_azimuthal(
             0.0
         },
     }
+}
+
+/// The outward transverse speed v⊥ (m/s) of particle `i` if it belongs
+/// to the front rim: initial polar angle 60–90° from the front pole
+/// (`initial_m`, its initial position) and initial radius > 0.8 R.
+fn front_rim_speed(sim: &Simulation, initial_m: &DVec3, i: usize, radius_m: f64) -> Option<f64> {
+    let r0 = initial_m.length();
+    if !(r0 > 0.8 * radius_m && (0.0..=0.5).contains(&(-initial_m.x / r0))) {
+        return None;
+    }
+    let (x, v) = (sim.particles.position[i], sim.particles.velocity[i]);
+    let rp = (x.y * x.y + x.z * x.z).sqrt();
+    Some(if rp > 0.0 {
+        (v.y * x.y + v.z * x.z) / rp
+    } else {
+        0.0
+    })
 }
 
 /// Broken pairs over pairs within the kernel support of particle `i` (1
@@ -324,20 +332,7 @@ pub fn shell_velocities(
             .fold((0.0, 0usize), |a, v| (a.0 + v, a.1 + 1));
         if n > 0 { s / n as f64 } else { 0.0 }
     };
-    let front = mean(&|i| {
-        let x0 = initial[i];
-        let r0 = x0.length();
-        let cos_from_front = -x0.x / r0;
-        (r0 > 0.8 * radius_m && (0.0..=0.5).contains(&cos_from_front)).then(|| {
-            let x = p.position[i];
-            let rp = (x.y * x.y + x.z * x.z).sqrt();
-            if rp > 0.0 {
-                (p.velocity[i].y * x.y + p.velocity[i].z * x.z) / rp
-            } else {
-                0.0
-            }
-        })
-    });
+    let front = mean(&|i| front_rim_speed(sim, &initial[i], i, radius_m));
     let near_axis = |x0: DVec3| (x0.y * x0.y + x0.z * x0.z).sqrt() < 0.3 * radius_m;
     let outer = initial
         .iter()
