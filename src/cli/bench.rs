@@ -200,6 +200,11 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
             LateTimeParams::tin(24.5e-6, 60.0, 120.0).with_ring(0.3),
             5e-6,
         ),
+        (
+            "drop + jets (18 m/s), 10 us",
+            LateTimeParams::tin(24.5e-6, 18.0, 0.0).with_transverse_contrast(0.7, 0.0),
+            10e-6,
+        ),
     ];
     println!(
         "{:<30} {:>10} {:>10} {:>10} {:>10}",
@@ -224,7 +229,7 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
         let frags = match model.body_at(delay) {
             droplet_rig::physics::late_time::LateTimeBody::Fragments(f) => f.len(),
             _ => 0,
-        };
+        } + model.jets_at(delay).len();
         println!(
             "{what:<30} {:>10.1} {:>10.1} {frags:>10} {model_ms:>10.1}",
             best * 1e3,

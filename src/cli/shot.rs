@@ -121,6 +121,14 @@ fn write_shadowgraphs(
             "rear_velocity_m_s": model.params.rear_velocity_m_s,
             "transverse_contrast": model.params.transverse_contrast,
             "lobe_nonlinear_s": model.lobe_nonlinear_s(),
+            "jets": model.jets().iter().map(|j| serde_json::json!({
+                "formed_s": j.formed_s,
+                "direction_yz": [j.direction.y, j.direction.z],
+                "volume_m3": j.volume_m3,
+                "launch_speed_m_s": j.launch_speed_m_s,
+                "breakup_s": j.breakup_s,
+                "absorbed_s": j.absorbed_s,
+            })).collect::<Vec<_>>(),
         },
     }))
 }

@@ -184,7 +184,7 @@ fn tube_radius(volume_m3: f64, radius_m: f64) -> f64 {
 }
 
 /// Rayleigh–Plateau growth rate of the fastest mode, 0.343 √(σ/(ρa³)) (1/s).
-fn rp_growth_rate(a: f64, rho: f64, sigma: f64) -> f64 {
+pub(crate) fn rp_growth_rate(a: f64, rho: f64, sigma: f64) -> f64 {
     0.343 * (sigma / (rho * a.powi(3))).sqrt()
 }
 

@@ -67,11 +67,18 @@
 //!   along E are the m = 2 mode that Grigoryev et al. 2022
 //!   (arXiv:2204.05144) see grow into cruciform jets.
 //!
-//! Not modelled: jets (the lobes are not followed into jets), the inner
-//! cavities of "acorn" shapes, the spall layer as a separate body, gas
-//! inside the cavity.
+//! - **Jets.** At that onset the crests' liquid leaves as two jets along
+//!   ±E (or ±E⊥ for ε < 0) if it outruns its own capillary retraction
+//!   ([`super::lobe_jets`]); the shell is round from then on and keeps the
+//!   rest of the volume. A crest that falls back at once leaves no jet and
+//!   the lobes stay lobes.
+//!
+//! Not modelled: the seed's jets on the ring (1.5e13 W/cm²), cruciform
+//! (four-jet) patterns, the inner cavities of "acorn" shapes, the spall
+//! layer as a separate body, gas inside the cavity.
 
 use super::equatorial_ring::EquatorialRing;
+use super::lobe_jets::{LobeJet, jet_volume};
 use super::materials::tin;
 use super::shell_lobes::ShellMode;
 use glam::DVec3;
@@ -278,10 +285,15 @@ pub struct LateTimeModel {
     ring: Option<EquatorialRing>,
     collapse_s: f64,
     lobes: Option<ShellMode>,
+    jets: Vec<LobeJet>,
 }
 
 /// Fragments sampled at most (their radii keep the shell's volume).
 const MAX_FRAGMENTS: usize = 20_000;
+
+/// How long after their onset the jets are followed (s): past the
+/// cameras' 10 µs.
+const JET_SPAN_S: f64 = 20e-6;
 
 impl LateTimeModel {
     /// The model for `params`; finds the break-up time (if any) up to the
@@ -307,6 +319,7 @@ impl LateTimeModel {
             ring: None,
             collapse_s: f64::INFINITY,
             lobes: None,
+            jets: Vec::new(),
             params,
         };
         // Without an expanding shell (v0 ≤ 0) the droplet stays a drop.
@@ -318,6 +331,12 @@ impl LateTimeModel {
         m.lobes = m.integrate_lobes();
         m.breakup = m.find_breakup();
         m.ring = m.form_ring();
+        m.jets = m.form_jets();
+        // The lobes' excess left with the jets: a later break-up scatters
+        // a round shell.
+        if !m.jets.is_empty() {
+            m.breakup = m.breakup.take().map(|(tb, _)| (tb, m.fragments_at(tb)));
+        }
         m
     }
 
@@ -338,6 +357,72 @@ impl LateTimeModel {
                 p.surface_tension_n_m,
             )
         })
+    }
+
+    /// The two jets from the lobes' crests at their nonlinear onset
+    /// ([`super::lobe_jets`]); none without it.
+    fn form_jets(&self) -> Vec<LobeJet> {
+        let (Some(tn), Some(mode)) = (self.lobe_nonlinear_s(), self.lobes.as_ref()) else {
+            return Vec::new();
+        };
+        let p = &self.params;
+        let [d, dd, big_d] = mode.at(tn);
+        // δ > 0: crests along E; δ < 0: across it.
+        let crest = if d >= 0.0 {
+            p.e_field()
+        } else {
+            DVec3::X.cross(p.e_field())
+        };
+        let volume = jet_volume(self.volume(), big_d);
+        let (b, vb) = (self.transverse.radius(tn), self.transverse.velocity(tn));
+        let (tip, u) = (b + d.abs(), vb + d.signum() * dd);
+        // A crest that falls back at once is no jet: the lobes stay lobes.
+        [crest, -crest]
+            .into_iter()
+            .map(|dir| {
+                LobeJet::grow(
+                    tn,
+                    dir,
+                    volume,
+                    tip,
+                    u,
+                    |t| self.body_radius_across(t),
+                    p.density_kg_m3,
+                    p.surface_tension_n_m,
+                    tn + JET_SPAN_S,
+                )
+            })
+            .filter(|j| j.absorbed_s != Some(tn))
+            .collect()
+    }
+
+    /// The body's radius across the laser axis and its rate at t: the
+    /// shell's b̄ while it lasts, R0 once collapsed, moving on at its
+    /// break-up speed after a break-up (m, m/s).
+    fn body_radius_across(&self, t: f64) -> (f64, f64) {
+        match self.breakup_time() {
+            Some(tb) if t >= tb => {
+                let v = self.transverse.velocity(tb);
+                (self.transverse.radius(tb) + v * (t - tb), v)
+            }
+            _ if t >= self.collapse_s => (self.params.radius_m, 0.0),
+            _ => (self.transverse.radius(t), self.transverse.velocity(t)),
+        }
+    }
+
+    /// The jets grown from the lobes (empty without them).
+    pub fn jets(&self) -> &[LobeJet] {
+        &self.jets
+    }
+
+    /// The jets at t as spheres (ligaments, then their drops), to draw
+    /// with the body.
+    pub fn jets_at(&self, t: f64) -> Vec<Fragment> {
+        let v = DVec3::X * self.params.centre_velocity_m_s;
+        self.jets
+            .iter()
+            .flat_map(|j| j.pieces(t, v * t, v))
+            .collect()
     }
 
     /// The droplet's volume (4/3)πR0³ (m³).
@@ -419,8 +504,9 @@ impl LateTimeModel {
         let accel = (self.transverse.omega.powi(2) * self.transverse.radius(t)).max(1e-9);
         let l_rt = (p.surface_tension_n_m / (p.density_kg_m3 * accel)).sqrt();
         let radius = 0.5 * 1.9 * l_rt;
-        // What the ring takes does not become cap fragments.
-        let volume = self.volume() * (1.0 - p.ring_mass_fraction);
+        // What the ring and the jets take does not become cap fragments.
+        let jets: f64 = self.jets.iter().map(|j| j.volume_m3).sum();
+        let volume = self.volume() * (1.0 - p.ring_mass_fraction) - jets;
         let n_real = volume / (4.0 / 3.0 * std::f64::consts::PI * radius.powi(3));
         let n = (n_real.round() as usize).clamp(1, MAX_FRAGMENTS);
         // Fewer samples than real drops: each sample keeps its share of volume.
@@ -533,7 +619,11 @@ impl LateTimeModel {
 
     /// The lobe amplitude δ(t) (m) and its rate (m/s): the transverse
     /// radius is b̄(t) + δ(t) cos 2φ at the equator (module doc).
+    /// After the jets' onset their crests are the jets: the shell is round.
     fn lobe(&self, t: f64) -> (f64, f64) {
+        if self.jets.first().is_some_and(|j| t >= j.formed_s) {
+            return (0.0, 0.0);
+        }
         match &self.lobes {
             Some(m) => {
                 let [d, dd, _] = m.at(t);
@@ -790,6 +880,72 @@ mod tests {
             m.collapse_time()
         );
         assert!((m.lobe_mass_excess(t) - 0.5).abs() < 0.01);
+    }
+
+    /// A polarised shell whose lobes' crest still moves outwards at their
+    /// nonlinear onset (18 m/s, ε = 0.7) throws two jets along ±E that
+    /// stand out of the collapsed drop; a slow, weakly polarised one (10
+    /// m/s, ε = 0.3) has its crest falling back faster than the shell (u <
+    /// ḃ̄ at the onset) and throws none, nor does an unpolarised one.
+    #[test]
+    fn only_crests_that_outrun_the_collapse_become_jets() {
+        let r0 = 24.5e-6;
+        let angle = std::f64::consts::FRAC_PI_2; // E along z
+        let m = LateTimeModel::new(
+            LateTimeParams::tin(r0, 18.0, 0.0).with_transverse_contrast(0.7, angle),
+        );
+        let tn = m.lobe_nonlinear_s().expect("nonlinear lobes");
+        assert_eq!(m.jets().len(), 2);
+        for j in m.jets() {
+            assert_eq!(j.formed_s, tn);
+            assert!(
+                j.direction.dot(DVec3::Z).abs() > 1.0 - 1e-12,
+                "{}",
+                j.direction
+            );
+            assert!(j.launch_speed_m_s > 0.0);
+        }
+        // After the collapse: a drop of R0 and the jets beyond it.
+        let t = 10e-6;
+        assert!(t > m.collapse_time());
+        let pieces = m.jets_at(t);
+        let reach = pieces
+            .iter()
+            .map(|f| f.position_m.z.abs() + f.radius_m)
+            .fold(0.0, f64::max);
+        assert!(reach > r0 + 20e-6, "{reach}");
+        assert!(pieces.iter().all(|f| f.position_m.y.abs() < 1e-12));
+        // The shell is round once its lobes are the jets.
+        assert_eq!(m.transverse_ellipticity(tn + 1e-7), 0.0);
+        assert!(m.transverse_ellipticity(tn - 1e-7).abs() > 0.05);
+
+        let slow = LateTimeModel::new(
+            LateTimeParams::tin(r0, 10.0, 0.0).with_transverse_contrast(0.3, 0.0),
+        );
+        assert!(slow.lobe_nonlinear_s().is_some());
+        assert!(slow.jets().is_empty());
+        assert!(slow.jets_at(7e-6).is_empty());
+        let plain = LateTimeModel::new(LateTimeParams::tin(r0, 18.0, 0.0));
+        assert!(plain.jets().is_empty());
+    }
+
+    /// The jets take their volume from the shell: a polarised shell that
+    /// throws jets and later breaks up keeps the droplet's volume over its
+    /// fragments and jets.
+    #[test]
+    fn jets_and_fragments_share_the_droplets_volume() {
+        let m = LateTimeModel::new(
+            LateTimeParams::tin(24.5e-6, 20.0, 0.0).with_transverse_contrast(0.9, 0.0),
+        );
+        let tb = m.breakup_time().expect("20 m/s breaks up");
+        assert!(!m.jets().is_empty() && m.jets()[0].formed_s < tb);
+        let LateTimeBody::Fragments(f) = m.body_at(tb + 1e-7) else {
+            panic!("fragments after break-up")
+        };
+        let ball = |r: f64| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+        let shell: f64 = f.iter().map(|x| ball(x.radius_m)).sum();
+        let jets: f64 = m.jets().iter().map(|j| j.volume_m3).sum();
+        assert!(((shell + jets) / ball(24.5e-6) - 1.0).abs() < 1e-9);
     }
 
     #[test]

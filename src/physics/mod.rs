@@ -15,6 +15,7 @@ pub mod kernel;
 pub mod laser;
 pub mod late_time;
 pub mod lattice;
+pub mod lobe_jets;
 pub mod materials;
 pub mod neighbors;
 pub mod particles;

@@ -118,6 +118,53 @@ mod tests {
         }
     }
 
+    /// Jets in the rear view (image columns along +y, rows along +z): a
+    /// polarised shell that throws jets along ±E (18 m/s, ε = 0.7, E along
+    /// z; [`crate::physics::lobe_jets`]) has collapsed to a drop by 10 µs;
+    /// its silhouette is the drop's 2R0 wide and, with the jets, as tall as
+    /// the model's outermost jet pieces reach (within the blur and 3 px).
+    #[test]
+    fn the_rear_camera_sees_the_jets_along_e() {
+        let r0 = 24.5e-6;
+        let model = LateTimeModel::new(
+            LateTimeParams::tin(r0, 18.0, 0.0)
+                .with_transverse_contrast(0.7, std::f64::consts::FRAC_PI_2),
+        );
+        let d = 10e-6;
+        let cam = ShadowgraphCamera {
+            width: 768,
+            height: 768,
+            exposure_s: 1e-9,
+            ..ShadowgraphCamera::rear(d)
+        };
+        let px = cam.object_pixel_m();
+        let frame = render(&cam, &model).unwrap();
+        if let Ok(dir) = std::env::var("DROPLET_RIG_TEST_PNG") {
+            png::write_png(
+                &frame,
+                &std::path::Path::new(&dir).join("example-jets-rear.png"),
+            )
+            .unwrap();
+        }
+        let e = extents(&frame).unwrap();
+        assert!((e.horizontal_px - 2.0 * r0 / px).abs() < 3.0, "{e:?}");
+        let reach = model
+            .jets_at(d)
+            .iter()
+            .map(|f| f.position_m.z.abs() + f.radius_m)
+            .fold(0.0, f64::max);
+        assert!(reach > r0 + 20e-6);
+        assert!(
+            (e.vertical_px - 2.0 * reach / px).abs() < 3.0,
+            "{e:?} vs {}",
+            2.0 * reach / px
+        );
+        // Without the contrast: a round drop.
+        let round = LateTimeModel::new(LateTimeParams::tin(r0, 18.0, 0.0));
+        let e = extents(&render(&cam, &round).unwrap()).unwrap();
+        assert!((e.vertical_px - e.horizontal_px).abs() < 2.0, "{e:?}");
+    }
+
     /// The equatorial ring as the rear camera records it: after the shell's
     /// break-up the dark silhouette is the ring, 2(R + a) across, with R
     /// and a the model's ring radius and tube radius at that delay (the

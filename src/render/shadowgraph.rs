@@ -445,13 +445,14 @@ pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, R
             .max(0.0);
         let body = model.body_at(t);
         let offset = DVec3::NEG_Z * cam.fall_velocity_m_s * t;
-        let map = thickness_map(
-            &body,
-            &plane,
-            offset,
-            cam.numerical_aperture,
-            cam.absorption_length_m,
-        );
+        let (na, ell) = (cam.numerical_aperture, cam.absorption_length_m);
+        let mut map = thickness_map(&body, &plane, offset, na, ell);
+        // The jets from the lobes, if any, with the body.
+        let jets = model.jets_at(t);
+        if !jets.is_empty() {
+            let more = thickness_map(&LateTimeBody::Fragments(jets), &plane, offset, na, ell);
+            map.iter_mut().zip(more).for_each(|(m, j)| *m += j);
+        }
         for (o, m) in trans.iter_mut().zip(map) {
             *o += (-m / cam.absorption_length_m).exp() as f32 / cam.sub_frames as f32;
         }
