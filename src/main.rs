@@ -139,6 +139,11 @@ enum Command {
     /// PNG (the seed's Fig. 2): one shot per intensity, the late-time model
     /// at each delay.
     ContactSheet(cli::contact_sheet::ContactSheetArgs),
+    /// Shadowgraphs of the late-time (µs) model from given shell
+    /// velocities, without a shot: the side and rear cameras at each delay
+    /// (PNGs under OUT/camera/<view>/) and OUT/late_time.json with the
+    /// model's break-up, collapse, lobes and jets.
+    LateTime(cli::late_time::LateTimeArgs),
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
     /// against intensity); prints a table and writes validation.json,
@@ -226,6 +231,7 @@ fn run() -> Result<()> {
             cli::launch::run_one(name, rig.args(params.as_deref()))
         }
         Command::ContactSheet(a) => cli::contact_sheet::run(a),
+        Command::LateTime(a) => cli::late_time::run(a),
         Command::Record(a) => cli::bag::run_record(a),
         Command::Replay(a) => cli::bag::run_replay(a),
         Command::TwoTemp(a) => cli::two_temp::run_cmd(a),

@@ -432,3 +432,74 @@ fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
     let (wide, tall) = ((c1 - c0 + 1) as f64, (r1 - r0 + 1) as f64);
     assert!(wide > 1.05 * tall, "{wide} x {tall} px");
 }
+
+/// `late-time` renders the µs model from given shell velocities: an 18 m/s
+/// shell with contrast 0.7 and E along z throws two jets along ±z
+/// (late_time.json), and at 10 µs the rear camera's silhouette (the
+/// collapsed drop with its jets) is far taller than wide; a contrast or an
+/// angle out of range is refused by option name and range, writing nothing.
+#[test]
+fn late_time_renders_the_jets_of_given_shells() {
+    let dir = tmp("late_time_jets");
+    let o = bin()
+        .args([
+            "late-time",
+            "--front-transverse-m-s",
+            "18",
+            "--front-azimuthal-contrast",
+            "0.7",
+            "--e-field-angle-deg",
+            "90",
+            "--camera-delays-s",
+            "1e-5",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("late_time.json")).unwrap())
+            .unwrap();
+    let jets = j["late_time"]["jets"].as_array().unwrap();
+    assert_eq!(jets.len(), 2);
+    let zs: Vec<f64> = jets
+        .iter()
+        .map(|x| x["direction_yz"][1].as_f64().unwrap())
+        .collect();
+    assert!(zs.iter().all(|z| (z.abs() - 1.0).abs() < 1e-9), "{zs:?}");
+    assert!(zs[0] * zs[1] < 0.0);
+    let rear = j["images"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|i| i["camera"] == "rear")
+        .unwrap();
+    assert!(std::path::Path::new(rear["file"].as_str().unwrap()).exists());
+    let (w, h) = (
+        rear["silhouette_px"][0].as_f64().unwrap(),
+        rear["silhouette_px"][1].as_f64().unwrap(),
+    );
+    assert!(h > 1.5 * w, "{w} x {h} px");
+
+    let bad = dir.join("bad");
+    for (opt, value, want) in [
+        (
+            "--front-azimuthal-contrast",
+            "2",
+            "--front-azimuthal-contrast",
+        ),
+        ("--e-field-angle-deg", "180", "[0, 180) deg"),
+    ] {
+        let o = bin()
+            .args(["late-time", "--front-transverse-m-s", "18", opt, value])
+            .args(["--camera-delays-s", "1e-6", "--out"])
+            .arg(&bad)
+            .output()
+            .unwrap();
+        assert!(!o.status.success());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(want), "{err}");
+        assert!(!bad.exists());
+    }
+}

@@ -2,6 +2,7 @@
 pub mod bag;
 pub mod bench;
 pub mod contact_sheet;
+pub mod late_time;
 pub mod launch;
 pub mod shot;
 pub mod sim;

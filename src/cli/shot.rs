@@ -60,7 +60,7 @@ pub struct ShotArgs {
 }
 
 /// The side and rear shadowgraph cameras at `delay_s`, range-checked.
-fn shadowgraph_cameras(
+pub(crate) fn shadowgraph_cameras(
     delay_s: f64,
     bit_depth: u8,
 ) -> Result<[droplet_rig::render::ShadowgraphCamera; 2]> {
@@ -85,12 +85,24 @@ fn write_shadowgraphs(
     bit_depth: u8,
     out: &Path,
 ) -> Result<serde_json::Value> {
-    use droplet_rig::render::{analysis::extents, png::write_png, render};
     let model = droplet_rig::ros::convert::late_time_model(r);
+    write_model_shadowgraphs(&model, delays, bit_depth, out)
+}
+
+/// Render `model` at each delay with the side and rear cameras: PNGs under
+/// OUT/camera/<view>/, and the images' metadata with the model's
+/// late-time events (break-up, collapse, lobes, jets).
+pub(crate) fn write_model_shadowgraphs(
+    model: &droplet_rig::physics::late_time::LateTimeModel,
+    delays: &[f64],
+    bit_depth: u8,
+    out: &Path,
+) -> Result<serde_json::Value> {
+    use droplet_rig::render::{analysis::extents, png::write_png, render};
     let mut images = Vec::new();
     for &d in delays {
         for cam in shadowgraph_cameras(d, bit_depth)? {
-            let frame = render(&cam, &model)?;
+            let frame = render(&cam, model)?;
             let file = out
                 .join("camera")
                 .join(&cam.name)

@@ -1,0 +1,102 @@
+//! `droplet-rig late-time`: shadowgraphs of the late-time (µs) model from
+//! given shell velocities, without a shot (the same inputs as a
+//! `ShellVelocities` message to the cameras node).
+
+use anyhow::{Result, bail};
+use droplet_rig::ros::convert::{check_shells, late_time_from_shells};
+use droplet_rig::ros::msgs::ShellVelocities;
+
+/// Command-line options of `late-time`.
+#[derive(clap::Args)]
+pub struct LateTimeArgs {
+    /// Droplet diameter (m, 1e-6 to 1e-3).
+    #[arg(long, default_value_t = 49e-6)]
+    pub diameter_m: f64,
+    /// Front shell's transverse expansion velocity (m/s).
+    #[arg(long)]
+    pub front_transverse_m_s: f64,
+    /// Rear shell's longitudinal expansion velocity (m/s); below 5 m/s no
+    /// rear shell forms.
+    #[arg(long, default_value_t = 0.0)]
+    pub rear_longitudinal_m_s: f64,
+    /// Half-angle of the spalled rear cap (deg, 0–90); omitted: no spall,
+    /// the rear half is an ellipsoid.
+    #[arg(long)]
+    pub rear_cap_half_angle_deg: Option<f64>,
+    /// Mass fraction in the thick equatorial band that becomes a ring at
+    /// the break-up (0–1).
+    #[arg(long, default_value_t = 0.0)]
+    pub ring_mass_fraction: f64,
+    /// Contrast (v_E − v_perp)/(v_E + v_perp) of the front rim's speed
+    /// along and across the E field ([−1, 1]; 0 unless linearly polarised).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub front_azimuthal_contrast: f64,
+    /// E-field angle from +y towards +z (deg, [0, 180)).
+    #[arg(long, default_value_t = 0.0)]
+    pub e_field_angle_deg: f64,
+    /// Delays after the pulse (s, 0–100 µs), e.g. 2e-6,6e-6,1e-5.
+    #[arg(long, value_delimiter = ',', required = true)]
+    pub camera_delays_s: Vec<f64>,
+    /// Bits per shadowgraph pixel: 8 or 16.
+    #[arg(long, default_value_t = 8)]
+    pub camera_bit_depth: u8,
+    /// Output directory: OUT/camera/<view>/*.png and OUT/late_time.json.
+    #[arg(long, default_value = "recordings/late-time")]
+    pub out: std::path::PathBuf,
+}
+
+impl LateTimeArgs {
+    /// The `ShellVelocities` these options stand for, range-checked (the
+    /// error names the option and its range).
+    fn shells(&self) -> Result<ShellVelocities> {
+        if !(self.diameter_m >= 1e-6 && self.diameter_m <= 1e-3) {
+            bail!(
+                "--diameter-m must be in [1e-6, 1e-3] m (got {})",
+                self.diameter_m
+            );
+        }
+        let cap_deg = self.rear_cap_half_angle_deg.unwrap_or(0.0);
+        if !(0.0..=90.0).contains(&cap_deg) {
+            bail!("--rear-cap-half-angle-deg must be in [0, 90] deg (got {cap_deg})");
+        }
+        if !(0.0..180.0).contains(&self.e_field_angle_deg) {
+            bail!(
+                "--e-field-angle-deg must be in [0, 180) deg (got {})",
+                self.e_field_angle_deg
+            );
+        }
+        let sv = ShellVelocities {
+            front_transverse_m_s: self.front_transverse_m_s,
+            rear_longitudinal_m_s: self.rear_longitudinal_m_s,
+            spall: self.rear_cap_half_angle_deg.is_some(),
+            rear_cap_half_angle_rad: cap_deg.to_radians(),
+            ring_mass_fraction: self.ring_mass_fraction,
+            front_azimuthal_contrast: self.front_azimuthal_contrast,
+            e_field_angle_rad: self.e_field_angle_deg.to_radians(),
+            ..Default::default()
+        };
+        // The remaining fields are in m/s or unitless: name the option.
+        check_shells(&sv).map_err(|e| {
+            let field = e.split(' ').next().unwrap_or_default().replace('_', "-");
+            anyhow::anyhow!("--{field}: {e}")
+        })?;
+        Ok(sv)
+    }
+}
+
+/// Render the model at each delay, write late_time.json and print it.
+pub fn run(a: LateTimeArgs) -> Result<()> {
+    let sv = a.shells()?;
+    let model = late_time_from_shells(&sv, a.diameter_m);
+    std::fs::create_dir_all(&a.out)?;
+    let json = super::shot::write_model_shadowgraphs(
+        &model,
+        &a.camera_delays_s,
+        a.camera_bit_depth,
+        &a.out,
+    )?;
+    let text = serde_json::to_string_pretty(&json)?;
+    std::fs::write(a.out.join("late_time.json"), &text)?;
+    println!("{text}");
+    Ok(())
+}
