@@ -35,6 +35,9 @@ pub enum Fidelity {
     Standard,
     /// R/dx = 32 (~3.4e4 particles; several minutes).
     Fine,
+    /// R/dx = 48 (~1.2e5 particles; tens of minutes on 2 cores): for
+    /// convergence studies, not for the rig's shot rate.
+    Extra,
 }
 
 impl Fidelity {
@@ -44,6 +47,7 @@ impl Fidelity {
             Fidelity::Preview => 12.0,
             Fidelity::Standard => 20.0,
             Fidelity::Fine => 32.0,
+            Fidelity::Extra => 48.0,
         }
     }
 }
@@ -995,5 +999,28 @@ mod polarization_tests {
             },
         };
         assert_eq!(d.validate().unwrap_err().field, "absorption");
+    }
+}
+
+#[cfg(test)]
+mod fidelity_tests {
+    use super::*;
+    use clap::ValueEnum;
+
+    /// The levels are R/dx = 12, 20, 32 and 48 as documented, and the
+    /// names the CLI and a launch file use parse to them.
+    #[test]
+    fn fidelity_levels_refine_in_order_and_parse_by_name() {
+        let r: Vec<f64> = Fidelity::value_variants()
+            .iter()
+            .map(|f| f.particles_per_radius())
+            .collect();
+        assert_eq!(r, vec![12.0, 20.0, 32.0, 48.0]);
+        for (name, want) in [("fine", Fidelity::Fine), ("extra", Fidelity::Extra)] {
+            assert_eq!(Fidelity::from_str(name, false), Ok(want));
+            let yaml: Fidelity = serde_json::from_str(&format!("\"{name}\"")).unwrap();
+            assert_eq!(yaml, want);
+        }
+        assert!(Fidelity::from_str("ultra", false).is_err());
     }
 }

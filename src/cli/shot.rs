@@ -22,7 +22,8 @@ pub struct ShotArgs {
     /// Radius of the simulated (scaled) droplet (m).
     #[arg(long, default_value_t = 1e-6)]
     pub sim_radius_m: f64,
-    /// Resolution: preview (R/dx = 12), standard (20), fine (32).
+    /// Resolution: preview (R/dx = 12), standard (20), fine (32), extra
+    /// (48, for convergence studies).
     #[arg(long, value_enum, default_value = "standard")]
     pub fidelity: Fidelity,
     /// Run until t* = c0 t / R.

@@ -69,9 +69,11 @@
 //!
 //! - **Jets.** At that onset the crests' liquid leaves as two jets along
 //!   ±E (or ±E⊥ for ε < 0) if it outruns its own capillary retraction
-//!   ([`super::lobe_jets`]); the shell is round from then on and keeps the
-//!   rest of the volume. A crest that falls back at once leaves no jet and
-//!   the lobes stay lobes.
+//!   ([`super::lobe_jets`]); the shell is round from then on and its
+//!   fragments keep the rest of the volume (its wall thickness still counts
+//!   the jets' share, so that the break-up time does not depend on them).
+//!   A crest that falls back at once leaves no jet and the lobes stay
+//!   lobes.
 //!
 //! Not modelled: the seed's jets on the ring (1.5e13 W/cm²), cruciform
 //! (four-jet) patterns, the inner cavities of "acorn" shapes, the spall

@@ -9,7 +9,7 @@
 //!   loopback_only: true      # DDS on 127.0.0.1 only
 //!   clock: sim               # sim (as fast as possible, /clock) | wall (paced)
 //!   service_mapping: enhanced  # enhanced (Fast DDS) | cyclone (rmw_cyclonedds)
-//!   fidelity: preview        # preview | standard | fine
+//!   fidelity: preview        # preview | standard | fine | extra
 //!   end_t_star: 3.0          # each shot runs to t* = c0 t / R
 //!   heating_depth: 7.0e-8    # m, or computed (2T table) | computed_fresh (2T run)
 //!   queue_capacity: 8        # triggers that may wait
