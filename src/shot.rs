@@ -419,12 +419,13 @@ pub enum ShotError {
         message: String,
     },
     /// The solver stopped.
-    #[error("the solver stopped at t* = {t_star:.3}: {source}")]
+    #[error("the solver stopped at t* = {t_star:.3}: {diagnostic}")]
     Solver {
         /// Reduced time of the failure.
         t_star: f64,
-        /// The diagnostic.
-        source: SolverError,
+        /// The diagnostic (in the message, so not also an error source:
+        /// printed once).
+        diagnostic: SolverError,
     },
 }
 
@@ -682,7 +683,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
     let mut sim =
         Simulation::new(droplet.config, droplet.particles).map_err(|s| ShotError::Solver {
             t_star: 0.0,
-            source: s,
+            diagnostic: s,
         })?;
     let initial_peak_pressure_pa = sim.pressures().iter().cloned().fold(f64::MIN, f64::max);
     let e0 = sim.totals().energy;
@@ -705,7 +706,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
             sim.step(target - sim.time_s)
                 .map_err(|s| ShotError::Solver {
                     t_star: c0 * sim.time_s / r,
-                    source: s,
+                    diagnostic: s,
                 })?;
             if sim.steps % 10 == 0 {
                 let (m, e) = ablate(&mut sim, &mut initial, r);

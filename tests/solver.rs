@@ -238,10 +238,14 @@ fn negative_energy_names_the_particle() {
         SolverError::NegativeEnergy {
             step: 0,
             particle: 0,
+            position_m: [0.0; 3],
             value: -1.0
         }
     );
-    assert!(err.to_string().contains("particle 0"));
+    assert!(
+        err.to_string()
+            .contains("particle 0 at (0.0000e0, 0.0000e0, 0.0000e0) m")
+    );
 }
 
 #[test]

@@ -137,12 +137,17 @@ pub enum SolverError {
         value: f64,
     },
     /// e < 0 (beyond round-off).
-    #[error("step {step}: particle {particle} has negative specific internal energy {value} J/kg")]
+    #[error(
+        "step {step}: particle {particle} at ({:.4e}, {:.4e}, {:.4e}) m has negative specific internal energy {value} J/kg",
+        position_m[0], position_m[1], position_m[2]
+    )]
     NegativeEnergy {
         /// Step number.
         step: u64,
         /// Particle index.
         particle: usize,
+        /// Its position (m).
+        position_m: [f64; 3],
         /// e (J/kg).
         value: f64,
     },
@@ -723,6 +728,7 @@ impl Simulation {
             return Some(SolverError::NegativeEnergy {
                 step,
                 particle: i,
+                position_m: x.to_array(),
                 value: e,
             });
         }
