@@ -378,24 +378,24 @@ impl LateTimeModel {
         let volume = jet_volume(self.volume(), big_d);
         let (b, vb) = (self.transverse.radius(tn), self.transverse.velocity(tn));
         let (tip, u) = (b + d.abs(), vb + d.signum() * dd);
+        let jet = LobeJet::grow(
+            tn,
+            crest,
+            volume,
+            tip,
+            u,
+            |t| self.body_radius_across(t),
+            p.density_kg_m3,
+            p.surface_tension_n_m,
+            tn + JET_SPAN_S,
+        );
         // A crest that falls back at once is no jet: the lobes stay lobes.
-        [crest, -crest]
-            .into_iter()
-            .map(|dir| {
-                LobeJet::grow(
-                    tn,
-                    dir,
-                    volume,
-                    tip,
-                    u,
-                    |t| self.body_radius_across(t),
-                    p.density_kg_m3,
-                    p.surface_tension_n_m,
-                    tn + JET_SPAN_S,
-                )
-            })
-            .filter(|j| j.absorbed_s != Some(tn))
-            .collect()
+        if jet.absorbed_s == Some(tn) {
+            return Vec::new();
+        }
+        // The opposite crest is its mirror image through the axis.
+        let opposite = jet.mirrored();
+        vec![jet, opposite]
     }
 
     /// The body's radius across the laser axis and its rate at t: the

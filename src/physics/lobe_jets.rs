@@ -131,6 +131,15 @@ impl LobeJet {
         jet
     }
 
+    /// The same jet along the opposite direction (the other crest of an
+    /// ℓ = 2 lobe pair, which is its mirror image through the axis).
+    pub fn mirrored(&self) -> Self {
+        LobeJet {
+            direction: -self.direction,
+            ..self.clone()
+        }
+    }
+
     /// The Rayleigh–Plateau drops at `t` of the ligament from `rb` (moving
     /// at `vb`) to `tip` (its liquid at `u`).
     fn break_into_drops(&mut self, t: f64, rb: f64, vb: f64, tip: f64, u: f64) {
