@@ -436,8 +436,9 @@ fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
 /// `late-time` renders the µs model from given shell velocities: an 18 m/s
 /// shell with contrast 0.7 and E along z throws two jets along ±z
 /// (late_time.json), and at 10 µs the rear camera's silhouette (the
-/// collapsed drop with its jets) is far taller than wide; a contrast or an
-/// angle out of range is refused by option name and range, writing nothing.
+/// collapsed drop with its jets) is far taller than wide; a contrast, an
+/// angle, a cap, a ring fraction or a diameter out of range is refused by
+/// option name and range, writing nothing.
 #[test]
 fn late_time_renders_the_jets_of_given_shells() {
     let dir = tmp("late_time_jets");
@@ -490,6 +491,9 @@ fn late_time_renders_the_jets_of_given_shells() {
             "--front-azimuthal-contrast",
         ),
         ("--e-field-angle-deg", "180", "[0, 180) deg"),
+        ("--rear-cap-half-angle-deg", "95", "[0, 90] deg"),
+        ("--ring-mass-fraction", "1.5", "--ring-mass-fraction"),
+        ("--diameter-m", "0", "[1e-6, 1e-3] m"),
     ] {
         let o = bin()
             .args(["late-time", "--front-transverse-m-s", "18", opt, value])
