@@ -133,6 +133,7 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
                 shock_slope: eos.s,
                 loading_rate: 0.0,
                 release_impedance: particles.density[i] * eos.c0,
+                cavitated: particles.density[i] < eos.spinodal_density(),
             }
         })
         .collect();

@@ -10,7 +10,7 @@
 //! kept at δR (widened to 2 dx on the lattice), as the seed does.
 
 use crate::physics::diagnostics::{
-    self, AxialProfile, Cavitation, FrontAzimuthal, ShellVelocities, SliceMap, Spall,
+    self, AxialProfile, Cavitation, FrontAzimuthal, ShellProbe, ShellVelocities, SliceMap, Spall,
 };
 use crate::physics::droplet::{DropletSpec, Heating, Symmetry};
 use crate::physics::eos::{GruneisenModel, MieGruneisen};
@@ -492,6 +492,12 @@ pub struct ShotResult {
     pub ablated_mass_fraction: f64,
     /// Ablated total energy Σ m (e + v²/2) (J).
     pub ablated_energy_j: f64,
+    /// The heated skin of the lit hemisphere (initial x < 0, depth < δR)
+    /// still simulated at the end: its mass fraction of the droplet and its
+    /// mass-weighted mean radial speed. It spalls and flies off (the seed's
+    /// "skin layer ablation", which it neglects); the front shell
+    /// velocities are read under it ([`ShellProbe::in_front_rim`]).
+    pub lit_skin: LitSkin,
     /// Axial profiles at the profile times.
     pub profiles: Vec<AxialProfile>,
     /// Particle positions at the end, mirrored to the whole droplet and
@@ -612,6 +618,8 @@ pub struct ShotSnapshot<'a> {
     pub scale: f64,
     /// Quarter or full sphere.
     pub symmetry: Symmetry,
+    /// Where the shell velocities are read (R, dx and the δR used).
+    pub probe: ShellProbe,
     /// Total energy at the start (J).
     pub initial_energy_j: f64,
     /// Energy carried away by ablated particles so far (J).
@@ -680,6 +688,11 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
     let total_mass: f64 = droplet.particles.mass.iter().sum();
     let mut initial: Vec<DVec3> = droplet.particles.position.clone();
     let heating = droplet.heating;
+    let probe = ShellProbe {
+        radius_m: r,
+        spacing_m: dx,
+        skin_depth_m: heating.depth_m,
+    };
     let mut sim =
         Simulation::new(droplet.config, droplet.particles).map_err(|s| ShotError::Solver {
             t_star: 0.0,
@@ -726,6 +739,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
                     c0_m_s: c0,
                     scale: r_exp / r,
                     symmetry: spec.symmetry,
+                    probe,
                     initial_energy_j: e0,
                     ablated_energy_j: ablated_energy,
                 });
@@ -739,13 +753,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
             c0,
         ));
         slices.push(diagnostics::slice_map(&sim, r, 1.5 * dx, 20, c0));
-        history.push(diagnostics::shell_velocities(
-            &sim,
-            &initial,
-            r,
-            2.0 * dx,
-            c0,
-        ));
+        history.push(diagnostics::shell_velocities(&sim, &initial, &probe, c0));
     }
     let last = *history.last().expect("at least the end time");
     let converged = history.len() >= 2 && {
@@ -774,11 +782,12 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         front_transverse_m_s: last.front_transverse_m_s,
         rear_longitudinal_m_s: last.rear_longitudinal_m_s,
         velocities_converged: converged,
-        front_azimuthal: diagnostics::front_azimuthal(&sim, &initial, r, DVec3::Y),
+        front_azimuthal: diagnostics::front_azimuthal(&sim, &initial, &probe, DVec3::Y),
         shell_history: history,
         cavitation: diagnostics::cavitation(&sim, &initial, r),
         spall: diagnostics::spall(&sim, &initial, r),
         ablated_mass_fraction: ablated_mass / total_mass,
+        lit_skin: lit_skin(&sim, &initial, &probe, total_mass),
         ablated_energy_j: ablated_energy,
         profiles,
         final_state: turned_about_x(
@@ -789,6 +798,31 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         slices,
         energy_drift_rel: (e_end - e0).abs() / e0,
     })
+}
+
+/// Mass and speed of the lit skin (in [`ShotResult`]).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct LitSkin {
+    /// Of the droplet's initial mass.
+    pub mass_fraction: f64,
+    /// Mass-weighted mean radial speed (m/s; 0 when there is none).
+    pub mean_radial_speed_m_s: f64,
+}
+
+/// The particles of [`ShellProbe::in_lit_skin`] still simulated at the end.
+fn lit_skin(sim: &Simulation, initial: &[DVec3], probe: &ShellProbe, total_mass: f64) -> LitSkin {
+    let p = &sim.particles;
+    let (mut m, mut mv) = (0.0, 0.0);
+    for i in 0..p.len() {
+        if probe.in_lit_skin(initial[i]) {
+            m += p.mass[i];
+            mv += p.mass[i] * p.velocity[i].dot(p.position[i].normalize_or_zero());
+        }
+    }
+    LitSkin {
+        mass_fraction: m / total_mass,
+        mean_radial_speed_m_s: if m > 0.0 { mv / m } else { 0.0 },
+    }
 }
 
 /// Positions turned by `angle_rad` about the laser axis x (+y towards +z).

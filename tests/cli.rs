@@ -388,8 +388,9 @@ fn shot_refuses_bad_camera_and_viewer_options() {
 
 /// A rear-view contact sheet of one linearly polarised shot: one frame of
 /// the requested size (plus the label margins), and the elliptical
-/// section's silhouette is wider along E (+y, the rear view's columns)
-/// than across it.
+/// section's silhouette, whole inside the frame, is narrower along E (+y,
+/// the rear view's columns) than across it: the front rim expands slower
+/// in E's plane (README "Polarisation").
 #[test]
 fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
     let dir = tmp("contact_rear");
@@ -404,7 +405,7 @@ fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
             "--intensities-w-cm2",
             "7.3e13",
             "--delays-s",
-            "1e-6",
+            "5e-7",
             "--frame-px",
             "200",
             "--out",
@@ -429,8 +430,12 @@ fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
         }
     }
     assert!(c0 < c1 && r0 < r1, "a silhouette");
+    assert!(
+        c0 > 150 && c1 < 349 && r0 > 40 && r1 < 239,
+        "the silhouette is clipped: columns {c0}..{c1}, rows {r0}..{r1}"
+    );
     let (wide, tall) = ((c1 - c0 + 1) as f64, (r1 - r0 + 1) as f64);
-    assert!(wide > 1.05 * tall, "{wide} x {tall} px");
+    assert!(tall > 1.05 * wide, "{wide} x {tall} px");
 }
 
 /// `late-time` renders the µs model from given shell velocities: an 18 m/s

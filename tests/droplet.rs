@@ -83,3 +83,59 @@ fn scaled_droplets_give_coinciding_reduced_profiles() {
         );
     }
 }
+
+/// The default 7.3e13 W/cm² shot at preview resolution throws its heated
+/// skin off (it spalls where it passes the EOS spinodal): at t* = 4 the lit
+/// skin (depth < δR, here widened to 2 dx) flies outward at over three
+/// times the front shell's speed on mass average, while every particle of the
+/// front rim the shell velocity is read from (the two spacings under the
+/// skin) moves slower than 400 m/s.
+#[test]
+fn the_heated_skin_flies_off_and_the_front_rim_is_read_under_it() {
+    use droplet_rig::shot::{Fidelity, ShotObserver, ShotSnapshot, ShotSpec, run_shot};
+    struct End {
+        t_end: f64,
+        rim_max_m_s: f64,
+        rim_count: usize,
+    }
+    impl ShotObserver for End {
+        fn wants_snapshot(&mut self, t_star: f64) -> bool {
+            t_star >= self.t_end - 1e-9
+        }
+        fn snapshot(&mut self, s: &ShotSnapshot) {
+            let p = &s.sim.particles;
+            for i in 0..p.len() {
+                if s.probe.in_front_rim(s.initial[i]) {
+                    let (x, v) = (p.position[i], p.velocity[i]);
+                    let rp = (x.y * x.y + x.z * x.z).sqrt();
+                    self.rim_max_m_s = self.rim_max_m_s.max((v.y * x.y + v.z * x.z) / rp);
+                    self.rim_count += 1;
+                }
+            }
+        }
+    }
+    let spec = ShotSpec {
+        fidelity: Fidelity::Preview,
+        end_t_star: 4.0,
+        profile_t_star: vec![],
+        ..ShotSpec::default()
+    };
+    let mut end = End {
+        t_end: 4.0,
+        rim_max_m_s: 0.0,
+        rim_count: 0,
+    };
+    let r = run_shot(&spec, &mut end).unwrap();
+    let skin = r.lit_skin;
+    assert!(
+        skin.mass_fraction > 0.02 && skin.mean_radial_speed_m_s > 3.0 * r.front_transverse_m_s,
+        "lit skin {skin:?}, front shell {} m/s",
+        r.front_transverse_m_s
+    );
+    assert!(end.rim_count > 20, "{} rim particles", end.rim_count);
+    assert!(
+        end.rim_max_m_s < 400.0,
+        "fastest front-rim particle {} m/s",
+        end.rim_max_m_s
+    );
+}

@@ -38,6 +38,11 @@ fn stretched_slab(rate: f64, t_f: f64) -> Simulation {
             0,
         );
     }
+    fracturing_1d(eos, p)
+}
+
+/// A 1D simulation of `p` in `eos` with fracture on and no time-step floor.
+fn fracturing_1d(eos: MieGruneisen, p: Particles) -> Simulation {
     let config = SolverConfig {
         fracture: Some(TensileStrength::default()),
         dt_floor_s: 0.0,
@@ -111,6 +116,48 @@ fn broken_pairs_carry_no_tension() {
         "intact centre {centre_p:e} Pa vs -3 sigma"
     );
     let _ = Material::MieGruneisen(tin).state(tin.rho0, 0.0);
+}
+
+/// A 1D tin slab at rest at density `rho`, in uniform tension `p_pa`
+/// (same-formula tension branch, fracture on), 200 particles 10 nm apart.
+fn slab_in_tension(rho: f64, p_pa: f64) -> Simulation {
+    let eos = MieGruneisen::tin();
+    let e = eos.specific_energy(rho, p_pa);
+    let dx = 10e-9;
+    let mut p = Particles::default();
+    for k in 0..200 {
+        let x = DVec3::new((k as f64 - 99.5) * dx, 0.0, 0.0);
+        p.push(x, DVec3::ZERO, rho, e, rho * dx, 1.2 * dx, 0);
+    }
+    fracturing_1d(eos, p)
+}
+
+/// Past the spinodal (ρ < ρ_sp = ρ0 s/(1 + s) = 4039 kg/m³) a liquid holds
+/// no tension: a slab at 0.5 ρ0 pulling at −0.05 GPa breaks nearly every
+/// pair in its first step, while the same tension at 0.95 ρ0, below the
+/// quasi-static strength σ0 = 0.12 GPa, holds for 20 steps.
+#[test]
+fn a_liquid_past_the_spinodal_holds_no_tension() {
+    let tin = MieGruneisen::tin();
+    let p = -0.05e9;
+    assert!(p > -TensileStrength::default().at(0.0));
+    let mut cavitated = slab_in_tension(0.5 * tin.rho0, p);
+    cavitated.step(1.0).unwrap();
+    let pairs = cavitated.pair_count() / 2;
+    assert!(
+        cavitated.broken_pairs() as f64 >= 0.9 * pairs as f64,
+        "past the spinodal: {} of {pairs} pairs broken",
+        cavitated.broken_pairs()
+    );
+    let mut intact = slab_in_tension(0.95 * tin.rho0, p);
+    for _ in 0..20 {
+        intact.step(1.0).unwrap();
+    }
+    assert_eq!(
+        intact.broken_pairs(),
+        0,
+        "above the spinodal the slab holds"
+    );
 }
 
 /// Removing particles (ablation) keeps the broken-pair records of the rest

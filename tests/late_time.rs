@@ -64,14 +64,15 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
 }
 
 /// A linearly polarised preview shot at 7.3e13 W/cm²: the front rim
-/// expands faster in the plane of the E field (Fresnel p absorption),
-/// while the seed's cos θ and circular light leave it round. E along z is
-/// the E-along-y shot turned by 90° about the laser axis (end state
-/// included). The contrast and the angle reach the rig's `ShellVelocities`
-/// and the cameras' late-time model: the rear view's silhouette is wider
-/// along E.
+/// expands slower in the plane of the E field, where Fresnel p absorption
+/// heats its skin most and the skin's recoil pushes it in (the thrown-off
+/// skin itself is not counted), while the seed's cos θ and circular light
+/// leave it round. E along z is the E-along-y shot turned by 90° about the
+/// laser axis (end state included). The contrast and the angle reach the
+/// rig's `ShellVelocities` and the cameras' late-time model: the rear
+/// view's silhouette is narrower along E.
 #[test]
-fn linear_polarisation_makes_the_front_rim_elliptical_along_e() {
+fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
     use droplet_rig::render::analysis::extents;
     use droplet_rig::render::{ShadowgraphCamera, render};
     use droplet_rig::ros::convert::shells_msg;
@@ -98,7 +99,7 @@ fn linear_polarisation_makes_the_front_rim_elliptical_along_e() {
     });
     let (cy, cz) = (e_y.front_azimuthal.contrast, e_z.front_azimuthal.contrast);
     assert!(
-        cy > 0.05,
+        cy < -0.05,
         "E along y: contrast {cy} ({:?})",
         e_y.front_azimuthal
     );
@@ -119,20 +120,24 @@ fn linear_polarisation_makes_the_front_rim_elliptical_along_e() {
         let cam = ShadowgraphCamera {
             width: 512,
             height: 512,
-            ..ShadowgraphCamera::rear(1e-6)
+            ..ShadowgraphCamera::rear(5e-7)
         };
         let e = extents(&render(&cam, &m).unwrap()).unwrap();
+        // Whole inside the 256 µm field (0.5 µm per pixel).
+        assert!(e.horizontal_px < 500.0 && e.vertical_px < 500.0, "{e:?}");
         e.horizontal_px / e.vertical_px // columns along +y, rows along +z
     };
     let (ay, az) = (aspect(&e_y), aspect(&e_z));
-    assert!(ay > 1.05 && az < 1.0 / 1.05, "aspect E∥y {ay}, E∥z {az}");
+    assert!(ay < 1.0 / 1.05 && az > 1.05, "aspect E∥y {ay}, E∥z {az}");
 }
 
 /// The seed's rear-shell trend at the finest fidelity the suite affords
 /// (R/dx = 32, about 1 + 2 minutes here): at 3e13 W/cm² the rear still
-/// spalls and runs ahead of the front (rear 58, front 18 m/s when this was
-/// written), and its late-time rear half has left the elongated ellipsoid
-/// (κ < 0.5 at 2 µs; 1 at 7.3e13); at 1.5e13 nothing spalls and the model
+/// spalls and runs ahead of the front, as the seed measures at every
+/// intensity, and its late-time rear half has left the elongated
+/// ellipsoid (κ < 0.85 at 2 µs; 1 at 7.3e13; README "Shadowgraphs" gives
+/// the figures and how they moved when the hot skin stopped holding
+/// tension past the spinodal); at 1.5e13 nothing spalls and the model
 /// has no rear shell. The seed's rear shell shrinks at 1.5e13 and is gone
 /// at 1.1e13; at R/dx = 12–20 it is gone already at 3e13 (README
 /// "Shadowgraphs").
@@ -153,8 +158,7 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
     let mid = fine(3e13);
     assert!(mid.spall.detected, "3e13: spall");
     assert!(
-        mid.rear_longitudinal_m_s > 2.0 * mid.front_transverse_m_s
-            && mid.front_transverse_m_s > 5.0,
+        mid.rear_longitudinal_m_s > mid.front_transverse_m_s && mid.front_transverse_m_s > 5.0,
         "3e13: front {} rear {} m/s",
         mid.front_transverse_m_s,
         mid.rear_longitudinal_m_s
@@ -166,7 +170,11 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
             rear_m, rear_shape, ..
         } => {
             assert!(rear_m > 1.1 * r0, "3e13: rear semi-axis {rear_m}");
-            assert!(rear_shape < 0.5, "3e13: rear shape κ {rear_shape}");
+            eprintln!(
+                "3e13: front {} rear {} m/s, cap {:?} rad, rear semi-axis {rear_m} m, κ {rear_shape}",
+                mid.front_transverse_m_s, mid.rear_longitudinal_m_s, mid.spall.cap_half_angle_rad
+            );
+            assert!(rear_shape < 0.85, "3e13: rear shape κ {rear_shape}");
         }
         other => panic!("3e13: not a shell at 2 us: {other:?}"),
     }

@@ -166,18 +166,20 @@ pub struct ShellVelocities {
     /// t* = c0 t / R.
     pub t_star: f64,
     /// Transverse expansion velocity of the front shell (m/s): mean outward
-    /// v⊥ of the front rim, initial polar angle 60–90° from the front pole
-    /// and initial radius > 0.8 R.
+    /// v⊥ of the front rim ([`ShellProbe::in_front_rim`]: initial polar
+    /// angle 60–90° from the front pole, the two lattice spacings under the
+    /// heated skin).
     pub front_transverse_m_s: f64,
     /// Longitudinal expansion velocity of the rear shell (m/s): mean v_x of
-    /// the rear surface, the outer layer (initial x within `layer_m` of the
-    /// outermost initial x, r⊥ < 0.3 R) that spallation carries away.
+    /// the rear surface, the outer layer (initial x within two lattice
+    /// spacings of the outermost initial x, r⊥ < 0.3 R) that spallation
+    /// carries away.
     pub rear_longitudinal_m_s: f64,
 }
 
 /// The front rim's transverse expansion by azimuth about the laser axis:
-/// the [`ShellVelocities::front_transverse_m_s`] selection (initial polar
-/// angle 60–90° from the front pole, initial radius > 0.8 R) split by the
+/// the [`ShellVelocities::front_transverse_m_s`] selection
+/// ([`ShellProbe::in_front_rim`]) split by the
 /// initial azimuth φ from a direction `e` across the axis (the E field of a
 /// linearly polarised pulse, [`super::heating::AngularAbsorption`]).
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -191,17 +193,18 @@ pub struct FrontAzimuthal {
     pub contrast: f64,
 }
 
-/// [`FrontAzimuthal`] for the unit direction `e` (across the laser axis).
+/// [`FrontAzimuthal`] for the unit direction `e` (across the laser axis),
+/// over the rim of [`ShellProbe::in_front_rim`].
 pub fn front_azimuthal(
     sim: &Simulation,
     initial: &[DVec3],
-    radius_m: f64,
+    probe: &ShellProbe,
     e: DVec3,
 ) -> FrontAzimuthal {
     let (mut along, mut across) = ((0.0, 0usize), (0.0, 0usize));
     for (i, x0) in initial.iter().enumerate() {
         let t0 = DVec3::new(0.0, x0.y, x0.z);
-        let Some(v) = front_rim_speed(sim, x0, i, radius_m).filter(|_| t0.length() > 0.0) else {
+        let Some(v) = front_rim_speed(sim, x0, i, probe).filter(|_| t0.length() > 0.0) else {
             continue;
         };
         let c2 = t0.normalize().dot(e).powi(2);
@@ -229,11 +232,15 @@ pub fn front_azimuthal(
 }
 
 /// The outward transverse speed v⊥ (m/s) of particle `i` if it belongs
-/// to the front rim: initial polar angle 60–90° from the front pole
-/// (`initial_m`, its initial position) and initial radius > 0.8 R.
-fn front_rim_speed(sim: &Simulation, initial_m: &DVec3, i: usize, radius_m: f64) -> Option<f64> {
-    let r0 = initial_m.length();
-    if !(r0 > 0.8 * radius_m && (0.0..=0.5).contains(&(-initial_m.x / r0))) {
+/// to the front rim ([`ShellProbe::in_front_rim`] of `initial_m`, its
+/// initial position).
+fn front_rim_speed(
+    sim: &Simulation,
+    initial_m: &DVec3,
+    i: usize,
+    probe: &ShellProbe,
+) -> Option<f64> {
+    if !probe.in_front_rim(*initial_m) {
         return None;
     }
     let (x, v) = (sim.particles.position[i], sim.particles.velocity[i]);
@@ -316,23 +323,58 @@ pub fn spall(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Spall {
     }
 }
 
-/// Shell velocities; `initial` are the initial positions, `layer_m` the
-/// thickness of the rear-surface layer (two lattice spacings in `shot`).
+/// Where the shell velocities are read, by initial position: the droplet's
+/// radius, its lattice spacing and the depth of the heated skin δR.
+#[derive(Clone, Copy, Debug)]
+pub struct ShellProbe {
+    /// Simulated radius R (m).
+    pub radius_m: f64,
+    /// Lattice spacing dx (m).
+    pub spacing_m: f64,
+    /// Heating depth δR actually used (m).
+    pub skin_depth_m: f64,
+}
+
+impl ShellProbe {
+    /// Whether a particle starting at `x0` belongs to the front rim: initial
+    /// polar angle 60–90° from the front pole, initial radius in
+    /// (R − δR − 2dx, R − δR], the two spacings of liquid under the heated
+    /// skin. The skin itself spalls and flies off as a continuous fan at up
+    /// to a few km/s (README "Droplet scene", items 6–7), which the seed
+    /// leaves out ("we neglect the ablated particles") and a shadowgraph
+    /// does not show as the shell's edge.
+    pub fn in_front_rim(&self, x0: DVec3) -> bool {
+        let r0 = x0.length();
+        let outer = self.radius_m - self.skin_depth_m;
+        r0 > outer - 2.0 * self.spacing_m && r0 <= outer && (0.0..=0.5).contains(&(-x0.x / r0))
+    }
+
+    /// Whether `x0` lies in the heated skin of the lit hemisphere: x < 0,
+    /// initial radius > R − δR.
+    pub fn in_lit_skin(&self, x0: DVec3) -> bool {
+        x0.x < 0.0 && x0.length() > self.radius_m - self.skin_depth_m
+    }
+}
+
+/// Shell velocities; `initial` are the initial positions. The rear-surface
+/// layer is two spacings thick; the front rim is
+/// [`ShellProbe::in_front_rim`].
 pub fn shell_velocities(
     sim: &Simulation,
     initial: &[DVec3],
-    radius_m: f64,
-    layer_m: f64,
+    probe: &ShellProbe,
     c0: f64,
 ) -> ShellVelocities {
     let p = &sim.particles;
+    let radius_m = probe.radius_m;
+    let layer_m = 2.0 * probe.spacing_m;
     let mean = |sel: &dyn Fn(usize) -> Option<f64>| {
         let (s, n) = (0..initial.len())
             .filter_map(sel)
             .fold((0.0, 0usize), |a, v| (a.0 + v, a.1 + 1));
         if n > 0 { s / n as f64 } else { 0.0 }
     };
-    let front = mean(&|i| front_rim_speed(sim, &initial[i], i, radius_m));
+    let front = mean(&|i| front_rim_speed(sim, &initial[i], i, probe));
     let near_axis = |x0: DVec3| (x0.y * x0.y + x0.z * x0.z).sqrt() < 0.3 * radius_m;
     let outer = initial
         .iter()

@@ -48,9 +48,11 @@
 //!   breaks by Rayleigh–Plateau later ([`super::equatorial_ring`]).
 //!
 //! - **Polarisation: an elliptical cross-section.** A linearly polarised
-//!   pulse drives the front rim faster in the plane of its E field than
-//!   across it (Fresnel p/s absorption, [`super::heating::AngularAbsorption`];
-//!   the SPH measures the contrast ε = (v_E − v_⊥)/(v_E + v_⊥),
+//!   pulse drives the front rim at different speeds in the plane of its E
+//!   field and across it (Fresnel p/s absorption,
+//!   [`super::heating::AngularAbsorption`]; the SPH gives the rim slower in
+//!   E's plane, where the skin's recoil is strongest: ε < 0). The SPH
+//!   measures the contrast ε = (v_E − v_⊥)/(v_E + v_⊥),
 //!   [`super::diagnostics::FrontAzimuthal`]). The lobes are the ℓ = 2 shape
 //!   mode Y = sin²θ cos 2φ (φ from E) of the membrane, started with
 //!   δ̇ = ε v̄ at the equator and no flow along the shell, and integrated on
@@ -63,9 +65,10 @@
 //!   The shell keeps the axially symmetric area and thickness (the change
 //!   is of order η²); the fragments carry r(φ) and its rate; the ring stays
 //!   circular. When the lobes hold half again the mean mass per solid angle
-//!   ([`LateTimeModel::lobe_nonlinear_s`]) the linear model ends; the lobes
-//!   along E are the m = 2 mode that Grigoryev et al. 2022
-//!   (arXiv:2204.05144) see grow into cruciform jets.
+//!   ([`LateTimeModel::lobe_nonlinear_s`]) the linear model ends; the
+//!   lobes are the m = 2 mode that Grigoryev et al. 2022
+//!   (arXiv:2204.05144) see grow into cruciform jets (the fast frontal ones
+//!   across E).
 //!
 //! - **Jets.** At that onset the crests' liquid leaves as two jets along
 //!   ±E (or ±E⊥ for ε < 0) if it outruns its own capillary retraction

@@ -69,6 +69,9 @@ pub struct PairParticle {
     /// 0 for a gas): near the spinodal c → 0, and ρc would turn a tension P
     /// into an unbounded release velocity P/(ρc).
     pub release_impedance: f64,
+    /// Expanded past its material's spinodal (ρ < ρ_sp): it holds no
+    /// tension, so a pair with it breaks as soon as P* < 0.
+    pub cavitated: bool,
 }
 
 /// Local particles followed by ghosts, as the pair loop reads them.
@@ -499,9 +502,15 @@ impl PairLoop {
         }
         let c = riemann::solve(&left, &right, self.impedance);
         let w = uj - ui;
+        // A pair breaks at P* ≤ −σ(ε̇_ij), or at any tension once either
+        // particle is past the spinodal (PHYSICS.md §2: "treat as failed"):
+        // the hot skin layer expands past ρ_sp while its strain rate keeps σ
+        // near the cap, and the same-formula branch would let it pull at
+        // −3 GPa at a tenth of ρ0.
         let breaks_now = !was_broken
             && self.fracture.as_ref().is_some_and(|s| {
                 c.pressure <= -s.at(pair_strain_rate(pi.loading_rate, pj.loading_rate))
+                    || (c.pressure < 0.0 && (pi.cavitated || pj.cavitated))
             });
         if breaks_now && let Some(b) = broken {
             b.store(true, Ordering::Relaxed);
@@ -668,6 +677,7 @@ mod tests {
                         shock_slope: 1.4,
                         loading_rate: 0.0,
                         release_impedance: 1.0,
+                        cavitated: false,
                     });
                 }
             }

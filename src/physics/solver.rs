@@ -328,10 +328,33 @@ pub struct Simulation {
     pub eos_guard_hits: u64,
     config: SolverConfig,
     pair_loop: PairLoop,
-    slopes: Vec<f64>,
-    /// Reference sound speed of each material for crack-face release (m/s).
-    release_speeds: Vec<f64>,
+    /// Per-material constants the pair loop reads, by material index.
+    constants: Vec<MaterialConstants>,
     scratch: Scratch,
+}
+
+/// What the pair loop needs of a material besides its EOS.
+#[derive(Clone, Copy, Debug)]
+struct MaterialConstants {
+    /// Us–up slope s.
+    shock_slope: f64,
+    /// Reference sound speed for crack-face release (m/s).
+    release_speed: f64,
+    /// Density below which it holds no tension (kg/m³).
+    spinodal_density: f64,
+}
+
+impl MaterialConstants {
+    fn of(m: &Material) -> Self {
+        MaterialConstants {
+            shock_slope: m.shock_slope(),
+            release_speed: match m {
+                Material::MieGruneisen(mg) => mg.c0,
+                Material::IdealGas(_) => 0.0,
+            },
+            spinodal_density: m.spinodal_density(),
+        }
+    }
 }
 
 /// Mass, momentum and total energy of the local particles.
@@ -403,15 +426,7 @@ impl Simulation {
             strong_compression_fallback: config.strong_compression_fallback,
             fracture: config.fracture.clone(),
         };
-        let slopes = config.materials.iter().map(|m| m.shock_slope()).collect();
-        let release_speeds = config
-            .materials
-            .iter()
-            .map(|m| match m {
-                Material::MieGruneisen(mg) => mg.c0,
-                Material::IdealGas(_) => 0.0,
-            })
-            .collect();
+        let constants = config.materials.iter().map(MaterialConstants::of).collect();
         let mut sim = Simulation {
             particles,
             time_s: 0.0,
@@ -419,15 +434,14 @@ impl Simulation {
             eos_guard_hits: 0,
             config,
             pair_loop,
-            slopes,
-            release_speeds,
+            constants,
             scratch: Scratch::default(),
         };
         sim.check_state()?;
         let ev = evaluate(
             &sim.config,
             &sim.pair_loop,
-            (&sim.slopes, &sim.release_speeds),
+            &sim.constants,
             &StateView::of(&sim.particles),
             &mut sim.scratch,
         );
@@ -625,7 +639,7 @@ impl Simulation {
         let ev = evaluate(
             &self.config,
             &self.pair_loop,
-            (&self.slopes, &self.release_speeds),
+            &self.constants,
             &StateView::of(&predicted),
             &mut self.scratch,
         );
@@ -790,7 +804,7 @@ struct Evaluation {
 fn evaluate(
     cfg: &SolverConfig,
     pair_loop: &PairLoop,
-    (slopes, release_speeds): (&[f64], &[f64]),
+    constants: &[MaterialConstants],
     s: &StateView,
     scratch: &mut Scratch,
 ) -> Evaluation {
@@ -809,7 +823,7 @@ fn evaluate(
             density: s.density[i],
             mass: s.mass[i],
             smoothing_length: s.smoothing_length[i],
-            shock_slope: slopes[s.material[i] as usize],
+            shock_slope: constants[s.material[i] as usize].shock_slope,
             loading_rate: s.loading_rate[i],
             ..Default::default()
         })
@@ -847,8 +861,9 @@ fn evaluate(
             let st = cfg.materials[s.material[i] as usize].state(r.density, s.energy[i]);
             r.pressure = st.pressure;
             r.sound_speed = st.sound_speed;
-            r.release_impedance =
-                r.density * st.sound_speed.max(release_speeds[s.material[i] as usize]);
+            let k = &constants[s.material[i] as usize];
+            r.release_impedance = r.density * st.sound_speed.max(k.release_speed);
+            r.cavitated = r.density < k.spinodal_density;
             st.guarded as u64
         })
         .sum();

@@ -392,7 +392,7 @@ impl RerunSink {
             20,
             s.c0_m_s,
         ));
-        let v = diagnostics::shell_velocities(s.sim, s.initial, r, 2.0 * s.spacing_m, s.c0_m_s);
+        let v = diagnostics::shell_velocities(s.sim, s.initial, &s.probe, s.c0_m_s);
         self.log_shells(v.front_transverse_m_s, v.rear_longitudinal_m_s);
         let e = s.sim.totals().energy + s.ablated_energy_j;
         self.log(

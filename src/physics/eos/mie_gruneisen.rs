@@ -82,6 +82,19 @@ impl MieGruneisen {
     pub fn minimum_specific_energy(&self) -> f64 {
         -self.specific_heat * self.reference_temperature_k
     }
+
+    /// Density of the reference curve's spinodal (kg/m³), below which the
+    /// liquid cannot carry tension (PHYSICS.md §2, option A: "below it,
+    /// dP/dρ < 0; … treat as failed"). The same-formula branch
+    /// P_r = ρ0c0²η/(1 − sη)² has its minimum at η = −1/s, i.e.
+    /// ρ_sp = ρ0 s/(1 + s) (4039 kg/m³ for tin); the linear branch never
+    /// softens and has none (0).
+    pub fn spinodal_density(&self) -> f64 {
+        match self.tension_branch {
+            TensionBranch::SameFormula => self.rho0 * self.s / (1.0 + self.s),
+            TensionBranch::Linear => 0.0,
+        }
+    }
 }
 
 impl MieGruneisen {
@@ -191,6 +204,27 @@ mod tests {
             let got = eos.state(rho, e).sound_speed;
             assert!((got - c).abs() < 0.1, "rho={rho} e={e}: c={got}, table {c}");
         }
+    }
+
+    /// The spinodal density is where the same-formula reference pressure
+    /// is lowest (a scan of P_r over ρ), 4039 kg/m³ for tin (PHYSICS.md §2);
+    /// the linear branch has none.
+    #[test]
+    fn spinodal_density_is_the_minimum_of_the_reference_pressure() {
+        let eos = MieGruneisen::tin();
+        let (rho_min, _) = (2000..6824)
+            .map(|k| {
+                let rho = k as f64;
+                (rho, eos.reference_curve(rho).0)
+            })
+            .fold((0.0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+        assert!((eos.spinodal_density() - rho_min).abs() <= 1.0, "{rho_min}");
+        assert!((eos.spinodal_density() - 4039.0).abs() < 1.0);
+        let linear = MieGruneisen {
+            tension_branch: TensionBranch::Linear,
+            ..eos
+        };
+        assert_eq!(linear.spinodal_density(), 0.0);
     }
 
     #[test]

@@ -53,6 +53,18 @@ pub enum Material {
     MieGruneisen(MieGruneisen),
 }
 
+impl Material {
+    /// Density below which the material holds no tension (kg/m³): the
+    /// Mie–Grüneisen spinodal ([`MieGruneisen::spinodal_density`]); 0 for a
+    /// gas, which never pulls.
+    pub fn spinodal_density(&self) -> f64 {
+        match self {
+            Material::IdealGas(_) => 0.0,
+            Material::MieGruneisen(m) => m.spinodal_density(),
+        }
+    }
+}
+
 impl EquationOfState for Material {
     #[inline]
     fn state(&self, rho: f64, e: f64) -> EosState {
