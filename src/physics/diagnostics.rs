@@ -340,7 +340,7 @@ impl ShellProbe {
     /// polar angle 60–90° from the front pole, initial radius in
     /// (R − δR − 2dx, R − δR], the two spacings of liquid under the heated
     /// skin. The skin itself spalls and flies off as a continuous fan at up
-    /// to a few km/s (README "Droplet scene", items 6–7), which the seed
+    /// to a few km/s (README "Virtual shot", items 6–7), which the seed
     /// leaves out ("we neglect the ablated particles") and a shadowgraph
     /// does not show as the shell's edge.
     pub fn in_front_rim(&self, x0: DVec3) -> bool {
