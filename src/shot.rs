@@ -813,11 +813,13 @@ pub struct LitSkin {
 fn lit_skin(sim: &Simulation, initial: &[DVec3], probe: &ShellProbe, total_mass: f64) -> LitSkin {
     let p = &sim.particles;
     let (mut m, mut mv) = (0.0, 0.0);
-    for i in 0..p.len() {
-        if probe.in_lit_skin(initial[i]) {
-            m += p.mass[i];
-            mv += p.mass[i] * p.velocity[i].dot(p.position[i].normalize_or_zero());
-        }
+    let particles = p.position.iter().zip(&p.velocity).zip(&p.mass);
+    for ((x, v), mass) in particles
+        .zip(initial)
+        .filter_map(|(q, x0)| probe.in_lit_skin(*x0).then_some(q))
+    {
+        m += mass;
+        mv += mass * v.dot(x.normalize_or_zero());
     }
     LitSkin {
         mass_fraction: m / total_mass,
