@@ -10,7 +10,8 @@
 //! kept at δR (widened to 2 dx on the lattice), as the seed does.
 
 use crate::physics::diagnostics::{
-    self, AxialProfile, Cavitation, FrontAzimuthal, ShellProbe, ShellVelocities, SliceMap, Spall,
+    self, AxialProfile, Cavitation, FrontAzimuthal, LitSkin, ShellProbe, ShellVelocities, SliceMap,
+    Spall,
 };
 use crate::physics::droplet::{DropletSpec, Heating, Symmetry};
 use crate::physics::eos::{GruneisenModel, MieGruneisen};
@@ -787,7 +788,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         cavitation: diagnostics::cavitation(&sim, &initial, r),
         spall: diagnostics::spall(&sim, &initial, r),
         ablated_mass_fraction: ablated_mass / total_mass,
-        lit_skin: lit_skin(&sim, &initial, &probe, total_mass),
+        lit_skin: diagnostics::lit_skin(&sim, &initial, &probe, total_mass),
         ablated_energy_j: ablated_energy,
         profiles,
         final_state: turned_about_x(
@@ -798,33 +799,6 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         slices,
         energy_drift_rel: (e_end - e0).abs() / e0,
     })
-}
-
-/// Mass and speed of the lit skin (in [`ShotResult`]).
-#[derive(Clone, Copy, Debug, Serialize)]
-pub struct LitSkin {
-    /// Of the droplet's initial mass.
-    pub mass_fraction: f64,
-    /// Mass-weighted mean radial speed (m/s; 0 when there is none).
-    pub mean_radial_speed_m_s: f64,
-}
-
-/// The particles of [`ShellProbe::in_lit_skin`] still simulated at the end.
-fn lit_skin(sim: &Simulation, initial: &[DVec3], probe: &ShellProbe, total_mass: f64) -> LitSkin {
-    let p = &sim.particles;
-    let (mut m, mut mv) = (0.0, 0.0);
-    let particles = p.position.iter().zip(&p.velocity).zip(&p.mass);
-    for ((x, v), mass) in particles
-        .zip(initial)
-        .filter_map(|(q, x0)| probe.in_lit_skin(*x0).then_some(q))
-    {
-        m += mass;
-        mv += mass * v.dot(x.normalize_or_zero());
-    }
-    LitSkin {
-        mass_fraction: m / total_mass,
-        mean_radial_speed_m_s: if m > 0.0 { mv / m } else { 0.0 },
-    }
 }
 
 /// Positions turned by `angle_rad` about the laser axis x (+y towards +z).

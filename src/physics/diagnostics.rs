@@ -391,3 +391,35 @@ pub fn shell_velocities(
         rear_longitudinal_m_s: rear,
     }
 }
+
+/// Mass and speed of the lit skin (in `shot::ShotResult`).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct LitSkin {
+    /// Of the droplet's initial mass.
+    pub mass_fraction: f64,
+    /// Mass-weighted mean radial speed (m/s; 0 when there is none).
+    pub mean_radial_speed_m_s: f64,
+}
+
+/// The particles of [`ShellProbe::in_lit_skin`] still simulated at the end.
+pub fn lit_skin(
+    sim: &Simulation,
+    initial: &[DVec3],
+    probe: &ShellProbe,
+    total_mass: f64,
+) -> LitSkin {
+    let p = &sim.particles;
+    let (mut m, mut mv) = (0.0, 0.0);
+    let particles = p.position.iter().zip(&p.velocity).zip(&p.mass);
+    for ((x, v), mass) in particles
+        .zip(initial)
+        .filter_map(|(q, x0)| probe.in_lit_skin(*x0).then_some(q))
+    {
+        m += mass;
+        mv += mass * v.dot(x.normalize_or_zero());
+    }
+    LitSkin {
+        mass_fraction: m / total_mass,
+        mean_radial_speed_m_s: if m > 0.0 { mv / m } else { 0.0 },
+    }
+}
