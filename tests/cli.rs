@@ -1,5 +1,7 @@
 //! The `droplet-rig` binary: `sim` outputs, scene validation errors, help.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -208,7 +210,7 @@ fn verify_prints_the_table_for_a_case() {
 
 #[test]
 fn every_shipped_scene_parses_and_builds() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/verification");
+    let root = common::package_root().join("tests/verification");
     let mut n = 0;
     for case in std::fs::read_dir(root).unwrap() {
         let case = case.unwrap().path();

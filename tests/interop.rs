@@ -8,8 +8,6 @@
 //! the pair runs inside a fresh network namespace with only `lo` up, so no
 //! DDS packet can leave the host.
 
-use std::path::PathBuf;
-
 mod common;
 use common::{ensure_cyclonedds, one_at_a_time, run_isolated};
 
@@ -17,7 +15,7 @@ use common::{ensure_cyclonedds, one_at_a_time, run_isolated};
 fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     let _serial = one_at_a_time();
     ensure_cyclonedds();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = common::package_root();
     let rig = env!("CARGO_BIN_EXE_droplet-rig");
     let peer = root.join("tests/interop/peer.py");
     let log = std::env::temp_dir().join(format!("droplet-rig-interop-{}.log", std::process::id()));
@@ -132,7 +130,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
 fn launch_config_scan_publishes_setting_statistics() {
     let _serial = one_at_a_time();
     ensure_cyclonedds();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = common::package_root();
     let rig = env!("CARGO_BIN_EXE_droplet-rig");
     let peer = root.join("tests/interop/peer.py");
     let dir = std::env::temp_dir().join(format!("droplet-rig-scan-{}", std::process::id()));
@@ -182,7 +180,7 @@ fn launch_config_scan_publishes_setting_statistics() {
 fn standalone_nodes_form_a_rig() {
     let _serial = one_at_a_time();
     ensure_cyclonedds();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = common::package_root();
     let rig = env!("CARGO_BIN_EXE_droplet-rig");
     let peer = root.join("tests/interop/peer.py");
     let dir = std::env::temp_dir().join(format!("droplet-rig-nodes-{}", std::process::id()));

@@ -1,9 +1,10 @@
 //! The Rust message types mirror the interface package exactly: for every
 //! `.msg` and `.srv` file, field names, types and order must match.
 
+mod common;
+
 use droplet_rig::ros::msgs::*;
 use serde_reflection::{ContainerFormat, Format, Registry, Tracer, TracerConfig};
-use std::path::PathBuf;
 
 /// (type, name) pairs of a ROS 2 interface definition, comments and
 /// constants left out.
@@ -105,7 +106,7 @@ fn assert_mirrors(registry: &Registry, rust_name: &str, definition: &str, what: 
 #[test]
 fn rust_types_mirror_every_msg_and_srv_file() {
     let reg = registry();
-    let pkg = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("msgs/droplet_rig_msgs");
+    let pkg = common::package_root().join("msgs/droplet_rig_msgs");
     let mut checked = 0;
     for entry in std::fs::read_dir(pkg.join("msg")).unwrap() {
         let path = entry.unwrap().path();
@@ -186,7 +187,7 @@ fn rust_types_mirror_every_msg_and_srv_file() {
 
 #[test]
 fn every_message_is_listed_in_cmakelists() {
-    let pkg = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("msgs/droplet_rig_msgs");
+    let pkg = common::package_root().join("msgs/droplet_rig_msgs");
     let cmake = std::fs::read_to_string(pkg.join("CMakeLists.txt")).unwrap();
     assert!(cmake.contains("rosidl_generate_interfaces"));
     for dir in ["msg", "srv"] {
@@ -212,8 +213,7 @@ fn the_mirror_check_catches_a_swapped_field() {
     let swapped = "std_msgs/Header header\nuint64 shot_id\nfloat64 rear_longitudinal_m_s\nfloat64 front_transverse_m_s\nbool converged\nbool cavitation\nbool spall";
     assert!(mirrors(&reg, "ShellVelocities", swapped).is_err());
     let shipped = std::fs::read_to_string(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("msgs/droplet_rig_msgs/msg/ShellVelocities.msg"),
+        common::package_root().join("msgs/droplet_rig_msgs/msg/ShellVelocities.msg"),
     )
     .unwrap();
     assert!(mirrors(&reg, "ShellVelocities", &shipped).is_ok());

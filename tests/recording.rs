@@ -420,8 +420,7 @@ fn replayed_triggers_drive_the_rig_at_a_new_fidelity() {
 fn the_example_recording_still_reads() {
     let _serial = one_at_a_time();
     ensure_mcap_readers();
-    let file =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("recordings/example-shot-preview.mcap");
+    let file = common::package_root().join("recordings/example-shot-preview.mcap");
     assert!(std::fs::metadata(&file).unwrap().len() <= 1_000_000);
     let inf = info(&file);
     let r = readers(&file);

@@ -254,6 +254,29 @@ fn a_live_viewer_receives_the_shot() {
     );
 }
 
+/// The wait before `kill -INT` holds while the rig's log does not exist
+/// yet: it ends only once the log reports the shots. (It used to end at
+/// once on a missing log, and the SIGINT then came before the rig's
+/// handler and was lost.)
+#[test]
+fn the_wait_for_shots_outlasts_a_log_not_yet_created() {
+    let dir = tmp("wait");
+    let log = dir.join("late.log");
+    let script = format!(
+        "(sleep 1.5; echo 'droplet-rig: shot 0 done: x' > {log}) & {wait}; [ -e {log} ]",
+        log = log.display(),
+        wait = wait_for_shots(&log, 1)
+    );
+    let t0 = std::time::Instant::now();
+    let o = Command::new("sh").args(["-c", &script]).output().unwrap();
+    let waited = t0.elapsed().as_secs_f64();
+    assert!(
+        o.status.success(),
+        "the log was not there when the wait ended"
+    );
+    assert!((1.5..30.0).contains(&waited), "waited {waited} s");
+}
+
 /// `launch` writes an `.rrd` next to its MCAP: one shot per `shot`
 /// timeline value, each with its shell velocities and silhouettes.
 #[test]

@@ -89,11 +89,20 @@ pub fn tmp_dir(file: &str, name: &str) -> std::path::PathBuf {
     d
 }
 
+/// The package root of this checkout. `cargo test` sets
+/// CARGO_MANIFEST_DIR when it runs a test binary; the compile-time value
+/// is only the fallback, because cargo does not rebuild a test when the
+/// same target directory serves a clone at another path (`.ci/run` keeps
+/// it under `$HOME/.cache`), so the baked-in path can name another clone.
+pub fn package_root() -> std::path::PathBuf {
+    std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| env!("CARGO_MANIFEST_DIR").into())
+}
+
 /// Run the Python script `tests/<script>` with `args`; its stdout as JSON.
 pub fn python_json(script: &str, args: &[&std::ffi::OsStr]) -> serde_json::Value {
-    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join(script);
+    let path = package_root().join("tests").join(script);
     let o = Command::new("python3")
         .arg(&path)
         .args(args)
@@ -129,9 +138,17 @@ pub fn scan_config(
 
 /// A shell snippet that waits (up to 100 s) until the rig's log `log`
 /// reports `n` finished shots.
+///
+/// The log may not exist yet when the loop starts: the background rig's
+/// `2> log` is opened by its forked shell, which may not have run. A bare
+/// `[ $(grep -c …) -lt n ]` then fails as a test and ended the loop at
+/// once, so the caller's `kill -INT` reached the rig before it had
+/// installed its SIGINT handler and was lost, and the rig ran on (the
+/// flaky stall of `a_recording_rig_writes_an_rrd_beside_its_mcap`). A
+/// missing log counts as no shots.
 pub fn wait_for_shots(log: &std::path::Path, n: u32) -> String {
     format!(
-        "i=0; while [ $(grep -c 'shot .* done' {log}) -lt {n} ] && [ $i -lt 400 ]; do i=$((i+1)); sleep 0.25; done",
+        "i=0; k=0; while [ \"${{k:-0}}\" -lt {n} ] && [ $i -lt 400 ]; do i=$((i+1)); sleep 0.25; k=$(grep -c 'shot .* done' {log} 2>/dev/null); done",
         log = log.display()
     )
 }
