@@ -10,7 +10,7 @@
 //! kept at δR (widened to 2 dx on the lattice), as the seed does.
 
 use crate::physics::diagnostics::{
-    self, AxialProfile, Cavitation, FrontAzimuthal, LitSkin, ShellProbe, ShellVelocities, SliceMap,
+    self, AxialProfile, Cavitation, LitSkin, RimAzimuthal, ShellProbe, ShellVelocities, SliceMap,
     Spall,
 };
 use crate::physics::droplet::{DropletSpec, Heating, Symmetry};
@@ -480,7 +480,11 @@ pub struct ShotResult {
     pub rear_longitudinal_m_s: f64,
     /// The front rim's transverse expansion along and across the E field
     /// (along and across +y without a linear polarisation) at the end.
-    pub front_azimuthal: FrontAzimuthal,
+    pub front_azimuthal: RimAzimuthal,
+    /// The rear rim's (just behind the equator,
+    /// [`ShellProbe::in_rear_rim`]) at the end: under linear polarisation
+    /// the opposite sign to the front rim's (README "Polarisation").
+    pub rear_azimuthal: RimAzimuthal,
     /// Both velocities changed by less than 5 % over the last profile interval.
     pub velocities_converged: bool,
     /// Shell velocities at each profile time.
@@ -784,6 +788,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         rear_longitudinal_m_s: last.rear_longitudinal_m_s,
         velocities_converged: converged,
         front_azimuthal: diagnostics::front_azimuthal(&sim, &initial, &probe, DVec3::Y),
+        rear_azimuthal: diagnostics::rear_azimuthal(&sim, &initial, &probe, DVec3::Y),
         shell_history: history,
         cavitation: diagnostics::cavitation(&sim, &initial, r),
         spall: diagnostics::spall(&sim, &initial, r),

@@ -490,12 +490,53 @@ fn late_time_renders_the_jets_of_given_shells() {
     );
     assert!(h > 1.5 * w, "{w} x {h} px");
 
+    // Opposite rim contrasts: the ℓ = 3 lobes' four jets, the rear pair
+    // along E (z here) and the front pair across it, 54.7° from the axis.
+    let cross = dir.join("cross");
+    let o = bin()
+        .args(["late-time", "--front-transverse-m-s", "15"])
+        .args(["--rear-longitudinal-m-s", "15"])
+        .args(["--front-azimuthal-contrast", "-0.7"])
+        .args(["--rear-azimuthal-contrast", "0.7"])
+        .args([
+            "--e-field-angle-deg",
+            "90",
+            "--camera-delays-s",
+            "1e-5",
+            "--out",
+        ])
+        .arg(&cross)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(cross.join("late_time.json")).unwrap())
+            .unwrap();
+    assert_eq!(j["late_time"]["rear_transverse_contrast"], 0.7);
+    assert!(j["late_time"]["l3_lobe_nonlinear_s"].as_f64().is_some());
+    let jets = j["late_time"]["jets"].as_array().unwrap();
+    assert_eq!(jets.len(), 4);
+    for jet in jets {
+        let d: Vec<f64> = (0..3)
+            .map(|k| jet["direction"][k].as_f64().unwrap())
+            .collect();
+        assert!((d[0].abs() - 1.0 / 3f64.sqrt()).abs() < 1e-9, "{d:?}");
+        // Rear (x > 0) along E = z, front across it (y).
+        let off_plane = if d[0] > 0.0 { d[1] } else { d[2] };
+        assert!(off_plane.abs() < 1e-9, "{d:?}");
+    }
+
     let bad = dir.join("bad");
     for (opt, value, want) in [
         (
             "--front-azimuthal-contrast",
             "2",
             "--front-azimuthal-contrast",
+        ),
+        (
+            "--rear-azimuthal-contrast",
+            "-1.5",
+            "--rear-azimuthal-contrast",
         ),
         ("--e-field-angle-deg", "180", "[0, 180) deg"),
         ("--rear-cap-half-angle-deg", "95", "[0, 90] deg"),

@@ -67,10 +67,12 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
 /// expands slower in the plane of the E field, where Fresnel p absorption
 /// heats its skin most and the skin's recoil pushes it in (the thrown-off
 /// skin itself is not counted), while the seed's cos θ and circular light
-/// leave it round. E along z is the E-along-y shot turned by 90° about the
-/// laser axis (end state included). The contrast and the angle reach the
-/// rig's `ShellVelocities` and the cameras' late-time model: the rear
-/// view's silhouette is narrower along E.
+/// leave it round. The rear rim, just behind the equator, expands faster
+/// along E (the opposite sign: the cruciform of the ℓ = 2 and ℓ = 3
+/// lobes). E along z is the E-along-y shot turned by 90° about the laser
+/// axis (end state included). The contrasts and the angle reach the rig's
+/// `ShellVelocities` and the cameras' late-time model: the rear view's
+/// silhouette is narrower along E.
 #[test]
 fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
     use droplet_rig::render::analysis::extents;
@@ -104,18 +106,32 @@ fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
         e_y.front_azimuthal
     );
     assert_eq!(cy, cz, "E along y {cy}, along z {cz}");
+    // The rear rim, just behind the equator, the other way round: faster
+    // along E (the cruciform's rear arms).
+    let (ry, rz) = (e_y.rear_azimuthal.contrast, e_z.rear_azimuthal.contrast);
+    assert!(
+        ry > 0.05,
+        "E along y: rear contrast {ry} ({:?})",
+        e_y.rear_azimuthal
+    );
+    assert_eq!(ry, rz);
     assert_eq!(e_y.final_state.len(), e_z.final_state.len());
     for ((p, _), (q, _)) in e_y.final_state.iter().zip(&e_z.final_state) {
         // (x, y, z) turned by 90° about x: (x, −z, y).
         assert!((*q - glam::DVec3::new(p.x, -p.z, p.y)).length() < 1e-12 * p.length().max(1e-9));
     }
     for p in [Polarization::Ignored, Polarization::Circular] {
-        let c = run(p).front_azimuthal.contrast;
-        assert!(c.abs() < 1e-9, "{p:?}: contrast {c}");
+        let r = run(p);
+        let (c, c_rear) = (r.front_azimuthal.contrast, r.rear_azimuthal.contrast);
+        assert!(
+            c.abs() < 1e-9 && c_rear.abs() < 1e-9,
+            "{p:?}: contrasts {c} {c_rear}"
+        );
     }
     let aspect = |r: &ShotResult| {
         let sv = shells_msg(0.0, 1, r);
         assert_eq!(sv.front_azimuthal_contrast, r.front_azimuthal.contrast);
+        assert_eq!(sv.rear_azimuthal_contrast, r.rear_azimuthal.contrast);
         let m = late_time_model(r);
         let cam = ShadowgraphCamera {
             width: 512,

@@ -205,6 +205,20 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
             LateTimeParams::tin(24.5e-6, 18.0, 0.0).with_transverse_contrast(0.7, 0.0),
             10e-6,
         ),
+        (
+            "halves -0.31/+0.22, 1 us",
+            LateTimeParams::tin(24.5e-6, 50.0, 80.0)
+                .with_transverse_contrast(-0.31, 0.0)
+                .with_rear_transverse_contrast(Some(0.22)),
+            1e-6,
+        ),
+        (
+            "drop + 4 jets (15 m/s), 10 us",
+            LateTimeParams::tin(24.5e-6, 15.0, 15.0)
+                .with_transverse_contrast(-0.7, 0.0)
+                .with_rear_transverse_contrast(Some(0.7)),
+            10e-6,
+        ),
     ];
     println!(
         "{:<30} {:>10} {:>10} {:>10} {:>10}",

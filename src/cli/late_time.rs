@@ -31,6 +31,11 @@ pub struct LateTimeArgs {
     /// along and across the E field ([−1, 1]; 0 unless linearly polarised).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub front_azimuthal_contrast: f64,
+    /// The same for the rear rim, just behind the equator ([−1, 1]);
+    /// omitted: the front's (the ℓ = 2 lobes alone). Opposite signs make
+    /// the ℓ = 3 lobes and their four jets (README "Polarisation").
+    #[arg(long, allow_hyphen_values = true)]
+    pub rear_azimuthal_contrast: Option<f64>,
     /// E-field angle from +y towards +z (deg, [0, 180)).
     #[arg(long, default_value_t = 0.0)]
     pub e_field_angle_deg: f64,
@@ -72,6 +77,9 @@ impl LateTimeArgs {
             rear_cap_half_angle_rad: cap_deg.to_radians(),
             ring_mass_fraction: self.ring_mass_fraction,
             front_azimuthal_contrast: self.front_azimuthal_contrast,
+            rear_azimuthal_contrast: self
+                .rear_azimuthal_contrast
+                .unwrap_or(self.front_azimuthal_contrast),
             e_field_angle_rad: self.e_field_angle_deg.to_radians(),
             ..Default::default()
         };

@@ -177,13 +177,13 @@ pub struct ShellVelocities {
     pub rear_longitudinal_m_s: f64,
 }
 
-/// The front rim's transverse expansion by azimuth about the laser axis:
-/// the [`ShellVelocities::front_transverse_m_s`] selection
-/// ([`ShellProbe::in_front_rim`]) split by the
-/// initial azimuth φ from a direction `e` across the axis (the E field of a
-/// linearly polarised pulse, [`super::heating::AngularAbsorption`]).
+/// A rim's transverse expansion by azimuth about the laser axis: the
+/// rim's particles ([`ShellProbe::in_front_rim`], [`ShellProbe::in_rear_rim`])
+/// split by the initial azimuth φ from a direction `e` across the axis
+/// (the E field of a linearly polarised pulse,
+/// [`super::heating::AngularAbsorption`]).
 #[derive(Clone, Copy, Debug, Serialize)]
-pub struct FrontAzimuthal {
+pub struct RimAzimuthal {
     /// Mean outward v⊥ within 30° of `e` (cos²φ > 3/4) (m/s).
     pub along_m_s: f64,
     /// Mean outward v⊥ within 30° of the direction across `e` (cos²φ < 1/4) (m/s).
@@ -193,20 +193,48 @@ pub struct FrontAzimuthal {
     pub contrast: f64,
 }
 
-/// [`FrontAzimuthal`] for the unit direction `e` (across the laser axis),
-/// over the rim of [`ShellProbe::in_front_rim`].
+/// [`RimAzimuthal`] of the front rim (the
+/// [`ShellVelocities::front_transverse_m_s`] selection,
+/// [`ShellProbe::in_front_rim`]) for the unit direction `e` across the
+/// laser axis.
 pub fn front_azimuthal(
     sim: &Simulation,
     initial: &[DVec3],
     probe: &ShellProbe,
     e: DVec3,
-) -> FrontAzimuthal {
+) -> RimAzimuthal {
+    rim_azimuthal(sim, initial, e, |x0| probe.in_front_rim(x0))
+}
+
+/// [`RimAzimuthal`] of the rear rim ([`ShellProbe::in_rear_rim`], just
+/// behind the equator) for the unit direction `e` across the laser axis.
+/// Under linear polarisation its sign is opposite to the front rim's
+/// (README "Polarisation"): together they are the m = 2 lobes of degrees
+/// ℓ = 2 and 3 ([`super::late_time`]).
+pub fn rear_azimuthal(
+    sim: &Simulation,
+    initial: &[DVec3],
+    probe: &ShellProbe,
+    e: DVec3,
+) -> RimAzimuthal {
+    rim_azimuthal(sim, initial, e, |x0| probe.in_rear_rim(x0))
+}
+
+/// The outward transverse speeds of the particles whose initial position
+/// satisfies `in_rim`, binned along and across `e`.
+fn rim_azimuthal(
+    sim: &Simulation,
+    initial: &[DVec3],
+    e: DVec3,
+    in_rim: impl Fn(DVec3) -> bool,
+) -> RimAzimuthal {
     let (mut along, mut across) = ((0.0, 0usize), (0.0, 0usize));
     for (i, x0) in initial.iter().enumerate() {
         let t0 = DVec3::new(0.0, x0.y, x0.z);
-        let Some(v) = front_rim_speed(sim, x0, i, probe).filter(|_| t0.length() > 0.0) else {
+        if !in_rim(*x0) || t0.length() == 0.0 {
             continue;
-        };
+        }
+        let v = outward_transverse_speed(sim, i);
         let c2 = t0.normalize().dot(e).powi(2);
         let bin = if c2 > 0.75 {
             &mut along
@@ -220,7 +248,7 @@ pub fn front_azimuthal(
     }
     let mean = |b: (f64, usize)| if b.1 > 0 { b.0 / b.1 as f64 } else { 0.0 };
     let (a, c) = (mean(along), mean(across));
-    FrontAzimuthal {
+    RimAzimuthal {
         along_m_s: a,
         across_m_s: c,
         contrast: if a + c >= 1.0 {
@@ -240,16 +268,21 @@ fn front_rim_speed(
     i: usize,
     probe: &ShellProbe,
 ) -> Option<f64> {
-    if !probe.in_front_rim(*initial_m) {
-        return None;
-    }
+    probe
+        .in_front_rim(*initial_m)
+        .then(|| outward_transverse_speed(sim, i))
+}
+
+/// Particle `i`'s velocity along its outward direction across the laser
+/// axis (m/s; 0 on the axis).
+fn outward_transverse_speed(sim: &Simulation, i: usize) -> f64 {
     let (x, v) = (sim.particles.position[i], sim.particles.velocity[i]);
     let rp = (x.y * x.y + x.z * x.z).sqrt();
-    Some(if rp > 0.0 {
+    if rp > 0.0 {
         (v.y * x.y + v.z * x.z) / rp
     } else {
         0.0
-    })
+    }
 }
 
 /// Broken pairs over pairs within the kernel support of particle `i` (1
@@ -347,6 +380,18 @@ impl ShellProbe {
         let r0 = x0.length();
         let outer = self.radius_m - self.skin_depth_m;
         r0 > outer - 2.0 * self.spacing_m && r0 <= outer && (0.0..=0.5).contains(&(-x0.x / r0))
+    }
+
+    /// Whether a particle starting at `x0` belongs to the rear rim, the
+    /// mirror of [`Self::in_front_rim`] across the equator: initial polar
+    /// angle in (90°, 120°] from the front pole, initial radius in (R − 2dx, R]
+    /// (the unlit hemisphere has no heated skin).
+    pub fn in_rear_rim(&self, x0: DVec3) -> bool {
+        let r0 = x0.length();
+        r0 > self.radius_m - 2.0 * self.spacing_m
+            && r0 <= self.radius_m
+            && x0.x > 0.0
+            && x0.x / r0 <= 0.5
     }
 
     /// Whether `x0` lies in the heated skin of the lit hemisphere: x < 0,

@@ -83,7 +83,8 @@
 //! layer as a separate body, gas inside the cavity.
 
 use super::equatorial_ring::EquatorialRing;
-use super::lobe_jets::{LobeJet, jet_volume};
+use super::lobe_jets::{LobeJet, jet_volume, jet_volume_l3};
+use super::lobe_modes::{L3_CREST_COS, half_lobe, initial_rates};
 use super::materials::tin;
 use super::shell_lobes::ShellMode;
 use glam::DVec3;
@@ -114,8 +115,13 @@ pub struct LateTimeParams {
     /// the shell breaks up ([`super::equatorial_ring`]); 0: no ring.
     pub ring_mass_fraction: f64,
     /// Contrast ε = (v_E − v_⊥)/(v_E + v_⊥) of the transverse expansion
-    /// along and across the E field (0: axially symmetric).
+    /// along and across the E field (0: axially symmetric): the front
+    /// rim's.
     pub transverse_contrast: f64,
+    /// The rear rim's contrast (`None`: the front's, the ℓ = 2 lobes
+    /// alone); with the front's it fixes the ℓ = 2 and ℓ = 3 lobes
+    /// ([`super::lobe_modes`]).
+    pub rear_transverse_contrast: Option<f64>,
     /// Angle of the E field from +y towards +z (rad).
     pub e_field_angle_rad: f64,
 }
@@ -137,7 +143,19 @@ impl LateTimeParams {
             rear_cap_half_angle_rad: None,
             ring_mass_fraction: 0.0,
             transverse_contrast: 0.0,
+            rear_transverse_contrast: None,
             e_field_angle_rad: 0.0,
+        }
+    }
+
+    /// The same with the rear rim's contrast (clamped to ±0.9; not
+    /// finite: `None`, the front's).
+    pub fn with_rear_transverse_contrast(self, contrast: Option<f64>) -> Self {
+        LateTimeParams {
+            rear_transverse_contrast: contrast
+                .filter(|c| c.is_finite())
+                .map(|c| c.clamp(-0.9, 0.9)),
+            ..self
         }
     }
 
@@ -261,9 +279,12 @@ pub enum LateTimeBody {
         rear_shape: f64,
         /// Wall thickness (m).
         thickness_m: f64,
-        /// Ellipticity η of the cross-section: semi-axes
+        /// Ellipticity η of the front half's cross-section: semi-axes
         /// `transverse_m`·(1 ± η) along and across `e_field`.
-        ellipticity: f64,
+        front_ellipticity: f64,
+        /// The same for the rear half (η of opposite sign when the ℓ = 3
+        /// lobes dominate, [`super::lobe_modes`]).
+        rear_ellipticity: f64,
         /// The E-field direction (unit, across x).
         e_field: DVec3,
     },
@@ -290,6 +311,10 @@ pub struct LateTimeModel {
     ring: Option<EquatorialRing>,
     collapse_s: f64,
     lobes: Option<ShellMode>,
+    lobes_l3: Option<ShellMode>,
+    /// When the ℓ = 2 and the ℓ = 3 lobes left as jets (then that mode
+    /// is gone from the shell).
+    jet_onsets: [Option<f64>; 2],
     jets: Vec<LobeJet>,
 }
 
@@ -324,6 +349,8 @@ impl LateTimeModel {
             ring: None,
             collapse_s: f64::INFINITY,
             lobes: None,
+            lobes_l3: None,
+            jet_onsets: [None, None],
             jets: Vec::new(),
             params,
         };
@@ -333,10 +360,15 @@ impl LateTimeModel {
         } else {
             0.0
         };
-        m.lobes = m.integrate_lobes();
+        (m.lobes, m.lobes_l3) = m.integrate_lobes();
         m.breakup = m.find_breakup();
         m.ring = m.form_ring();
-        m.jets = m.form_jets();
+        let (l2, l3) = (m.form_jets(), m.form_l3_jets());
+        m.jet_onsets = [
+            l2.first().map(|j| j.formed_s),
+            l3.first().map(|j| j.formed_s),
+        ];
+        m.jets = l2.into_iter().chain(l3).collect();
         // The lobes' excess left with the jets: a later break-up scatters
         // a round shell.
         if !m.jets.is_empty() {
@@ -364,7 +396,7 @@ impl LateTimeModel {
         })
     }
 
-    /// The two jets from the lobes' crests at their nonlinear onset
+    /// The two jets from the ℓ = 2 lobes' crests at their nonlinear onset
     /// ([`super::lobe_jets`]); none without it.
     fn form_jets(&self) -> Vec<LobeJet> {
         let (Some(tn), Some(mode)) = (self.lobe_nonlinear_s(), self.lobes.as_ref()) else {
@@ -399,6 +431,97 @@ impl LateTimeModel {
         // The opposite crest is its mirror image through the axis.
         let opposite = jet.mirrored();
         vec![jet, opposite]
+    }
+
+    /// The four jets from the ℓ = 3 lobes' crests at their nonlinear onset
+    /// (|D₃| = 1/2): at 54.7° from the axis, the rear pair along ±E and the
+    /// front pair across it for δ₃ > 0 (the other way round for δ₃ < 0),
+    /// each of [`jet_volume_l3`], launched at the body's speed along the
+    /// crest plus |δ̇₃|. A pair whose crest falls back at once makes no jet;
+    /// none at all without the onset.
+    fn form_l3_jets(&self) -> Vec<LobeJet> {
+        let (Some(tn), Some(mode)) = (self.l3_lobe_nonlinear_s(), self.lobes_l3.as_ref()) else {
+            return Vec::new();
+        };
+        let p = &self.params;
+        let [d, dd, big_d] = mode.at(tn);
+        let (e, e_perp) = (p.e_field(), DVec3::X.cross(p.e_field()));
+        let (rear_crest, front_crest) = if d >= 0.0 { (e, e_perp) } else { (e_perp, e) };
+        let s = (1.0 - L3_CREST_COS * L3_CREST_COS).sqrt();
+        let volume = jet_volume_l3(self.volume(), big_d);
+        let mut jets = Vec::new();
+        for dir in [
+            DVec3::X * L3_CREST_COS + rear_crest * s,
+            -DVec3::X * L3_CREST_COS + front_crest * s,
+        ] {
+            let base = |t: f64| self.body_radius_along(dir, t);
+            let (rb, vb) = base(tn);
+            let jet = LobeJet::grow(
+                tn,
+                dir,
+                volume,
+                rb + d.abs(),
+                vb + d.signum() * dd,
+                base,
+                p.density_kg_m3,
+                p.surface_tension_n_m,
+                tn + JET_SPAN_S,
+            );
+            if jet.absorbed_s != Some(tn) {
+                jets.push(jet.mirrored());
+                jets.push(jet);
+            }
+        }
+        jets
+    }
+
+    /// The body's radius along the unit direction `dir` and its rate at t,
+    /// as [`Self::body_radius_across`] does across the axis: the shell's
+    /// quadric, R0 once collapsed, ballistic after a break-up (m, m/s).
+    fn body_radius_along(&self, dir: DVec3, t: f64) -> (f64, f64) {
+        let shell = |t: f64| {
+            let h = 1e-9;
+            let t0 = (t - h).max(0.0);
+            let r = |t: f64| self.shell_radius_along(dir, t);
+            (r(t), (r(t + h) - r(t0)) / (t + h - t0))
+        };
+        match self.breakup_time() {
+            Some(tb) if t >= tb => {
+                let (r, v) = shell(tb);
+                (r + v * (t - tb), v)
+            }
+            _ if t >= self.collapse_s => (self.params.radius_m, 0.0),
+            _ => shell(t),
+        }
+    }
+
+    /// Where the ray from the centre along the unit `dir` leaves the
+    /// round shell at t (m): the front half-ellipsoid for dir.x < 0, else
+    /// the rear quadric ρ⊥² = b²(1 − X/a)(1 + κX/a), X = ρ dir.x.
+    fn shell_radius_along(&self, dir: DVec3, t: f64) -> f64 {
+        let (f, r, b) = self.axes(t);
+        let (f, r, b) = (f.max(1e-12), r.max(1e-12), b.max(1e-12));
+        let (dx, dp2) = (dir.x, dir.y * dir.y + dir.z * dir.z);
+        if dx < 0.0 {
+            return 1.0 / (dx * dx / (f * f) + dp2 / (b * b)).sqrt();
+        }
+        let k = self.rear_shape(t);
+        let (qa, qb, qc) = (
+            dp2 + b * b * k * dx * dx / (r * r),
+            -b * b * dx * (k - 1.0) / r,
+            -b * b,
+        );
+        let tip = if dx > 0.0 { r / dx } else { f64::INFINITY };
+        let disc = qb * qb - 4.0 * qa * qc;
+        if qa.abs() < 1e-300 || disc < 0.0 {
+            return (-qc / qb.max(1e-300)).min(tip);
+        }
+        let sq = disc.sqrt();
+        [(-qb + sq) / (2.0 * qa), (-qb - sq) / (2.0 * qa)]
+            .into_iter()
+            .filter(|x| *x > 0.0 && *x <= tip * (1.0 + 1e-9))
+            .fold(f64::INFINITY, f64::min)
+            .min(tip)
     }
 
     /// The body's radius across the laser axis and its rate at t: the
@@ -528,7 +651,7 @@ impl LateTimeModel {
             self.transverse.velocity(t),
         );
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
-        let (lobe, lobe_rate) = self.lobe(t);
+        let halves = [self.lobe_half(t, false), self.lobe_half(t, true)];
         (0..n)
             .map(|k| {
                 let c = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64; // cos θ from +x
@@ -539,7 +662,9 @@ impl LateTimeModel {
                 } else {
                     (f, vf, s)
                 };
-                // The polarisation lobes: b̄ + δ cos 2(φ − α), and its rate.
+                // The polarisation lobes: b̄ + δ cos 2(φ − α), and its rate,
+                // δ the half's (front, rear).
+                let (lobe, lobe_rate) = halves[usize::from(c >= 0.0)];
                 let m2 = (2.0 * (phi - p.e_field_angle_rad)).cos();
                 let (bk, vbk) = (b + lobe * m2, vb + lobe_rate * m2);
                 let dir = DVec3::new(c * a, s * bk * phi.cos(), s * bk * phi.sin());
@@ -596,46 +721,61 @@ impl LateTimeModel {
             transverse_m: b.max(0.0),
             rear_shape: self.rear_shape(t),
             thickness_m: self.thickness(t),
-            ellipticity: self.transverse_ellipticity(t),
+            front_ellipticity: self.transverse_ellipticity(t),
+            rear_ellipticity: self.rear_ellipticity(t),
             e_field: self.params.e_field(),
         }
     }
 
-    /// The polarisation lobes as the ℓ = 2 membrane mode
-    /// ([`ShellMode`], Y = sin²θ cos 2φ) on the transverse oscillator,
-    /// started at t = 0 with δ = 0, δ̇ = ε v̄ and no flow along the shell;
-    /// None without a contrast or an expanding shell.
-    fn integrate_lobes(&self) -> Option<ShellMode> {
-        let (eps, v) = (self.params.transverse_contrast, self.transverse.v0_m_s);
-        if eps == 0.0 || v <= 0.0 {
-            return None;
+    /// The polarisation lobes as the ℓ = 2 and ℓ = 3 membrane modes
+    /// ([`ShellMode`]; [`super::lobe_modes`]) on the transverse oscillator,
+    /// started at t = 0 with δ = 0, the rates of [`initial_rates`] (δ̇₂ =
+    /// ε v̄ when the rear rim's contrast is the front's) and no flow along
+    /// the shell; None for a mode without a rate, both without an
+    /// expanding shell.
+    fn integrate_lobes(&self) -> (Option<ShellMode>, Option<ShellMode>) {
+        let p = &self.params;
+        let (eps_f, v) = (p.transverse_contrast, self.transverse.v0_m_s);
+        let eps_r = p.rear_transverse_contrast.unwrap_or(eps_f);
+        if v <= 0.0 {
+            return (None, None);
         }
+        let (rate2, rate3) = initial_rates(eps_f, eps_r, v);
         let base = |t: f64| (self.transverse.radius(t), self.transverse.velocity(t));
         let end = self.collapse_s.min(100e-6);
-        Some(ShellMode::integrate(
-            2,
-            self.transverse.omega,
-            base,
-            [0.0, eps * v, 0.0, 0.0],
-            end,
-            1e-9,
-        ))
+        let mode = |degree: u32, rate: f64| {
+            (rate != 0.0).then(|| {
+                ShellMode::integrate(
+                    degree,
+                    self.transverse.omega,
+                    base,
+                    [0.0, rate, 0.0, 0.0],
+                    end,
+                    1e-9,
+                )
+            })
+        };
+        (mode(2, rate2), mode(3, rate3))
     }
 
-    /// The lobe amplitude δ(t) (m) and its rate (m/s): the transverse
-    /// radius is b̄(t) + δ(t) cos 2φ at the equator (module doc).
-    /// After the jets' onset their crests are the jets: the shell is round.
-    fn lobe(&self, t: f64) -> (f64, f64) {
-        if self.jets.first().is_some_and(|j| t >= j.formed_s) {
-            return (0.0, 0.0);
-        }
-        match &self.lobes {
-            Some(m) => {
+    /// One half's lobe amplitude δ(t) (m) and its rate (m/s) (front, or
+    /// `rear`): the half's transverse radius is b̄(t) + δ(t) cos 2φ at the
+    /// equator (module doc); from the
+    /// ℓ = 2 and ℓ = 3 modes ([`half_lobe`]). After a mode's jets have
+    /// formed its crests are the jets: that mode is gone from the shell.
+    fn lobe_half(&self, t: f64, rear: bool) -> (f64, f64) {
+        let at = |mode: &Option<ShellMode>, onset: Option<f64>| match mode {
+            Some(m) if !onset.is_some_and(|o| t >= o) => {
                 let [d, dd, _] = m.at(t);
                 (d, dd)
             }
-            None => (0.0, 0.0),
-        }
+            _ => (0.0, 0.0),
+        };
+        let (l2, l3) = (
+            at(&self.lobes, self.jet_onsets[0]),
+            at(&self.lobes_l3, self.jet_onsets[1]),
+        );
+        (half_lobe(l2.0, l3.0, rear), half_lobe(l2.1, l3.1, rear))
     }
 
     /// The lobes' fractional mass excess −D(t) at their crest (0 without
@@ -650,20 +790,43 @@ impl LateTimeModel {
     /// the seed's "convexities" would begin; None if it does not happen
     /// before the shell ends.
     pub fn lobe_nonlinear_s(&self) -> Option<f64> {
-        let end = self.breakup_time().unwrap_or(self.collapse_s);
-        self.lobes
-            .as_ref()
+        Self::nonlinear_onset(&self.lobes, self.breakup_time().unwrap_or(self.collapse_s))
+    }
+
+    /// The same for the ℓ = 3 lobes (|D₃| = 1/2, Y₃ being 1 at its
+    /// crests); None without them.
+    pub fn l3_lobe_nonlinear_s(&self) -> Option<f64> {
+        Self::nonlinear_onset(
+            &self.lobes_l3,
+            self.breakup_time().unwrap_or(self.collapse_s),
+        )
+    }
+
+    /// The first time `mode` reaches |D| = 1/2, if before `end`.
+    fn nonlinear_onset(mode: &Option<ShellMode>, end: f64) -> Option<f64> {
+        mode.as_ref()
             .and_then(|m| m.first_divergence_above(0.5))
             .filter(|t| *t < end)
     }
 
-    /// Ellipticity η(t) = δ(t)/b̄(t) of the cross-section (clamped to ±0.9).
+    /// Ellipticity η(t) = δ(t)/b̄(t) of the front half's cross-section
+    /// (clamped to ±0.9); the whole shell's when the rear rim's contrast
+    /// is the front's.
     pub fn transverse_ellipticity(&self, t: f64) -> f64 {
+        self.half_ellipticity(t, false)
+    }
+
+    /// The same for the rear half.
+    pub fn rear_ellipticity(&self, t: f64) -> f64 {
+        self.half_ellipticity(t, true)
+    }
+
+    fn half_ellipticity(&self, t: f64, rear: bool) -> f64 {
         let b = self.transverse.radius(t);
         if b <= 0.0 {
             return 0.0;
         }
-        (self.lobe(t).0 / b).clamp(-0.9, 0.9)
+        (self.lobe_half(t, rear).0 / b).clamp(-0.9, 0.9)
     }
 
     /// Rear over front extent along the laser axis at t (the seed's
@@ -819,13 +982,16 @@ mod tests {
         for t in [0.1e-6, 0.5e-6, 1e-6] {
             let LateTimeBody::Shell {
                 transverse_m: b,
-                ellipticity: eta,
+                front_ellipticity: eta,
+                rear_ellipticity,
                 e_field,
                 ..
             } = m.body_at(t)
             else {
                 panic!("a shell at {t}");
             };
+            // Without a rear contrast of its own, both halves are alike.
+            assert_eq!(rear_ellipticity, eta);
             assert!((b / round.radius(t) - 1.0).abs() < 1e-12, "{t}");
             let (b_e, b_p) = (b * (1.0 + eta), b * (1.0 - eta));
             if t == 0.1e-6 {
@@ -842,7 +1008,7 @@ mod tests {
             assert!((e_field - DVec3::new(0.0, alpha.cos(), alpha.sin())).length() < 1e-15);
         }
         let tb = m.breakup_time().expect("120 m/s breaks up");
-        let (lobe, lobe_rate) = m.lobe(tb);
+        let (lobe, lobe_rate) = m.lobe_half(tb, false);
         let (want_r, want_v) = (round.radius(tb) + lobe, round.velocity(tb) + lobe_rate);
         let LateTimeBody::Fragments(frags) = m.body_at(tb) else {
             panic!()
@@ -932,6 +1098,140 @@ mod tests {
         assert!(slow.jets_at(7e-6).is_empty());
         let plain = LateTimeModel::new(LateTimeParams::tin(r0, 18.0, 0.0));
         assert!(plain.jets().is_empty());
+    }
+
+    /// Opposite rim contrasts (the SPH's cruciform signature) are the
+    /// ℓ = 3 lobes alone: each half's section starts at its own rim's
+    /// oscillators v̄(1 ± ε) (to 1e-4 at 0.1 µs), the front half stretched
+    /// across E and the rear half along it.
+    #[test]
+    fn opposite_rim_contrasts_stretch_the_halves_opposite_ways() {
+        let (v, eps) = (60.0, 0.3);
+        let m = LateTimeModel::new(
+            LateTimeParams::tin(24.5e-6, v, 0.0)
+                .with_transverse_contrast(-eps, 0.0)
+                .with_rear_transverse_contrast(Some(eps)),
+        );
+        assert!(m.lobes.is_none() && m.lobes_l3.is_some());
+        let t = 0.1e-6;
+        let b = m.transverse.radius(t);
+        let (front, rear) = (m.transverse_ellipticity(t), m.rear_ellipticity(t));
+        assert!((b * (1.0 + front) / osc(v * (1.0 - eps)).radius(t) - 1.0).abs() < 1e-4);
+        assert!((b * (1.0 + rear) / osc(v * (1.0 + eps)).radius(t) - 1.0).abs() < 1e-4);
+        assert!(
+            front < -0.01 && (front + rear).abs() < 1e-12,
+            "{front} {rear}"
+        );
+        // A rear contrast equal to the front's is the ℓ = 2 model.
+        let same = LateTimeModel::new(
+            LateTimeParams::tin(24.5e-6, v, 0.0)
+                .with_transverse_contrast(eps, 0.0)
+                .with_rear_transverse_contrast(Some(eps)),
+        );
+        let l2 = LateTimeModel::new(
+            LateTimeParams::tin(24.5e-6, v, 0.0).with_transverse_contrast(eps, 0.0),
+        );
+        assert!(same.lobes_l3.is_none());
+        for t in [0.5e-6, 2e-6] {
+            assert_eq!(same.transverse_ellipticity(t), l2.transverse_ellipticity(t));
+            assert_eq!(same.rear_ellipticity(t), l2.transverse_ellipticity(t));
+        }
+    }
+
+    /// The ℓ = 3 lobes' four jets (Grigoryev et al.'s cruciform): at the
+    /// onset |D₃| = 1/2, 54.7° from the axis, the front pair across E and
+    /// the rear pair along it (δ₃ > 0), each of [`jet_volume_l3`]; the
+    /// front pair outruns the collapse and reaches beyond R0 + 20 µm at
+    /// 10 µs. The jets and the shell's fragments keep the droplet's volume.
+    #[test]
+    fn the_l3_lobes_throw_four_jets_across_and_along_e() {
+        let r0 = 24.5e-6;
+        let m = LateTimeModel::new(
+            LateTimeParams::tin(r0, 15.0, 0.0)
+                .with_transverse_contrast(-0.7, 0.0)
+                .with_rear_transverse_contrast(Some(0.7)),
+        );
+        let tn = m.l3_lobe_nonlinear_s().expect("nonlinear ℓ = 3 lobes");
+        assert!(m.lobe_nonlinear_s().is_none());
+        assert_eq!(m.jets().len(), 4);
+        let [_, _, d] = m.lobes_l3.as_ref().unwrap().at(tn);
+        let c = 1.0 / 3f64.sqrt();
+        for j in m.jets() {
+            assert_eq!(j.formed_s, tn);
+            assert!((j.volume_m3 / jet_volume_l3(m.volume(), d) - 1.0).abs() < 1e-12);
+            let k = j.direction;
+            assert!((k.x.abs() - c).abs() < 1e-12, "{k}");
+            if k.x > 0.0 {
+                assert!(k.z.abs() < 1e-12, "rear jets along E (y): {k}");
+            } else {
+                assert!(k.y.abs() < 1e-12, "front jets across E: {k}");
+            }
+        }
+        let front_reach = m
+            .jets_at(10e-6)
+            .iter()
+            .filter(|f| f.position_m.x < 0.0)
+            .map(|f| f.position_m.length() + f.radius_m)
+            .fold(0.0, f64::max);
+        assert!(front_reach > r0 + 20e-6, "{front_reach}");
+        // The section is round (both halves) once the lobes are jets.
+        assert_eq!(m.rear_ellipticity(tn + 1e-7), 0.0);
+        assert!(m.rear_ellipticity(tn - 1e-7).abs() > 0.05);
+        // Volume: a faster shell that throws ℓ = 3 jets and breaks up.
+        let fast = LateTimeModel::new(
+            LateTimeParams::tin(r0, 85.0, 0.0)
+                .with_transverse_contrast(-0.31, 0.0)
+                .with_rear_transverse_contrast(Some(0.22)),
+        );
+        let tb = fast.breakup_time().expect("85 m/s breaks up");
+        assert!(fast.jets().len() == 4 && fast.jets()[0].formed_s < tb);
+        let LateTimeBody::Fragments(f) = fast.body_at(tb + 1e-7) else {
+            panic!("fragments after break-up")
+        };
+        let ball = |r: f64| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+        let shell: f64 = f.iter().map(|x| ball(x.radius_m)).sum();
+        let jets: f64 = fast.jets().iter().map(|j| j.volume_m3).sum();
+        assert!(((shell + jets) / ball(r0) - 1.0).abs() < 1e-9);
+    }
+
+    /// The base of a tilted jet is where its ray leaves the shell: the
+    /// sphere's radius for a round shell, the prolate half-ellipsoid's
+    /// closed form, and a point on the rear quadric ρ⊥² = b²(1 − u)(1 + κu)
+    /// for a near-cone (κ < −0.9).
+    #[test]
+    fn a_ray_leaves_the_shell_on_its_quadric() {
+        let t = 1e-6;
+        let sphere = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 30.0, 30.0));
+        let r = sphere.transverse.radius(t);
+        for dir in [
+            DVec3::new(0.6, 0.8, 0.0),
+            DVec3::new(-0.6, 0.0, 0.8),
+            DVec3::Y,
+        ] {
+            assert!((sphere.shell_radius_along(dir, t) / r - 1.0).abs() < 1e-12);
+        }
+        let d = DVec3::new(0.6, 0.8, 0.0);
+        let long = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 30.0, 90.0));
+        let (a, b) = (long.rear.radius(t), long.transverse.radius(t));
+        let want = 1.0 / (d.x * d.x / (a * a) + d.y * d.y / (b * b)).sqrt();
+        assert!((long.shell_radius_along(d, t) / want - 1.0).abs() < 1e-12);
+        let t = 2e-6;
+        let cone = LateTimeModel::new(
+            LateTimeParams::tin(24.5e-6, 130.0, 500.0).with_rear_cap(Some(7.8f64.to_radians())),
+        );
+        let k = cone.rear_shape(t);
+        assert!(k < -0.9, "{k}");
+        let (a, b) = (cone.rear.radius(t), cone.transverse.radius(t));
+        for d in [
+            DVec3::new(0.6, 0.8, 0.0),
+            DVec3::new(0.95, 0.0, 0.1).normalize(),
+        ] {
+            let rho = cone.shell_radius_along(d, t);
+            let (u, perp) = (rho * d.x / a, rho * (d.y * d.y + d.z * d.z).sqrt());
+            let on = b * b * (1.0 - u) * (1.0 + k * u);
+            assert!((perp * perp / on - 1.0).abs() < 1e-9, "{d}: {perp} {on}");
+            assert!((0.0..=1.0).contains(&u));
+        }
     }
 
     /// The jets take their volume from the shell: a polarised shell that

@@ -47,12 +47,21 @@ pub fn jet_volume(droplet_volume_m3: f64, mass_excess: f64) -> f64 {
     droplet_volume_m3 * mass_excess.abs() / (3.0 * std::f64::consts::PI)
 }
 
+/// Volume of one of the four jets of the ℓ = 3, m = 2 lobes
+/// ([`super::lobe_modes`], Y₃ = (3√3/2) sin²θ cos θ cos 2φ, 1 at its
+/// crests): the excess μ|D|∫_{Y₃>0} Y₃ dΩ = μ|D|·3√3/2 over four crests,
+/// V |D|·3√3/(32π) each (2.6 % of the droplet at |D| = 1/2).
+pub fn jet_volume_l3(droplet_volume_m3: f64, mass_excess: f64) -> f64 {
+    droplet_volume_m3 * mass_excess.abs() * 3.0 * 3f64.sqrt() / (32.0 * std::f64::consts::PI)
+}
+
 /// The liquid in a jet and where it is, from its formation on.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LobeJet {
     /// Formation (lobe nonlinear onset) time (s).
     pub formed_s: f64,
-    /// Crest direction (unit, across the laser axis x).
+    /// Crest direction (unit; across the laser axis x for the ℓ = 2
+    /// crests, 54.7° from it for the ℓ = 3 ones).
     pub direction: DVec3,
     /// Volume V_j (m³).
     pub volume_m3: f64,
@@ -131,11 +140,13 @@ impl LobeJet {
         jet
     }
 
-    /// The same jet along the opposite direction (the other crest of an
-    /// ℓ = 2 lobe pair, which is its mirror image through the axis).
+    /// The same jet turned by 180° about the laser axis: the other crest
+    /// of an m = 2 lobe pair (for the equatorial ℓ = 2 crests, the mirror
+    /// image through the axis).
     pub fn mirrored(&self) -> Self {
+        let d = self.direction;
         LobeJet {
-            direction: -self.direction,
+            direction: DVec3::new(d.x, -d.y, -d.z),
             ..self.clone()
         }
     }
@@ -273,27 +284,45 @@ mod tests {
         assert!(out.position_m.x == 0.0 && out.position_m.y == 0.0);
     }
 
-    /// Each jet takes V|D|/(3π): the crest-side excess μ|D|∫Y dΩ over the
-    /// two crests, checked against a quadrature of sin²θ cos 2φ over Y > 0.
-    #[test]
-    fn a_jet_takes_half_the_lobes_mass_excess() {
+    /// ∫_{Y>0} Y dΩ by the midpoint rule on a 400 × 400 (θ, φ) grid.
+    fn positive_part_integral(y: impl Fn(f64, f64) -> f64) -> f64 {
         let n = 400;
         let mut integral = 0.0;
         for i in 0..n {
             let th = (i as f64 + 0.5) / n as f64 * std::f64::consts::PI;
             for j in 0..n {
                 let ph = (j as f64 + 0.5) / n as f64 * 2.0 * std::f64::consts::PI;
-                let y = th.sin().powi(2) * (2.0 * ph).cos();
-                if y > 0.0 {
-                    integral += y * th.sin();
-                }
+                integral += y(th, ph).max(0.0) * th.sin();
             }
         }
-        integral *= (std::f64::consts::PI / n as f64) * (2.0 * std::f64::consts::PI / n as f64);
+        integral * (std::f64::consts::PI / n as f64) * (2.0 * std::f64::consts::PI / n as f64)
+    }
+
+    /// Each jet takes V|D|/(3π): the crest-side excess μ|D|∫Y dΩ over the
+    /// two crests, checked against a quadrature of sin²θ cos 2φ over Y > 0.
+    #[test]
+    fn a_jet_takes_half_the_lobes_mass_excess() {
+        let integral = positive_part_integral(|th, ph| th.sin().powi(2) * (2.0 * ph).cos());
         // μ = V/(4π) per unit solid angle; half the excess per jet.
         let per_jet = 1.0 / (4.0 * std::f64::consts::PI) * 0.5 * integral * 0.5;
         assert!(
             (per_jet / jet_volume(1.0, 0.5) - 1.0).abs() < 1e-4,
+            "{per_jet}"
+        );
+    }
+
+    /// Each ℓ = 3 jet takes a quarter of μ|D|∫_{Y₃>0} Y₃ dΩ, against a
+    /// quadrature of (3√3/2) sin²θ cos θ cos 2φ (whose maximum is 1).
+    #[test]
+    fn an_l3_jet_takes_a_quarter_of_the_lobes_mass_excess() {
+        let y3 =
+            |th: f64, ph: f64| 1.5 * 3f64.sqrt() * th.sin().powi(2) * th.cos() * (2.0 * ph).cos();
+        let peak = y3((1.0 / 3f64.sqrt()).acos(), 0.0);
+        assert!((peak - 1.0).abs() < 1e-12, "{peak}");
+        let integral = positive_part_integral(y3);
+        let per_jet = 1.0 / (4.0 * std::f64::consts::PI) * 0.5 * integral * 0.25;
+        assert!(
+            (per_jet / jet_volume_l3(1.0, 0.5) - 1.0).abs() < 1e-4,
             "{per_jet}"
         );
     }

@@ -16,6 +16,7 @@ pub mod laser;
 pub mod late_time;
 pub mod lattice;
 pub mod lobe_jets;
+pub mod lobe_modes;
 pub mod materials;
 pub mod neighbors;
 pub mod particles;

@@ -165,6 +165,78 @@ mod tests {
         assert!((e.vertical_px - e.horizontal_px).abs() < 2.0, "{e:?}");
     }
 
+    /// The ℓ = 3 lobes' four jets in the rear view (15 m/s, rim contrasts
+    /// −0.7 front and +0.7 rear, E along y = the image columns): at 10 µs
+    /// the drop has dark arms along ±y (the rear jets, along E) and ±z (the
+    /// front jets, across it) 12 µm beyond its edge, and none on the
+    /// diagonals; the ℓ = 2 lobes' jets (ε = 0.7 both) give arms along ±y
+    /// only. `DROPLET_RIG_TEST_PNG=DIR` writes the frame as
+    /// `DIR/example-four-jets-rear.png`.
+    #[test]
+    fn the_rear_camera_sees_a_cross_of_four_jets() {
+        let r0 = 24.5e-6;
+        let cam = ShadowgraphCamera {
+            width: 768,
+            height: 768,
+            exposure_s: 1e-9,
+            ..ShadowgraphCamera::rear(10e-6)
+        };
+        let px = cam.object_pixel_m();
+        // Darkness (1 − I/I_background) at 12 µm beyond the drop's edge
+        // towards +y, −y, +z, −z, then the four diagonals.
+        let arms = |m: &LateTimeModel, name: Option<&str>| {
+            let f = render(&cam, m).unwrap();
+            if let (Ok(dir), Some(name)) = (std::env::var("DROPLET_RIG_TEST_PNG"), name) {
+                png::write_png(&f, &std::path::Path::new(&dir).join(name)).unwrap();
+            }
+            let bg = f.value(0, 0);
+            let (mut sc, mut sr, mut n) = (0.0, 0.0, 0.0);
+            for r in 0..f.height as usize {
+                for c in 0..f.width as usize {
+                    if f.value(c, r) < 0.5 * bg {
+                        (sc, sr, n) = (sc + c as f64, sr + r as f64, n + 1.0);
+                    }
+                }
+            }
+            let (c0, r0px) = (sc / n, sr / n);
+            let d = (r0 + 12e-6) / px;
+            let h = std::f64::consts::FRAC_1_SQRT_2;
+            [
+                (1.0, 0.0),
+                (-1.0, 0.0),
+                (0.0, 1.0),
+                (0.0, -1.0),
+                (h, h),
+                (-h, h),
+                (h, -h),
+                (-h, -h),
+            ]
+            .map(|(u, v): (f64, f64)| {
+                let (c, r) = (
+                    (c0 + u * d).round() as usize,
+                    (r0px + v * d).round() as usize,
+                );
+                1.0 - f.value(c, r) / bg
+            })
+        };
+        let cross = LateTimeModel::new(
+            LateTimeParams::tin(r0, 15.0, 15.0)
+                .with_transverse_contrast(-0.7, 0.0)
+                .with_rear_transverse_contrast(Some(0.7)),
+        );
+        assert_eq!(cross.jets().len(), 4);
+        let a = arms(&cross, Some("example-four-jets-rear.png"));
+        assert!(a[..4].iter().all(|x| *x > 0.2), "arms {a:?}");
+        assert!(a[4..].iter().all(|x| *x < 0.05), "diagonals {a:?}");
+        let two = LateTimeModel::new(
+            LateTimeParams::tin(r0, 15.0, 15.0).with_transverse_contrast(0.7, 0.0),
+        );
+        assert_eq!(two.jets().len(), 2);
+        let b = arms(&two, None);
+        assert!(b[..2].iter().all(|x| *x > 0.2), "arms along E {b:?}");
+        assert!(b[2..].iter().all(|x| *x < 0.05), "nothing across E {b:?}");
+    }
+
     /// The equatorial ring as the rear camera records it: after the shell's
     /// break-up the dark silhouette is the ring, 2(R + a) across, with R
     /// and a the model's ring radius and tube radius at that delay (the

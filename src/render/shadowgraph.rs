@@ -195,41 +195,43 @@ fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
             transverse_m,
             rear_shape,
             thickness_m,
-            ellipticity,
+            front_ellipticity,
+            rear_ellipticity,
             e_field,
         } => {
             let q = q - *centre_m;
             let b = *transverse_m;
             // Rays outside the shell's bounding sphere (most of a frame)
             // cross no wall: `look` is a unit vector.
-            let reach = front_m.max(*rear_m).max(b * (1.0 + ellipticity.abs()));
+            let eta_max = front_ellipticity.abs().max(rear_ellipticity.abs());
+            let reach = front_m.max(*rear_m).max(b * (1.0 + eta_max));
             if (q - look * q.dot(look)).length_squared() > reach * reach {
                 return 0.0;
             }
-            // The elliptical section is the round one stretched by S =
-            // (1 + η) along E, (1 − η) across it: solve in the round frame
-            // (q' = S⁻¹q, L' = S⁻¹L keep the ray parameter s), and map the
-            // normal back by S⁻ᵀ = S⁻¹.
+            // Each half's elliptical section is the round one stretched by
+            // S = (1 + η) along E, (1 − η) across it (η that half's): solve
+            // in the round frame (q' = S⁻¹q, L' = S⁻¹L keep the ray
+            // parameter s), and map the normal back by S⁻ᵀ = S⁻¹.
             // A round section (η = 0, the usual case) skips the map.
-            let round = *ellipticity == 0.0;
-            let unstretch = |v: DVec3| {
-                if round {
+            let unstretch = |v: DVec3, eta: f64| {
+                if eta == 0.0 {
                     return v;
                 }
                 let along = *e_field * v.dot(*e_field);
                 let across = DVec3::new(0.0, v.y, v.z) - along;
-                DVec3::new(v.x, 0.0, 0.0)
-                    + along / (1.0 + ellipticity)
-                    + across / (1.0 - ellipticity)
+                DVec3::new(v.x, 0.0, 0.0) + along / (1.0 + eta) + across / (1.0 - eta)
             };
-            let (qr, lr) = (unstretch(q), unstretch(look));
             let mut path = 0.0;
-            for (a, side, kappa) in [(*front_m, -1.0, 1.0), (*rear_m, 1.0, *rear_shape)] {
+            for (a, side, kappa, eta) in [
+                (*front_m, -1.0, 1.0, *front_ellipticity),
+                (*rear_m, 1.0, *rear_shape, *rear_ellipticity),
+            ] {
                 if a <= 0.0 || b <= 0.0 {
                     continue;
                 }
+                let (qr, lr) = (unstretch(q, eta), unstretch(look, eta));
                 for (_, normal) in half_shell_hits(qr, lr, a, b, kappa, side) {
-                    let cos = unstretch(normal).normalize().dot(look).abs().max(1e-6);
+                    let cos = unstretch(normal, eta).normalize().dot(look).abs().max(1e-6);
                     // A grazing wall: at most the chord 2√(2 b h) of the wall.
                     path += (thickness_m / cos).min(2.0 * (2.0 * b * thickness_m).sqrt());
                 }
@@ -510,7 +512,8 @@ mod tests {
             transverse_m: b,
             rear_shape: kappa,
             thickness_m: h,
-            ellipticity: 0.0,
+            front_ellipticity: 0.0,
+            rear_ellipticity: 0.0,
             e_field: DVec3::Y,
         };
         let path = |kappa: f64, x: f64, y: f64| {

@@ -114,6 +114,10 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
             Polarization::Linear { .. } => r.front_azimuthal.contrast,
             _ => 0.0,
         },
+        rear_azimuthal_contrast: match r.spec.polarization {
+            Polarization::Linear { .. } => r.rear_azimuthal.contrast,
+            _ => 0.0,
+        },
         e_field_angle_rad: match r.spec.polarization {
             Polarization::Linear { e_field_angle_deg } => e_field_angle_deg.to_radians(),
             _ => 0.0,
@@ -337,6 +341,13 @@ pub fn check_shells(sv: &ShellVelocities) -> Result<(), String> {
             "",
         ),
         (
+            "rear_azimuthal_contrast",
+            sv.rear_azimuthal_contrast,
+            -1.0,
+            1.0,
+            "",
+        ),
+        (
             "e_field_angle_rad",
             sv.e_field_angle_rad,
             0.0,
@@ -369,7 +380,8 @@ pub fn late_time_from_shells(
         )
         .with_rear_cap(cap)
         .with_ring(sv.ring_mass_fraction)
-        .with_transverse_contrast(sv.front_azimuthal_contrast, sv.e_field_angle_rad),
+        .with_transverse_contrast(sv.front_azimuthal_contrast, sv.e_field_angle_rad)
+        .with_rear_transverse_contrast(Some(sv.rear_azimuthal_contrast)),
     )
 }
 
@@ -451,14 +463,19 @@ mod tests {
         // The polarisation contrast and angle reach the model.
         let polarised = ShellVelocities {
             front_azimuthal_contrast: 0.3,
+            rear_azimuthal_contrast: -0.2,
             e_field_angle_rad: 1.0,
             ..sv.clone()
         };
         assert_eq!(check_shells(&polarised), Ok(()));
         let m = late_time_from_shells(&polarised, 49e-6);
         assert_eq!(
-            (m.params.transverse_contrast, m.params.e_field_angle_rad),
-            (0.3, 1.0)
+            (
+                m.params.transverse_contrast,
+                m.params.rear_transverse_contrast,
+                m.params.e_field_angle_rad
+            ),
+            (0.3, Some(-0.2), 1.0)
         );
         // Out-of-range fields are refused by name, NaN included.
         for (bad, field) in [
@@ -475,6 +492,13 @@ mod tests {
                     ..sv.clone()
                 },
                 "front_azimuthal_contrast",
+            ),
+            (
+                ShellVelocities {
+                    rear_azimuthal_contrast: -1.2,
+                    ..sv.clone()
+                },
+                "rear_azimuthal_contrast",
             ),
             (
                 ShellVelocities {

@@ -118,6 +118,8 @@ pub struct ShellVelocities {
     /// Front rim's transverse contrast along/across E, [−1, 1]; 0 unless
     /// linearly polarised.
     pub front_azimuthal_contrast: f64,
+    /// The same for the rear rim, just behind the equator, [−1, 1].
+    pub rear_azimuthal_contrast: f64,
     /// E-field angle from +y towards +z (rad, [0, π)).
     pub e_field_angle_rad: f64,
 }

@@ -67,6 +67,7 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
     rear_cap_half_angle_rad: float64
     ring_mass_fraction: float64
     front_azimuthal_contrast: float64
+    rear_azimuthal_contrast: float64
     e_field_angle_rad: float64
 
 

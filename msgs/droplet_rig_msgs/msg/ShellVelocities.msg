@@ -16,5 +16,7 @@ float64 ring_mass_fraction
 # Front rim's transverse expansion along and across the laser's E field,
 # (v_along - v_across)/(v_along + v_across), in [-1, 1]; 0 unless linearly polarised.
 float64 front_azimuthal_contrast
+# The same for the rear rim, just behind the equator (opposite in sign under linear light).
+float64 rear_azimuthal_contrast
 # Angle of the E field from +y towards +z (laser along +x) (rad, [0, pi)); 0 unless linearly polarised.
 float64 e_field_angle_rad
