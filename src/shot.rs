@@ -104,7 +104,21 @@ pub struct ShotSpec {
     /// The pulse's polarisation: how the absorbed fluence varies over the
     /// lit hemisphere at the same total absorbed energy.
     pub polarization: Polarization,
+    /// Replica index k, 0–1000 (0: the shot itself). Replica k runs with
+    /// the CFL number scaled by 1 + k·[`REPLICA_CFL_STEP`]: no change of
+    /// accuracy (the shell velocities show no trend with the CFL number
+    /// from 0.15 to 0.31), but a different sequence of time steps, and the
+    /// pairs' breaking is sensitive to it: the rear velocity of the preview
+    /// shot ranges over 21–44 m/s between CFL 0.29999 and 0.30001 (README
+    /// "Validation"). Replicas sample that spread (`shot --replicas`).
+    pub replica: u32,
 }
+
+/// The relative CFL change per replica index ([`ShotSpec::replica`]).
+pub const REPLICA_CFL_STEP: f64 = 1e-4;
+
+/// The largest replica index ([`ShotSpec::replica`]; CFL × 1.1 at most).
+pub const MAX_REPLICA: u32 = 1000;
 
 /// The laser's polarisation (scene `polarization:`, `shot --polarization`,
 /// the laser node's `polarization` parameter). The total absorbed energy
@@ -234,6 +248,7 @@ impl Default for ShotSpec {
             symmetry: Symmetry::Quarter,
             allow_out_of_range: false,
             polarization: Polarization::Ignored,
+            replica: 0,
         }
     }
 }
@@ -597,6 +612,12 @@ impl ShotSpec {
                 format!("must be in (0, 50] (got {})", self.end_t_star),
             ));
         }
+        if self.replica > MAX_REPLICA {
+            return Err(input(
+                "replica",
+                format!("must be in [0, {MAX_REPLICA}] (got {})", self.replica),
+            ));
+        }
         Ok(())
     }
 }
@@ -698,11 +719,12 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         spacing_m: dx,
         skin_depth_m: heating.depth_m,
     };
-    let mut sim =
-        Simulation::new(droplet.config, droplet.particles).map_err(|s| ShotError::Solver {
-            t_star: 0.0,
-            diagnostic: s,
-        })?;
+    let mut config = droplet.config;
+    config.cfl *= 1.0 + REPLICA_CFL_STEP * spec.replica as f64;
+    let mut sim = Simulation::new(config, droplet.particles).map_err(|s| ShotError::Solver {
+        t_star: 0.0,
+        diagnostic: s,
+    })?;
     let initial_peak_pressure_pa = sim.pressures().iter().cloned().fold(f64::MIN, f64::max);
     let e0 = sim.totals().energy;
     let c0 = eos.c0;

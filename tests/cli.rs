@@ -239,10 +239,22 @@ fn shot_writes_shot_json_and_profiles() {
         "preview",
         "--end-t-star",
         "1.0",
+        "--replicas",
+        "2",
         "--out",
         out.to_str().unwrap(),
     ]);
     let shot = read_json(&out.join("shot.json"));
+    // Replica 0 is the shot itself; the statistics are of both.
+    let rear = &shot["replicas"]["rear_longitudinal_m_s"];
+    assert_eq!(shot["replicas"]["count"], 2);
+    assert_eq!(rear["values"][0], shot["rear_longitudinal_m_s"]);
+    let v: Vec<f64> = (0..2)
+        .map(|k| rear["values"][k].as_f64().unwrap())
+        .collect();
+    assert!((rear["mean"].as_f64().unwrap() - 0.5 * (v[0] + v[1])).abs() < 1e-9);
+    assert!((rear["std"].as_f64().unwrap() - (v[0] - v[1]).abs() / 2f64.sqrt()).abs() < 1e-9);
+    assert_eq!(shot["spec"]["replica"], 0);
     for key in [
         "front_transverse_m_s",
         "rear_longitudinal_m_s",
@@ -363,6 +375,7 @@ fn shot_refuses_bad_camera_and_viewer_options() {
             "polarization: `elliptic`",
         ),
         (vec!["--polarization", "linear:200"], "[0, 180) degrees"),
+        (vec!["--replicas", "65"], "--replicas must be in [1, 64]"),
     ] {
         let o = bin()
             .args([

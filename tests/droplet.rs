@@ -139,3 +139,49 @@ fn the_heated_skin_flies_off_and_the_front_rim_is_read_under_it() {
         end.rim_max_m_s
     );
 }
+
+/// Replicas (`ShotSpec::replica`: the CFL number × (1 + k·1e-4)) sample
+/// the spread of the fracture's outcome: over four preview shots at
+/// 7.3e13 W/cm² the front velocity agrees within 5 % while the rear
+/// velocity spreads by more than 10 % of its mean (README "Validation":
+/// 22–37 m/s over eight). The same replica gives the same shot, and an
+/// index past 1000 is refused by name.
+#[test]
+fn replicas_sample_the_spread_of_the_rear_velocity() {
+    use droplet_rig::shot::{Fidelity, MAX_REPLICA, ShotError, ShotSpec, run_shot};
+    let run = |replica: u32| {
+        run_shot(
+            &ShotSpec {
+                fidelity: Fidelity::Preview,
+                replica,
+                ..ShotSpec::default()
+            },
+            &mut |_: f64| {},
+        )
+    };
+    let shots: Vec<_> = (0..4).map(|k| run(k).unwrap()).collect();
+    let (front, rear): (Vec<f64>, Vec<f64>) = shots
+        .iter()
+        .map(|r| (r.front_transverse_m_s, r.rear_longitudinal_m_s))
+        .unzip();
+    let range = |v: &[f64]| {
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(*x), b.max(*x))
+            });
+        (lo, hi)
+    };
+    let (f_lo, f_hi) = range(&front);
+    let (r_lo, r_hi) = range(&rear);
+    let r_mean = rear.iter().sum::<f64>() / rear.len() as f64;
+    assert!(f_hi / f_lo < 1.05, "front {front:?}");
+    assert!(r_hi - r_lo > 0.1 * r_mean, "rear {rear:?}");
+    let again = run(2).unwrap();
+    assert_eq!(again.rear_longitudinal_m_s, rear[2]);
+    assert_eq!(again.front_transverse_m_s, front[2]);
+    match run(MAX_REPLICA + 1) {
+        Err(ShotError::Input { field, .. }) => assert_eq!(field, "replica"),
+        other => panic!("{other:?}"),
+    }
+}

@@ -56,8 +56,69 @@ pub struct ShotArgs {
     /// Bits per shadowgraph pixel: 8 or 16.
     #[arg(long, default_value_t = 8)]
     pub camera_bit_depth: u8,
+    /// Also run replicas 1..N−1 of the shot (1–64): the CFL number scaled
+    /// by 1 + k·1e-4, which changes only the sequence of time steps and so
+    /// samples the spread of the fracture's outcome; their mean, standard
+    /// deviation and range go to shot.json `replicas` and the summary.
+    #[arg(long, default_value_t = 1)]
+    pub replicas: u32,
     #[command(flatten)]
     pub rerun: RerunArgs,
+}
+
+/// The most replicas `shot --replicas` runs.
+const MAX_REPLICAS: u32 = 64;
+
+/// Replicas 1..n−1 of `spec` beside `first` (replica 0): mean, standard
+/// deviation, range and values of the shell velocities and the spalled
+/// cap; None for n = 1.
+fn replica_spread(
+    spec: &ShotSpec,
+    first: &ShotResult,
+    n: u32,
+) -> Result<Option<serde_json::Value>> {
+    use droplet_rig::rig::sequencer::Running;
+    if n <= 1 {
+        return Ok(None);
+    }
+    let sample = |r: &ShotResult| {
+        [
+            r.front_transverse_m_s,
+            r.rear_longitudinal_m_s,
+            r.spall.cap_half_angle_rad.map_or(0.0, f64::to_degrees),
+        ]
+    };
+    let mut values = vec![sample(first)];
+    for k in 1..n {
+        eprintln!("droplet-rig: replica {k} of {}", n - 1);
+        let r = run_shot(
+            &ShotSpec {
+                replica: k,
+                ..spec.clone()
+            },
+            &mut |_: f64| {},
+        )?;
+        values.push(sample(&r));
+    }
+    let stats = |i: usize| {
+        let xs: Vec<f64> = values.iter().map(|v| v[i]).collect();
+        let mut run = Running::default();
+        xs.iter().for_each(|x| run.push(*x));
+        serde_json::json!({
+            "mean": run.mean(),
+            "std": run.std(),
+            "min": xs.iter().cloned().fold(f64::INFINITY, f64::min),
+            "max": xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+            "values": xs,
+        })
+    };
+    Ok(Some(serde_json::json!({
+        "count": n,
+        "cfl_step_per_replica": droplet_rig::shot::REPLICA_CFL_STEP,
+        "front_transverse_m_s": stats(0),
+        "rear_longitudinal_m_s": stats(1),
+        "spall_cap_half_angle_deg": stats(2),
+    })))
 }
 
 /// The side and rear shadowgraph cameras at `delay_s`, range-checked.
@@ -231,6 +292,12 @@ pub fn run(a: ShotArgs) -> Result<()> {
     for &d in &a.camera_delays_s {
         shadowgraph_cameras(d, a.camera_bit_depth)?;
     }
+    if !(1..=MAX_REPLICAS).contains(&a.replicas) {
+        anyhow::bail!(
+            "--replicas must be in [1, {MAX_REPLICAS}] (got {})",
+            a.replicas
+        );
+    }
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let recording = droplet_rig::record::writer::timestamped_path(&a.out, "shot");
     let rrd = recording.with_extension("rrd");
@@ -281,6 +348,24 @@ pub fn run(a: ShotArgs) -> Result<()> {
         std::fs::write(&path, serde_json::to_string_pretty(&j)?)?;
     }
     let mut s = summary(&result, wall_s);
+    if let Some(spread) = replica_spread(&spec, &result, a.replicas)? {
+        let path = a.out.join("shot.json");
+        let mut j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
+        j["replicas"] = spread.clone();
+        std::fs::write(&path, serde_json::to_string_pretty(&j)?)?;
+        for key in ["front_transverse_m_s", "rear_longitudinal_m_s"] {
+            let x = &spread[key];
+            s["replicas"][key] = format!(
+                "{:.1} ± {:.1} (range {:.1}–{:.1}, N = {})",
+                x["mean"].as_f64().unwrap_or(f64::NAN),
+                x["std"].as_f64().unwrap_or(f64::NAN),
+                x["min"].as_f64().unwrap_or(f64::NAN),
+                x["max"].as_f64().unwrap_or(f64::NAN),
+                a.replicas
+            )
+            .into();
+        }
+    }
     s["recording"] = recording.display().to_string().into();
     if !a.rerun.no_rerun {
         s["rerun"] = rrd.display().to_string().into();
