@@ -159,6 +159,10 @@ enum Command {
             default_value = "1.1e13,2e13,3e13,4.5e13,6e13,7.3e13"
         )]
         intensities_w_cm2: Vec<f64>,
+        /// Replicas of each velocity case (1–16): the velocities are their
+        /// means, with standard deviations (`shot --replicas`).
+        #[arg(long, default_value_t = 1)]
+        replicas: u32,
         /// Output directory.
         #[arg(long, default_value = "recordings/validation")]
         out: PathBuf,
@@ -240,8 +244,9 @@ fn run() -> Result<()> {
         Command::Validate {
             fidelity,
             intensities_w_cm2,
+            replicas,
             out,
-        } => cli::validate::run(fidelity, &intensities_w_cm2, &out),
+        } => cli::validate::run(fidelity, &intensities_w_cm2, replicas, &out),
         Command::Verify { quick, only, json } => {
             cli::verify::run(quick, only.as_deref(), json.as_deref())
         }

@@ -15,8 +15,13 @@ pub struct Comparison {
     pub quantity: String,
     /// The seed's value, in the unit of the quantity.
     pub seed: f64,
-    /// This emulator's value.
+    /// This emulator's value (the replicas' mean for the velocities).
     pub simulated: f64,
+    /// Sample standard deviation of `simulated` over the replicas (0 for
+    /// one, and for the quantities not replicated).
+    pub simulated_std: f64,
+    /// Replicas behind `simulated` ([`ShotSpec::replica`]).
+    pub replicas: u32,
     /// Lattice particles per radius of the run.
     pub particles_per_radius: f64,
 }
@@ -26,12 +31,41 @@ pub struct Comparison {
 pub struct VelocityPoint {
     /// Intensity (W/cm²).
     pub intensity_w_cm2: f64,
-    /// Front transverse (m/s).
+    /// Front transverse (m/s; the replicas' mean).
     pub front_transverse_m_s: f64,
-    /// Rear longitudinal (m/s).
+    /// Rear longitudinal (m/s; the replicas' mean).
     pub rear_longitudinal_m_s: f64,
-    /// Whether the velocities had converged in time.
+    /// Sample standard deviation of the front velocity over the replicas.
+    pub front_std_m_s: f64,
+    /// The same for the rear velocity.
+    pub rear_std_m_s: f64,
+    /// Replicas behind the means.
+    pub replicas: u32,
+    /// Whether the velocities had converged in time (in replica 0).
     pub converged: bool,
+}
+
+/// Mean and sample standard deviation (0 for one value).
+fn mean_std(xs: &[f64]) -> (f64, f64) {
+    let n = xs.len() as f64;
+    let mean = xs.iter().sum::<f64>() / n;
+    let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+    (mean, var.sqrt())
+}
+
+/// Replicas 0..n of `spec` (n ≥ 1).
+fn replicated(spec: &ShotSpec, n: u32) -> Result<Vec<ShotResult>, ShotError> {
+    (0..n.max(1))
+        .map(|replica| {
+            run_shot(
+                &ShotSpec {
+                    replica,
+                    ..spec.clone()
+                },
+                &mut |_: f64| {},
+            )
+        })
+        .collect()
 }
 
 /// The validation report.
@@ -43,6 +77,13 @@ pub struct Validation {
     pub fig9: Vec<VelocityPoint>,
     /// Axial profiles of the D = 2 µm high-intensity run.
     pub profiles_high: Vec<AxialProfile>,
+}
+
+/// The front and rear velocities of `runs`.
+fn velocities(runs: &[ShotResult]) -> (Vec<f64>, Vec<f64>) {
+    runs.iter()
+        .map(|r| (r.front_transverse_m_s, r.rear_longitudinal_m_s))
+        .unzip()
 }
 
 /// Max over the profiles of the pressure at bins with x/R in [lo, hi] (Pa).
@@ -78,18 +119,26 @@ fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> Sho
     }
 }
 
-/// Run the comparison at `fidelity`; `progress(case)` names each run.
+/// Run the comparison at `fidelity`; `progress(case)` names each run. The
+/// velocities (the D = 4 µm rear surface and the Fig. 9 points) are the
+/// means over `replicas` replicas (≥ 1), with their standard deviations:
+/// the rear velocity varies by 15–20 % between replicas (README
+/// "Validation").
 pub fn validate(
     fidelity: Fidelity,
     fig9_intensities_w_cm2: &[f64],
+    replicas: u32,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Validation, ShotError> {
     let n = fidelity.particles_per_radius();
+    let replicas = replicas.max(1);
     let row = |case: &str, q: &str, seed: f64, sim: f64| Comparison {
         case: case.into(),
         quantity: q.into(),
         seed,
         simulated: sim,
+        simulated_std: 0.0,
+        replicas: 1,
         particles_per_radius: n,
     };
     let mut rows = Vec::new();
@@ -149,52 +198,82 @@ pub fn validate(
         half.spall.detected as u8 as f64,
     ));
     progress("D = 4 um, E_in0 = 7.5e6 J/kg");
-    let d4 = run_shot(&seed_shot(4e-6, 7.5e6, fidelity, 5.0), &mut |_: f64| {})?;
-    rows.push(row(
-        "D = 4 um (E_in0 = 7.5e6 J/kg)",
-        "rear surface velocity (m/s)",
-        300.0,
-        d4.rear_longitudinal_m_s,
-    ));
+    let d4 = replicated(&seed_shot(4e-6, 7.5e6, fidelity, 5.0), replicas)?;
+    let (rear, rear_std) = mean_std(&velocities(&d4).1);
+    rows.push(Comparison {
+        simulated_std: rear_std,
+        replicas,
+        ..row(
+            "D = 4 um (E_in0 = 7.5e6 J/kg)",
+            "rear surface velocity (m/s)",
+            300.0,
+            rear,
+        )
+    });
     let mut fig9 = Vec::new();
     for &i in fig9_intensities_w_cm2 {
         progress(&format!("Fig. 9 point {i:.2e} W/cm^2"));
-        let r = run_shot(
-            &ShotSpec {
-                laser: LaserInput::IntensityWCm2(i),
-                fidelity,
-                allow_out_of_range: true,
-                ..ShotSpec::default()
-            },
-            &mut |_: f64| {},
-        )?;
+        let spec = ShotSpec {
+            laser: LaserInput::IntensityWCm2(i),
+            fidelity,
+            allow_out_of_range: true,
+            ..ShotSpec::default()
+        };
+        let runs = replicated(&spec, replicas)?;
+        let (front, rear) = velocities(&runs);
+        let ((f, f_std), (r, r_std)) = (mean_std(&front), mean_std(&rear));
         fig9.push(VelocityPoint {
             intensity_w_cm2: i,
-            front_transverse_m_s: r.front_transverse_m_s,
-            rear_longitudinal_m_s: r.rear_longitudinal_m_s,
-            converged: r.velocities_converged,
+            front_transverse_m_s: f,
+            rear_longitudinal_m_s: r,
+            front_std_m_s: f_std,
+            rear_std_m_s: r_std,
+            replicas,
+            converged: runs[0].velocities_converged,
         });
     }
     if let Some(top) = fig9
         .iter()
         .find(|p| (p.intensity_w_cm2 - 7.3e13).abs() < 1e12)
     {
-        rows.push(row(
-            "Fig. 9 at 7.3e13 W/cm^2",
-            "rear longitudinal (m/s)",
-            500.0,
-            top.rear_longitudinal_m_s,
-        ));
-        rows.push(row(
-            "Fig. 9 at 7.3e13 W/cm^2",
-            "front transverse (m/s)",
-            130.0,
-            top.front_transverse_m_s,
-        ));
+        rows.push(Comparison {
+            simulated_std: top.rear_std_m_s,
+            replicas,
+            ..row(
+                "Fig. 9 at 7.3e13 W/cm^2",
+                "rear longitudinal (m/s)",
+                500.0,
+                top.rear_longitudinal_m_s,
+            )
+        });
+        rows.push(Comparison {
+            simulated_std: top.front_std_m_s,
+            replicas,
+            ..row(
+                "Fig. 9 at 7.3e13 W/cm^2",
+                "front transverse (m/s)",
+                130.0,
+                top.front_transverse_m_s,
+            )
+        });
     }
     Ok(Validation {
         comparisons: rows,
         fig9,
         profiles_high: high.profiles,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The sample standard deviation of known values.
+    #[test]
+    fn mean_and_sample_standard_deviation() {
+        let (m, s) = mean_std(&[2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0]);
+        assert_eq!(m, 5.0);
+        assert!((s - (32.0f64 / 7.0).sqrt()).abs() < 1e-12);
+        assert_eq!(mean_std(&[3.0]), (3.0, 0.0));
+    }
 }

@@ -568,3 +568,74 @@ fn late_time_renders_the_jets_of_given_shells() {
         assert!(!bad.exists());
     }
 }
+
+/// `validate --replicas 2` (preview, one Fig. 9 point): the velocity rows
+/// and the Fig. 9 point are the means over two replicas with their
+/// standard deviations, the same numbers `shot --replicas 2` gives for
+/// that shot; the pressure rows are single runs; fig9.csv carries the
+/// spread; `--replicas 17` is refused by name.
+#[test]
+fn validate_reports_the_velocities_over_replicas() {
+    let dir = tmp("validate_replicas");
+    let (val, shot) = (dir.join("val"), dir.join("shot"));
+    run_ok(&[
+        "validate",
+        "--fidelity",
+        "preview",
+        "--intensities-w-cm2",
+        "7.3e13",
+        "--replicas",
+        "2",
+        "--out",
+        val.to_str().unwrap(),
+    ]);
+    run_ok(&[
+        "shot",
+        "--fidelity",
+        "preview",
+        "--intensity-w-cm2",
+        "7.3e13",
+        "--allow-out-of-range",
+        "--no-rerun",
+        "--replicas",
+        "2",
+        "--out",
+        shot.to_str().unwrap(),
+    ]);
+    let v = read_json(&val.join("validation.json"));
+    let s = read_json(&shot.join("shot.json"));
+    let point = &v["fig9"][0];
+    assert_eq!(point["replicas"], 2);
+    for (p, key) in [
+        ("front", "front_transverse_m_s"),
+        ("rear", "rear_longitudinal_m_s"),
+    ] {
+        // Means by a sum and by Welford's update: equal to rounding.
+        common::assert_close(&point[key], &s["replicas"][key]["mean"]);
+        common::assert_close(&point[format!("{p}_std_m_s")], &s["replicas"][key]["std"]);
+    }
+    let rows = v["comparisons"].as_array().unwrap();
+    let rear_row = rows
+        .iter()
+        .find(|r| r["case"] == "Fig. 9 at 7.3e13 W/cm^2" && r["seed"] == 500.0)
+        .unwrap();
+    let rear = &s["replicas"]["rear_longitudinal_m_s"];
+    common::assert_close(&rear_row["simulated"], &rear["mean"]);
+    common::assert_close(&rear_row["simulated_std"], &rear["std"]);
+    assert_eq!(rear_row["replicas"], 2);
+    let pressure = rows.iter().find(|r| r["seed"] == 30.0).unwrap();
+    assert_eq!(
+        (&pressure["replicas"], &pressure["simulated_std"]),
+        (&1.into(), &0.0.into())
+    );
+    let csv = std::fs::read_to_string(val.join("fig9.csv")).unwrap();
+    assert!(csv.starts_with("intensity_w_cm2,front_transverse_m_s,rear_longitudinal_m_s,converged,front_std_m_s,rear_std_m_s,replicas\n"));
+    let o = bin()
+        .args(["validate", "--replicas", "17", "--out"])
+        .arg(dir.join("bad"))
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--replicas must be in [1, 16]"));
+    assert!(!dir.join("bad").exists());
+}

@@ -6,39 +6,56 @@ use droplet_rig::validate::validate;
 use std::io::Write;
 use std::path::Path;
 
+/// The most replicas `validate --replicas` runs per velocity case.
+const MAX_REPLICAS: u32 = 16;
+
 /// Run, print the table, write validation.json, fig9.csv and PNG plots.
-pub fn run(fidelity: Fidelity, intensities: &[f64], out: &Path) -> Result<()> {
+pub fn run(fidelity: Fidelity, intensities: &[f64], replicas: u32, out: &Path) -> Result<()> {
+    if !(1..=MAX_REPLICAS).contains(&replicas) {
+        anyhow::bail!("--replicas must be in [1, {MAX_REPLICAS}] (got {replicas})");
+    }
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    let v = validate(fidelity, intensities, &mut |case| {
+    let v = validate(fidelity, intensities, replicas, &mut |case| {
         eprintln!("running {case} ...")
     })?;
     println!(
-        "{:<48} {:<52} {:>10} {:>10} {:>6}",
-        "case", "quantity", "seed", "emulator", "R/dx"
+        "{:<48} {:<52} {:>10} {:>10} {:>8} {:>6}",
+        "case", "quantity", "seed", "emulator", "± std", "R/dx"
     );
     for c in &v.comparisons {
         println!(
-            "{:<48} {:<52} {:>10.3} {:>10.3} {:>6}",
-            c.case, c.quantity, c.seed, c.simulated, c.particles_per_radius
+            "{:<48} {:<52} {:>10.3} {:>10.3} {:>8.3} {:>6}",
+            c.case, c.quantity, c.seed, c.simulated, c.simulated_std, c.particles_per_radius
         );
     }
     println!(
-        "\nFig. 9: intensity (W/cm^2), front transverse (m/s), rear longitudinal (m/s), converged"
+        "\nFig. 9 ({replicas} replicas): intensity (W/cm^2), front transverse ± std (m/s), rear longitudinal ± std (m/s), converged"
     );
     let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("fig9.csv"))?);
     writeln!(
         f,
-        "intensity_w_cm2,front_transverse_m_s,rear_longitudinal_m_s,converged"
+        "intensity_w_cm2,front_transverse_m_s,rear_longitudinal_m_s,converged,front_std_m_s,rear_std_m_s,replicas"
     )?;
     for p in &v.fig9 {
         println!(
-            "{:.3e} {:8.1} {:8.1} {}",
-            p.intensity_w_cm2, p.front_transverse_m_s, p.rear_longitudinal_m_s, p.converged
+            "{:.3e} {:8.1} ± {:5.1} {:8.1} ± {:5.1} {}",
+            p.intensity_w_cm2,
+            p.front_transverse_m_s,
+            p.front_std_m_s,
+            p.rear_longitudinal_m_s,
+            p.rear_std_m_s,
+            p.converged
         );
         writeln!(
             f,
-            "{},{},{},{}",
-            p.intensity_w_cm2, p.front_transverse_m_s, p.rear_longitudinal_m_s, p.converged
+            "{},{},{},{},{},{},{}",
+            p.intensity_w_cm2,
+            p.front_transverse_m_s,
+            p.rear_longitudinal_m_s,
+            p.converged,
+            p.front_std_m_s,
+            p.rear_std_m_s,
+            p.replicas
         )?;
     }
     std::fs::write(
