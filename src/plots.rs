@@ -179,6 +179,21 @@ pub fn fig9(points: &[VelocityPoint], path: &Path) -> Result<()> {
     chart
         .draw_series(front.iter().map(|p| Circle::new(*p, 4, BLUE.filled())))
         .map_err(err)?;
+    // ± one standard deviation over the replicas (none for one replica).
+    for p in points.iter().filter(|p| p.replicas > 1) {
+        let x = p.intensity_w_cm2 / 1e13;
+        for (v, s, colour) in [
+            (p.rear_longitudinal_m_s, p.rear_std_m_s, RED),
+            (p.front_transverse_m_s, p.front_std_m_s, BLUE),
+        ] {
+            chart
+                .draw_series([PathElement::new(
+                    vec![(x, v - s), (x, v + s)],
+                    colour.stroke_width(2),
+                )])
+                .map_err(err)?;
+        }
+    }
     // The seed's stated points: rear ~500 m/s and front ~130 m/s at 7.3e13 W/cm^2.
     chart
         .draw_series([(7.3, 500.0)].map(|p| Cross::new(p, 8, RED.stroke_width(3))))

@@ -109,8 +109,9 @@ pub struct ShotSpec {
     /// accuracy (the shell velocities show no trend with the CFL number
     /// from 0.15 to 0.31), but a different sequence of time steps, and the
     /// pairs' breaking is sensitive to it: the rear velocity of the preview
-    /// shot ranges over 21–44 m/s between CFL 0.29999 and 0.30001 (README
-    /// "Validation"). Replicas sample that spread (`shot --replicas`).
+    /// shot ranges over 21–44 m/s for CFL numbers within 0.297–0.303 (22.4
+    /// at 0.29999, 33.6 at 0.3; README "Validation"). Replicas sample that
+    /// spread (`shot --replicas`).
     pub replica: u32,
 }
 

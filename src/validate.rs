@@ -122,8 +122,8 @@ fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> Sho
 /// Run the comparison at `fidelity`; `progress(case)` names each run. The
 /// velocities (the D = 4 µm rear surface and the Fig. 9 points) are the
 /// means over `replicas` replicas (≥ 1), with their standard deviations:
-/// the rear velocity varies by 15–20 % between replicas (README
-/// "Validation").
+/// the rear velocity's standard deviation between replicas is 18, 12 and
+/// 4.5 % of its mean at R/dx = 12, 20 and 32 (README "Validation").
 pub fn validate(
     fidelity: Fidelity,
     fig9_intensities_w_cm2: &[f64],
