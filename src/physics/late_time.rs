@@ -53,7 +53,9 @@
 //!   [`super::heating::AngularAbsorption`]; the SPH gives the rim slower in
 //!   E's plane, where the skin's recoil is strongest: ε < 0). The SPH
 //!   measures the contrast ε = (v_E − v_⊥)/(v_E + v_⊥),
-//!   [`super::diagnostics::FrontAzimuthal`]). The lobes are the ℓ = 2 shape
+//!   [`super::diagnostics::RimAzimuthal`]), on the front rim and, with the
+//!   opposite sign, on the rear rim. With equal contrasts (or no rear
+//!   one) the lobes are the ℓ = 2 shape
 //!   mode Y = sin²θ cos 2φ (φ from E) of the membrane, started with
 //!   δ̇ = ε v̄ at the equator and no flow along the shell, and integrated on
 //!   the transverse oscillator ([`super::shell_lobes`]: the curvature
@@ -70,17 +72,25 @@
 //!   (arXiv:2204.05144) see grow into cruciform jets (the fast frontal ones
 //!   across E).
 //!
+//! - **Two rims, two modes.** Different front and rear contrasts add the
+//!   odd ℓ = 3 mode ([`super::lobe_modes`]: the rates δ̇₂ = (ε_f + ε_r)v̄/2,
+//!   δ̇₃ = (ε_r − ε_f)v̄/(2·0.620)); each half of the shell is drawn with
+//!   its own rim's stretch ([`LateTimeModel::rear_ellipticity`]).
+//!
 //! - **Jets.** At that onset the crests' liquid leaves as two jets along
 //!   ±E (or ±E⊥ for ε < 0) if it outruns its own capillary retraction
-//!   ([`super::lobe_jets`]); the shell is round from then on and its
+//!   ([`super::lobe_jets`]); the ℓ = 3 lobes' onset throws four, 54.7°
+//!   from the axis, the rear pair along ±E and the front pair across it
+//!   for δ₃ > 0 (the cruciform). The shell is round from then on and its
 //!   fragments keep the rest of the volume (its wall thickness still counts
 //!   the jets' share, so that the break-up time does not depend on them).
 //!   A crest that falls back at once leaves no jet and the lobes stay
 //!   lobes.
 //!
-//! Not modelled: the seed's jets on the ring (1.5e13 W/cm²), cruciform
-//! (four-jet) patterns, the inner cavities of "acorn" shapes, the spall
-//! layer as a separate body, gas inside the cavity.
+//! Not modelled: the seed's jets on the ring (1.5e13 W/cm²), the lobes of
+//! the rear cap beyond the rear rim (the SPH's sign turns back there), the
+//! inner cavities of "acorn" shapes, the spall layer as a separate body,
+//! gas inside the cavity.
 
 use super::equatorial_ring::EquatorialRing;
 use super::lobe_jets::{LobeJet, jet_volume, jet_volume_l3};

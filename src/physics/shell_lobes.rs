@@ -27,8 +27,9 @@
 //! The tangential force pushes mass up the slope of δ: into the lobes. For
 //! ℓ = 1 the pair has the free translation of the whole shell as an exact
 //! solution (δ = ut, D = −2ut/R), which the tests check. The late-time
-//! model uses ℓ = 2 with Y = sin²θ cos 2φ (1 at the equator along E) for
-//! the lobes of a linearly polarised shot; dropping D and the curvature
+//! model uses ℓ = 2 with Y = sin²θ cos 2φ (1 at the equator along E) and
+//! ℓ = 3 with Y = (3√3/2) sin²θ cos θ cos 2φ for the lobes of a linearly
+//! polarised shot ([`super::lobe_modes`]); dropping D and the curvature
 //! term gives back the "each azimuth its own oscillator" limit δ̈ = −ω²δ,
 //! exact for ωt ≪ 1. Once |D| approaches 1 the lobes hold a large share of
 //! the mass and the linear model no longer applies.
