@@ -21,6 +21,7 @@ pub mod rig;
 pub mod ros;
 pub mod scene;
 pub mod shot;
+pub mod stats;
 pub mod validate;
 pub mod verify;
 pub mod viz;

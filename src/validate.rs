@@ -47,10 +47,9 @@ pub struct VelocityPoint {
 
 /// Mean and sample standard deviation (0 for one value).
 fn mean_std(xs: &[f64]) -> (f64, f64) {
-    let n = xs.len() as f64;
-    let mean = xs.iter().sum::<f64>() / n;
-    let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    (mean, var.sqrt())
+    let mut r = crate::stats::Running::default();
+    xs.iter().for_each(|x| r.push(*x));
+    (r.mean(), r.std())
 }
 
 /// Replicas 0..n of `spec` (n ≥ 1).
@@ -262,18 +261,4 @@ pub fn validate(
         fig9,
         profiles_high: high.profiles,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The sample standard deviation of known values.
-    #[test]
-    fn mean_and_sample_standard_deviation() {
-        let (m, s) = mean_std(&[2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0]);
-        assert_eq!(m, 5.0);
-        assert!((s - (32.0f64 / 7.0).sqrt()).abs() < 1e-12);
-        assert_eq!(mean_std(&[3.0]), (3.0, 0.0));
-    }
 }

@@ -610,7 +610,7 @@ fn validate_reports_the_velocities_over_replicas() {
         ("front", "front_transverse_m_s"),
         ("rear", "rear_longitudinal_m_s"),
     ] {
-        // Means by a sum and by Welford's update: equal to rounding.
+        // Both through `stats::Running`, copied through JSON.
         common::assert_close(&point[key], &s["replicas"][key]["mean"]);
         common::assert_close(&point[format!("{p}_std_m_s")], &s["replicas"][key]["std"]);
     }

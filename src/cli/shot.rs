@@ -77,7 +77,7 @@ fn replica_spread(
     first: &ShotResult,
     n: u32,
 ) -> Result<Option<serde_json::Value>> {
-    use droplet_rig::rig::sequencer::Running;
+    use droplet_rig::stats::Running;
     if n <= 1 {
         return Ok(None);
     }

@@ -78,39 +78,7 @@ impl ScanPlan {
     }
 }
 
-/// Welford's running mean and variance.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Running {
-    n: u32,
-    mean: f64,
-    m2: f64,
-}
-
-impl Running {
-    /// Add a sample.
-    pub fn push(&mut self, x: f64) {
-        self.n += 1;
-        let d = x - self.mean;
-        self.mean += d / self.n as f64;
-        self.m2 += d * (x - self.mean);
-    }
-    /// Number of samples.
-    pub fn count(&self) -> u32 {
-        self.n
-    }
-    /// Mean.
-    pub fn mean(&self) -> f64 {
-        self.mean
-    }
-    /// Sample standard deviation (0 for fewer than two samples).
-    pub fn std(&self) -> f64 {
-        if self.n < 2 {
-            0.0
-        } else {
-            (self.m2 / (self.n - 1) as f64).sqrt()
-        }
-    }
-}
+pub use crate::stats::Running;
 
 /// Statistics of one setting.
 #[derive(Clone, Copy, Debug, PartialEq)]
