@@ -22,6 +22,26 @@ fn run_ok(args: &[&str]) -> std::process::Output {
 }
 
 /// Parse a JSON file.
+/// `late-time` with `args`, E along z and one delay (10 µs) into `out`;
+/// it must succeed; its late_time.json.
+fn late_time_json(args: &[&str], out: &std::path::Path) -> serde_json::Value {
+    let o = bin()
+        .arg("late-time")
+        .args(args)
+        .args([
+            "--e-field-angle-deg",
+            "90",
+            "--camera-delays-s",
+            "1e-5",
+            "--out",
+        ])
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    read_json(&out.join("late_time.json"))
+}
+
 fn read_json(path: &std::path::Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
@@ -462,26 +482,15 @@ fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
 #[test]
 fn late_time_renders_the_jets_of_given_shells() {
     let dir = tmp("late_time_jets");
-    let o = bin()
-        .args([
-            "late-time",
+    let j = late_time_json(
+        &[
             "--front-transverse-m-s",
             "18",
             "--front-azimuthal-contrast",
             "0.7",
-            "--e-field-angle-deg",
-            "90",
-            "--camera-delays-s",
-            "1e-5",
-            "--out",
-        ])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("late_time.json")).unwrap())
-            .unwrap();
+        ],
+        &dir,
+    );
     let jets = j["late_time"]["jets"].as_array().unwrap();
     assert_eq!(jets.len(), 2);
     let zs: Vec<f64> = jets
@@ -505,26 +514,19 @@ fn late_time_renders_the_jets_of_given_shells() {
 
     // Opposite rim contrasts: the ℓ = 3 lobes' four jets, the rear pair
     // along E (z here) and the front pair across it, 54.7° from the axis.
-    let cross = dir.join("cross");
-    let o = bin()
-        .args(["late-time", "--front-transverse-m-s", "15"])
-        .args(["--rear-longitudinal-m-s", "15"])
-        .args(["--front-azimuthal-contrast", "-0.7"])
-        .args(["--rear-azimuthal-contrast", "0.7"])
-        .args([
-            "--e-field-angle-deg",
-            "90",
-            "--camera-delays-s",
-            "1e-5",
-            "--out",
-        ])
-        .arg(&cross)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(cross.join("late_time.json")).unwrap())
-            .unwrap();
+    let j = late_time_json(
+        &[
+            "--front-transverse-m-s",
+            "15",
+            "--rear-longitudinal-m-s",
+            "15",
+            "--front-azimuthal-contrast",
+            "-0.7",
+            "--rear-azimuthal-contrast",
+            "0.7",
+        ],
+        &dir.join("cross"),
+    );
     assert_eq!(j["late_time"]["rear_transverse_contrast"], 0.7);
     assert!(j["late_time"]["l3_lobe_nonlinear_s"].as_f64().is_some());
     let jets = j["late_time"]["jets"].as_array().unwrap();
