@@ -33,6 +33,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
          ROS_DOMAIN_ID=42 timeout 60 python3 {peer} leave || exit 3; \
          ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; \
          [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 110 python3 {peer} burst; S=$?; }}; \
+         [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 60 python3 {peer} late_reader; S=$?; }}; \
          kill -0 $RIG || S=4; grep -E '^VmHWM' /proc/$RIG/status; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; exit $S",
         log = log.display(),
         peer = peer.display(),
@@ -51,7 +52,11 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         .filter(|l| l.starts_with('{'))
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(results.len(), 3, "leave, check and burst results: {stdout}");
+    assert_eq!(
+        results.len(),
+        4,
+        "leave, check, burst and late-reader results: {stdout}"
+    );
     assert_eq!(
         results[0]["left"], true,
         "a peer that vanished mid-shot; the rig kept running"
@@ -72,6 +77,11 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         (1..=10).contains(&acc),
         "the bounded queue (8) accepts only a few of a burst: {acc}"
     );
+    // Replies to requests sent before the client's reply reader existed
+    // were held until the rig matched it (src/ros/replies.rs), not lost.
+    let late = &results[3]["late_reader"];
+    eprintln!("late reader: {late}");
+    assert_eq!(late["answered"], late["requests"]);
     // Memory stays bounded: the rig's peak resident set after the burst.
     let hwm_kb: u64 = stdout
         .lines()

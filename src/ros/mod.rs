@@ -13,6 +13,8 @@ pub mod msgs;
 /// Each instrument as its own ROS 2 process (`droplet-rig node`).
 pub mod nodes;
 pub mod parameters;
+/// The `Fire` service, its replies held until the client's reader is matched.
+pub mod replies;
 pub mod rig;
 /// Participant, QoS, names, spinner.
 pub mod wire;

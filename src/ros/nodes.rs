@@ -17,13 +17,12 @@
 use super::convert::*;
 use super::msgs::*;
 use super::parameters::live_parameters;
+use super::replies::FireService;
 use super::rig::{
     QUEUE_FULL, RigOptions, camera_publishers, check_trigger_energy, fire_response, publish_images,
     publish_shot, run_target, target_status,
 };
-use super::wire::{
-    Tapped, Wiring, context, fire_client, fire_server, publisher, spin, subscription,
-};
+use super::wire::{Tapped, Wiring, context, fire_client, publisher, spin, subscription};
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletEvent, DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings, PulseEvent};
@@ -71,7 +70,7 @@ impl NodeKind {
 
 /// One node's context: its ROS node, namespace and options.
 struct Standalone {
-    _ctx: Context,
+    ctx: Context,
     node: Node,
     opts: RigOptions,
     wiring: Wiring,
@@ -85,7 +84,7 @@ impl Standalone {
             node_options,
         )?;
         Ok(Standalone {
-            _ctx: ctx,
+            ctx,
             node,
             wiring: Wiring {
                 remaps: opts.remaps.clone(),
@@ -110,9 +109,10 @@ impl Standalone {
         let ns = self.ns(instrument);
         subscription(&self.wiring, &mut self.node, &ns, name)
     }
-    fn fire_server(&mut self) -> Result<ros2_client::dds::Server<FireRequest, FireResponse>> {
+    fn fire_service(&mut self) -> Result<FireService> {
         let ns = self.ns("laser");
-        fire_server(
+        FireService::new(
+            &self.ctx,
             &mut self.node,
             self.opts.service_mapping,
             &self.wiring.remaps,
@@ -245,7 +245,7 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let triggers: Subscription<FireTrigger> = n.subscription("laser", "trigger")?;
     let pulses: Tapped<LaserPulse> = n.publisher("laser", "pulse")?;
     let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
-    let server = n.fire_server()?;
+    let mut fire = n.fire_service()?;
     spin(&mut n.node)?;
     while !stop.load(Ordering::Relaxed) {
         let mut s = state.lock().expect("laser");
@@ -254,9 +254,7 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
                 status.publish(target_status(0.0, 0, "refused", 0.0, m));
             }
         }
-        while let Ok(Some((id, req))) = server.receive_request() {
-            let _ = server.send_response(id, fire_response(s.accept(req.energy_j, capacity)));
-        }
+        fire.serve(|req| fire_response(s.accept(req.energy_j, capacity)));
         for d in drain(&droplets, "Droplet") {
             match s.fire(&droplet_event(&d)) {
                 Some(Ok(p)) => {

@@ -21,8 +21,9 @@ use super::convert::*;
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use super::msgs::*;
 use super::parameters::live_parameters;
+use super::replies::FireService;
 pub use super::wire::Remaps;
-use super::wire::{Tapped, Wiring, context, fire_server, header, publisher, spin, subscription};
+use super::wire::{Tapped, Wiring, context, header, publisher, spin, subscription};
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
@@ -580,7 +581,8 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         subscription(r, &mut laser_node, &sub("laser"), "trigger")?;
     // Refusals of topic triggers (which have no reply) go to the status topic.
     let refusals: Tapped<TargetStatus> = publisher(r, &mut laser_node, &sub("target"), "status")?;
-    let server = fire_server(
+    let mut fire = FireService::new(
+        &ctx,
         &mut laser_node,
         opts.service_mapping,
         &r.remaps,
@@ -655,14 +657,13 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
                 }
             }
         }
-        while let Ok(Some((id, req))) = server.receive_request() {
-            idle = false;
-            let answer = enqueue(&queue, req.energy_j).map(|()| {
+        let answered = fire.serve(|req| {
+            fire_response(enqueue(&queue, req.energy_j).map(|()| {
                 next_shot_id += 1;
                 next_shot_id - 1
-            });
-            let _ = server.send_response(id, fire_response(answer));
-        }
+            }))
+        });
+        idle &= !answered;
         if idle {
             wiring.tick();
             std::thread::sleep(Duration::from_millis(5));

@@ -194,11 +194,37 @@ def burst(req, rep, result, n=1000):
                     refused += 1
         time.sleep(0.005)
     if len(answers) < n:
-        fail("not every request of the burst was answered", answered=len(answers))
+        missing = sorted(set(range(n)) - set(answers))
+        fail("not every request of the burst was answered", answered=len(answers),
+             missing_seqs=missing[:20], last_answer_s=max(latency) if latency else None)
     latency.sort()
     result["burst"] = {"requests": n, "answered": len(answers), "accepted": accepted, "refused_queue_full": refused,
                        "latency_median_s": latency[len(latency) // 2], "latency_max_s": latency[-1],
                        "wall_s": time.time() - t0}
+
+
+def late_reader(dp, req, reply_topic, sqos, result, n=20, lateness_s=1.0):
+    """The widest form of the discovery race: n requests go out before this
+    client's reply reader exists. The rig must hold the replies until it has
+    matched the reader (a reply written before is lost), and then answer all.
+    The energy is out of range, so each is refused and no shot starts."""
+    guid = 0x1A7E
+    for k in range(n):
+        req.write(FireRequest(client_guid=guid, seq=k, energy_j=5.0e-3))
+    time.sleep(lateness_s)
+    rep = DataReader(dp, reply_topic, qos=sqos)
+    t0 = time.time()
+    answers = {}
+    while len(answers) < n and time.time() < t0 + 15:
+        for s in rep.take(N=100):
+            if s.client_guid == guid and not s.accepted and "energy_j" in s.message:
+                answers.setdefault(s.seq, time.time() - t0)
+        time.sleep(0.01)
+    if len(answers) < n:
+        fail("replies to requests sent before the reply reader existed were lost",
+             answered=len(answers), missing_seqs=sorted(set(range(n)) - set(answers)))
+    result["late_reader"] = {"requests": n, "answered": len(answers),
+                             "last_reply_after_reader_s": max(answers.values())}
 
 
 def main():
@@ -211,18 +237,24 @@ def main():
     images = DataReader(dp, Topic(dp, "rt/rig/camera/side/image_raw", Image, qos=qos), qos=qos)
     sqos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(1024))
     req = DataWriter(dp, Topic(dp, "rq/rig/laser/fireRequest", FireRequest, qos=sqos), qos=sqos)
-    rep = DataReader(dp, Topic(dp, "rr/rig/laser/fireReply", FireResponse, qos=sqos), qos=sqos)
+    mode = sys.argv[1] if len(sys.argv) > 1 else "check"
+    # "late_reader" opens its reply reader only after its requests are out.
+    reply_topic = Topic(dp, "rr/rig/laser/fireReply", FireResponse, qos=sqos)
+    rep = None if mode == "late_reader" else DataReader(dp, reply_topic, qos=sqos)
     # Wait until the rig's endpoints have matched ours (samples sent before are lost).
     end = time.time() + 20
     while time.time() < end:
-        if trig.get_matched_subscriptions() and req.get_matched_subscriptions() and pulses.get_matched_publications() and rep.get_matched_publications():
+        if trig.get_matched_subscriptions() and req.get_matched_subscriptions() and pulses.get_matched_publications() and (rep is None or rep.get_matched_publications()):
             break
         time.sleep(0.05)
     else:
         fail("rig endpoints did not match within 20 s")
 
     result = {}
-    mode = sys.argv[1] if len(sys.argv) > 1 else "check"
+    if mode == "late_reader":
+        late_reader(dp, req, reply_topic, sqos, result)
+        print(json.dumps({"ok": True, **result}))
+        return
     if mode == "leave":
         # Trigger and vanish mid-shot: the rig must keep running.
         trig.write(FireTrigger(energy_j=1.2e-3))
