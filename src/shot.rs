@@ -635,17 +635,14 @@ pub struct ShotSnapshot<'a> {
     pub sim: &'a Simulation,
     /// Initial positions of the particles still simulated (m).
     pub initial: &'a [DVec3],
-    /// Simulated radius R (m).
-    pub radius_m: f64,
-    /// Lattice spacing (m).
-    pub spacing_m: f64,
     /// Reference sound speed c0 (m/s).
     pub c0_m_s: f64,
     /// Experimental over simulated length (R_exp / R).
     pub scale: f64,
     /// Quarter or full sphere.
     pub symmetry: Symmetry,
-    /// Where the shell velocities are read (R, dx and the δR used).
+    /// Where the shell velocities are read: the simulated radius R
+    /// (`probe.radius_m`), the lattice spacing (`probe.spacing_m`) and the δR used.
     pub probe: ShellProbe,
     /// Total energy at the start (J).
     pub initial_energy_j: f64,
@@ -762,8 +759,6 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
                     time_experiment_s: sim.time_s * r_exp / r,
                     sim: &sim,
                     initial: &initial,
-                    radius_m: r,
-                    spacing_m: dx,
                     c0_m_s: c0,
                     scale: r_exp / r,
                     symmetry: spec.symmetry,

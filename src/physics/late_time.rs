@@ -485,16 +485,11 @@ impl LateTimeModel {
         jets
     }
 
-    /// The body's radius along the unit direction `dir` and its rate at t,
-    /// as [`Self::body_radius_across`] does across the axis: the shell's
-    /// quadric, R0 once collapsed, ballistic after a break-up (m, m/s).
-    fn body_radius_along(&self, dir: DVec3, t: f64) -> (f64, f64) {
-        let shell = |t: f64| {
-            let h = 1e-9;
-            let t0 = (t - h).max(0.0);
-            let r = |t: f64| self.shell_radius_along(dir, t);
-            (r(t), (r(t + h) - r(t0)) / (t + h - t0))
-        };
+    /// The body's radius and its rate at t, given the round shell's
+    /// radius and rate `shell(t)` along some direction: the shell while it
+    /// lasts, R0 once collapsed, moving on at its break-up speed after a
+    /// break-up (m, m/s).
+    fn body_radius(&self, shell: impl Fn(f64) -> (f64, f64), t: f64) -> (f64, f64) {
         match self.breakup_time() {
             Some(tb) if t >= tb => {
                 let (r, v) = shell(tb);
@@ -503,6 +498,19 @@ impl LateTimeModel {
             _ if t >= self.collapse_s => (self.params.radius_m, 0.0),
             _ => shell(t),
         }
+    }
+
+    /// The body's radius along the unit direction `dir` and its rate at t
+    /// ([`Self::body_radius`]): the shell's quadric, its rate by a 1 ns
+    /// central difference (m, m/s).
+    fn body_radius_along(&self, dir: DVec3, t: f64) -> (f64, f64) {
+        let shell = |t: f64| {
+            let h = 1e-9;
+            let t0 = (t - h).max(0.0);
+            let r = |t: f64| self.shell_radius_along(dir, t);
+            (r(t), (r(t + h) - r(t0)) / (t + h - t0))
+        };
+        self.body_radius(shell, t)
     }
 
     /// Where the ray from the centre along the unit `dir` leaves the
@@ -534,18 +542,14 @@ impl LateTimeModel {
             .min(tip)
     }
 
-    /// The body's radius across the laser axis and its rate at t: the
-    /// shell's b̄ while it lasts, R0 once collapsed, moving on at its
-    /// break-up speed after a break-up (m, m/s).
+    /// The body's radius across the laser axis and its rate at t
+    /// ([`Self::body_radius`]): the transverse oscillator's exact b̄ and
+    /// its rate (m, m/s).
     fn body_radius_across(&self, t: f64) -> (f64, f64) {
-        match self.breakup_time() {
-            Some(tb) if t >= tb => {
-                let v = self.transverse.velocity(tb);
-                (self.transverse.radius(tb) + v * (t - tb), v)
-            }
-            _ if t >= self.collapse_s => (self.params.radius_m, 0.0),
-            _ => (self.transverse.radius(t), self.transverse.velocity(t)),
-        }
+        self.body_radius(
+            |t| (self.transverse.radius(t), self.transverse.velocity(t)),
+            t,
+        )
     }
 
     /// The jets grown from the lobes (empty without them).

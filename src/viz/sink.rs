@@ -344,7 +344,7 @@ impl RerunSink {
             "droplet/particles",
             &rerun::Points3D::new(pos).with_colors(col).with_radii(rad),
         );
-        let r_cav = (0.6 * s.spacing_m * um) as f32;
+        let r_cav = (0.6 * s.probe.spacing_m * um) as f32;
         self.log(
             "droplet/cavitated",
             &rerun::Points3D::new(cav)
@@ -381,14 +381,19 @@ impl RerunSink {
         self.set_times(s.time_experiment_s, Some(s.t_star));
         let pressure = s.sim.pressures();
         self.log_particles(s, &pressure);
-        let r = s.radius_m;
-        let profile =
-            diagnostics::axial_profile(s.sim, r, (0.15 * r).max(1.5 * s.spacing_m), 10, s.c0_m_s);
+        let r = s.probe.radius_m;
+        let profile = diagnostics::axial_profile(
+            s.sim,
+            r,
+            (0.15 * r).max(1.5 * s.probe.spacing_m),
+            10,
+            s.c0_m_s,
+        );
         self.log_profile(&profile);
         self.log_slice(&diagnostics::slice_map(
             s.sim,
             r,
-            1.5 * s.spacing_m,
+            1.5 * s.probe.spacing_m,
             20,
             s.c0_m_s,
         ));
