@@ -7,12 +7,13 @@
 //! the focal plane spread by their defocus (blur diameter 2 Δz NA), then turned into
 //! electrons with shot and read noise, gain and 8- or 16-bit output.
 
-use crate::physics::late_time::{LateTimeBody, LateTimeModel};
+use crate::physics::late_time::{Fragment, LateTimeBody, LateTimeModel};
 use crate::rig::RangeError;
 use crate::rig::camera::View;
 use glam::DVec3;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 
 /// Largest sensor (pixels): the memory cap of one frame.
 pub const MAX_PIXELS: u64 = 64 * 1024 * 1024;
@@ -201,11 +202,11 @@ fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
         } => {
             let q = q - *centre_m;
             let b = *transverse_m;
-            // Rays outside the shell's bounding sphere (most of a frame)
-            // cross no wall: `look` is a unit vector.
-            let eta_max = front_ellipticity.abs().max(rear_ellipticity.abs());
-            let reach = front_m.max(*rear_m).max(b * (1.0 + eta_max));
-            if (q - look * q.dot(look)).length_squared() > reach * reach {
+            // Rays that pass the laser axis farther than the widest section
+            // cross no wall ([`widest_section`]); `thickness_map` already
+            // skips those outside the bounding sphere.
+            if ray_axis_distance(q, look) > widest_section(b, *front_ellipticity, *rear_ellipticity)
+            {
                 return 0.0;
             }
             // Each half's elliptical section is the round one stretched by
@@ -244,6 +245,47 @@ fn path_through(body: &LateTimeBody, q: DVec3, look: DVec3) -> f64 {
             2.0 * (radius_m * radius_m - rho2).max(0.0).sqrt()
         }
         LateTimeBody::Fragments(_) => 0.0,
+    }
+}
+
+/// The shell's widest radius from the laser axis: each half's quadric is
+/// widest at the equator (b), its elliptical section stretched to at most
+/// b(1 + |η|) (m).
+fn widest_section(transverse_m: f64, front_ellipticity: f64, rear_ellipticity: f64) -> f64 {
+    transverse_m * (1.0 + front_ellipticity.abs().max(rear_ellipticity.abs()))
+}
+
+/// A sphere that holds all of `body` (centre, radius; m): no ray that
+/// misses it meets metal.
+fn bounding_sphere(body: &LateTimeBody) -> Option<(DVec3, f64)> {
+    match body {
+        LateTimeBody::Shell {
+            centre_m,
+            front_m,
+            rear_m,
+            transverse_m: b,
+            front_ellipticity: ef,
+            rear_ellipticity: er,
+            ..
+        } => Some((
+            *centre_m,
+            front_m.max(*rear_m).max(widest_section(*b, *ef, *er)),
+        )),
+        LateTimeBody::Collapsed { centre_m, radius_m } => Some((*centre_m, *radius_m)),
+        LateTimeBody::Fragments(_) => None,
+    }
+}
+
+/// The closest approach of the line `q + s L` to the laser (x) axis
+/// through the origin: |q·n|/|n| with n = L × x̂, or q's distance from
+/// the axis for a ray along it.
+fn ray_axis_distance(q: DVec3, look: DVec3) -> f64 {
+    let n = look.cross(DVec3::X);
+    let n2 = n.length_squared();
+    if n2 > 1e-24 {
+        q.dot(n).abs() / n2.sqrt()
+    } else {
+        (q.y * q.y + q.z * q.z).sqrt()
     }
 }
 
@@ -318,6 +360,24 @@ impl Plane {
         let y = (0.5 * self.h as f64 - row as f64 - 0.5) * self.px;
         self.u * x + self.v * y
     }
+    /// The columns of `row` whose rays may pass within `radius` of
+    /// `centre`, one pixel of margin either side: along the row the
+    /// squared distance of the ray from the centre is |w + u x|², w the
+    /// row start's offset across the line of sight, so x lies within
+    /// −w·u ± √((w·u)² − |w|² + radius²).
+    fn columns_within(&self, row: usize, centre: DVec3, radius: f64) -> std::ops::Range<usize> {
+        let start = self.point(0, row) - centre;
+        let w = start - self.look * start.dot(self.look);
+        let wu = w.dot(self.u);
+        let disc = wu * wu - w.length_squared() + radius * radius;
+        if disc < 0.0 {
+            return 0..0;
+        }
+        let (lo, hi) = ((-wu - disc.sqrt()) / self.px, (-wu + disc.sqrt()) / self.px);
+        let first = (lo.floor() - 1.0).max(0.0) as usize;
+        let last = ((hi.ceil() + 2.0).max(0.0) as usize).min(self.w);
+        first.min(last)..last
+    }
     /// Fractional pixel (col, row) of a point.
     fn pixel_of(&self, p: DVec3) -> (f64, f64) {
         (
@@ -327,7 +387,7 @@ impl Plane {
     }
 }
 
-/// Metal thickness (m) per pixel of one sub-frame (for fragments, the
+/// Metal thickness (m) per pixel of one sub-frame, written over `t` (for fragments, the
 /// equivalent thickness −ℓ ln(1 − a) of the light fraction a they block);
 /// the body is shifted by `offset` (the fall).
 ///
@@ -338,65 +398,145 @@ impl Plane {
 /// disc, so far fragments turn grey. A fragment smaller than a pixel
 /// removes its cross-section over the pixel's area. (A shell's silhouette
 /// edge, its rim, lies in the focal plane: it gets the in-focus PSF only.)
-fn thickness_map(body: &LateTimeBody, plane: &Plane, offset: DVec3, na: f64, ell: f64) -> Vec<f64> {
-    let mut t = vec![0.0; plane.w * plane.h];
-    let blocked = |a: f64| -ell * (1.0 - a.min(0.999)).ln();
+///
+/// Rows are filled in parallel; each pixel sums its fragments in their
+/// order, so the map is the same for any number of threads.
+fn thickness_map(
+    body: &LateTimeBody,
+    plane: &Plane,
+    offset: DVec3,
+    na: f64,
+    ell: f64,
+    t: &mut [f64],
+) {
     match body {
         LateTimeBody::Fragments(frags) => {
-            let area = plane.px * plane.px;
-            for f in frags {
-                let c = f.position_m + offset;
-                let (cu, cv) = plane.pixel_of(c);
-                let r = f.radius_m;
-                let reach = r.max(c.dot(plane.look).abs() * na);
-                let r_px = reach / plane.px;
-                if r_px < 0.7 {
-                    let (col, row) = (cu.floor(), cv.floor());
-                    if col >= 0.0
-                        && row >= 0.0
-                        && (col as usize) < plane.w
-                        && (row as usize) < plane.h
-                    {
-                        t[row as usize * plane.w + col as usize] +=
-                            blocked(std::f64::consts::PI * r * r / area);
-                    }
-                    continue;
-                }
-                let spread = (r / reach).powi(2);
-                let (c0, c1) = (
-                    (cu - r_px).floor().max(0.0) as usize,
-                    ((cu + r_px).ceil() as usize).min(plane.w),
-                );
-                let (r0, r1) = (
-                    (cv - r_px).floor().max(0.0) as usize,
-                    ((cv + r_px).ceil() as usize).min(plane.h),
-                );
-                for row in r0..r1 {
-                    for col in c0..c1 {
-                        let (du, dv) = (col as f64 + 0.5 - cu, row as f64 + 0.5 - cv);
-                        let rho2 = (du * du + dv * dv) * area;
-                        if rho2 >= reach * reach {
-                            continue;
-                        }
-                        t[row * plane.w + col] += if spread >= 1.0 {
-                            2.0 * (r * r - rho2).max(0.0).sqrt()
-                        } else {
-                            blocked(spread)
-                        };
-                    }
-                }
-            }
+            let prints = footprints(frags, plane, offset, na, ell);
+            t.par_chunks_mut(plane.w)
+                .enumerate()
+                .for_each(|(row, line)| {
+                    line.fill(0.0);
+                    fragments_row(&prints, plane.px, row, line);
+                });
         }
         _ => {
-            for row in 0..plane.h {
-                for col in 0..plane.w {
-                    t[row * plane.w + col] =
-                        path_through(body, plane.point(col, row) - offset, plane.look);
-                }
-            }
+            let bounds = bounding_sphere(body).map(|(c, r)| (c + offset, r));
+            t.par_chunks_mut(plane.w)
+                .enumerate()
+                .for_each(|(row, line)| {
+                    line.fill(0.0);
+                    let cols = bounds.map_or(0..plane.w, |(c, r)| plane.columns_within(row, c, r));
+                    for col in cols {
+                        line[col] = path_through(body, plane.point(col, row) - offset, plane.look);
+                    }
+                });
         }
     }
-    t
+}
+
+/// Where one fragment's shadow falls on the image (pixels), worked out
+/// once per sub-frame so that each row only tests which shadows cross it.
+struct Footprint {
+    /// Fractional pixel of the centre.
+    cu: f64,
+    cv: f64,
+    /// Rows and columns of its disc's bounding box.
+    rows: std::ops::Range<usize>,
+    cols: std::ops::Range<usize>,
+    /// The disc's radius squared, and the fragment's (m²).
+    reach2: f64,
+    r2: f64,
+    /// Its chord (in focus) or a uniform equivalent thickness.
+    shadow: Shadow,
+}
+
+/// What a fragment adds to the pixels its footprint covers.
+enum Shadow {
+    /// In focus: the chord 2√(r² − ρ²) through the sphere.
+    Chord,
+    /// Defocused over its disc, or smaller than its one pixel: the
+    /// equivalent thickness −ℓ ln(1 − a) of the light fraction a it blocks.
+    Uniform(f64),
+}
+
+impl Footprint {
+    /// The footprint of `f` shifted by `offset`, or none off the image.
+    fn of(f: &Fragment, plane: &Plane, offset: DVec3, na: f64, ell: f64) -> Option<Self> {
+        let blocked = |a: f64| -ell * (1.0 - a.min(0.999)).ln();
+        let area = plane.px * plane.px;
+        let c = f.position_m + offset;
+        let (cu, cv) = plane.pixel_of(c);
+        let r = f.radius_m;
+        let reach = r.max(c.dot(plane.look).abs() * na);
+        let r_px = reach / plane.px;
+        if r_px < 0.7 {
+            // Smaller than a pixel: its cross-section over the pixel's area.
+            let (col, row) = (cu.floor(), cv.floor());
+            let inside =
+                col >= 0.0 && row >= 0.0 && (col as usize) < plane.w && (row as usize) < plane.h;
+            return inside.then(|| Footprint {
+                cu,
+                cv,
+                rows: row as usize..row as usize + 1,
+                cols: col as usize..col as usize + 1,
+                reach2: f64::INFINITY,
+                r2: r * r,
+                shadow: Shadow::Uniform(blocked(std::f64::consts::PI * r * r / area)),
+            });
+        }
+        let spread = (r / reach).powi(2);
+        let rows =
+            (cv - r_px).floor().max(0.0) as usize..((cv + r_px).ceil() as usize).min(plane.h);
+        let cols =
+            (cu - r_px).floor().max(0.0) as usize..((cu + r_px).ceil() as usize).min(plane.w);
+        Some(Footprint {
+            cu,
+            cv,
+            rows,
+            cols,
+            reach2: reach * reach,
+            r2: r * r,
+            shadow: if spread >= 1.0 {
+                Shadow::Chord
+            } else {
+                Shadow::Uniform(blocked(spread))
+            },
+        })
+    }
+}
+
+/// Every fragment's footprint on the image, in the fragments' order.
+fn footprints(
+    frags: &[Fragment],
+    plane: &Plane,
+    offset: DVec3,
+    na: f64,
+    ell: f64,
+) -> Vec<Footprint> {
+    frags
+        .iter()
+        .filter_map(|f| Footprint::of(f, plane, offset, na, ell))
+        .collect()
+}
+
+/// One row of [`thickness_map`] for a fragment cloud: each fragment's
+/// shadow where it covers this row, added to `t`.
+fn fragments_row(prints: &[Footprint], px: f64, row: usize, t: &mut [f64]) {
+    let area = px * px;
+    for f in prints.iter().filter(|f| f.rows.contains(&row)) {
+        let dv = row as f64 + 0.5 - f.cv;
+        for (col, v) in t.iter_mut().enumerate().take(f.cols.end).skip(f.cols.start) {
+            let du = col as f64 + 0.5 - f.cu;
+            let rho2 = (du * du + dv * dv) * area;
+            if rho2 >= f.reach2 {
+                continue;
+            }
+            *v += match f.shadow {
+                Shadow::Chord => 2.0 * (f.r2 - rho2).max(0.0).sqrt(),
+                Shadow::Uniform(d) => d,
+            };
+        }
+    }
 }
 
 /// Separable Gaussian blur of `img` (w × h) with σ in pixels; the
@@ -417,23 +557,24 @@ fn blur(img: &mut [f32], w: usize, h: usize, sigma_px: f64) {
             img[y as usize * w + x as usize]
         }
     };
+    // Rows in parallel; each pixel's sum runs in the same order.
     let mut tmp = vec![0f32; w * h];
-    for y in 0..h as isize {
-        for x in 0..w as isize {
-            tmp[y as usize * w + x as usize] = (-r..=r)
-                .map(|i| k[(i + r) as usize] * at(img, x + i, y))
+    tmp.par_chunks_mut(w).enumerate().for_each(|(y, line)| {
+        for (x, v) in line.iter_mut().enumerate() {
+            *v = (-r..=r)
+                .map(|i| k[(i + r) as usize] * at(img, x as isize + i, y as isize))
                 .sum::<f32>()
                 / norm;
         }
-    }
-    for y in 0..h as isize {
-        for x in 0..w as isize {
-            img[y as usize * w + x as usize] = (-r..=r)
-                .map(|i| k[(i + r) as usize] * at(&tmp, x, y + i))
+    });
+    img.par_chunks_mut(w).enumerate().for_each(|(y, line)| {
+        for (x, v) in line.iter_mut().enumerate() {
+            *v = (-r..=r)
+                .map(|i| k[(i + r) as usize] * at(&tmp, x as isize, y as isize + i))
                 .sum::<f32>()
                 / norm;
         }
-    }
+    });
 }
 
 /// Render the shadowgraph of `model` seen by `cam` at its delay.
@@ -442,22 +583,37 @@ pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, R
     let plane = Plane::new(cam);
     let n = plane.w * plane.h;
     let mut trans = vec![0f32; n];
+    // One thickness buffer for all sub-frames: a fresh one per sub-frame
+    // costs its page faults again, and on this VM each fault's TLB
+    // shootdown across the worker threads cost more than the rays.
+    let mut map = vec![0.0; n];
     for k in 0..cam.sub_frames {
         let t = (cam.delay_s + cam.exposure_s * ((k as f64 + 0.5) / cam.sub_frames as f64 - 0.5))
             .max(0.0);
         let body = model.body_at(t);
         let offset = DVec3::NEG_Z * cam.fall_velocity_m_s * t;
         let (na, ell) = (cam.numerical_aperture, cam.absorption_length_m);
-        let mut map = thickness_map(&body, &plane, offset, na, ell);
+        thickness_map(&body, &plane, offset, na, ell, &mut map);
         // The jets from the lobes, if any, with the body.
         let jets = model.jets_at(t);
         if !jets.is_empty() {
-            let more = thickness_map(&LateTimeBody::Fragments(jets), &plane, offset, na, ell);
-            map.iter_mut().zip(more).for_each(|(m, j)| *m += j);
+            let prints = footprints(&jets, &plane, offset, na, ell);
+            map.par_chunks_mut(plane.w)
+                .enumerate()
+                .for_each(|(row, line)| fragments_row(&prints, plane.px, row, line));
         }
-        for (o, m) in trans.iter_mut().zip(map) {
-            *o += (-m / cam.absorption_length_m).exp() as f32 / cam.sub_frames as f32;
-        }
+        let share = 1.0 / cam.sub_frames as f32;
+        trans
+            .par_iter_mut()
+            .zip(map.par_iter())
+            .for_each(|(o, &m)| {
+                // Most of a frame is clear: exp(0) = 1 without the call.
+                *o += if m == 0.0 {
+                    share
+                } else {
+                    (-m / cam.absorption_length_m).exp() as f32 * share
+                };
+            });
     }
     let sigma_psf = 0.21 * cam.wavelength_m / cam.numerical_aperture;
     blur(&mut trans, plane.w, plane.h, sigma_psf / plane.px);
@@ -470,28 +626,43 @@ pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, R
     })
 }
 
-/// Electrons with shot and read noise, to 8- or 16-bit counts.
+/// Electrons with shot and read noise, to 8- or 16-bit counts (little
+/// endian for 16 bits). Each row draws from its own ChaCha stream of the
+/// camera's seed (stream = row), so rows digitise in parallel and a frame
+/// is the same for any number of threads; one Box–Muller pair per pixel
+/// gives its shot-noise and read-noise normals.
 fn digitise(cam: &ShadowgraphCamera, trans: &[f32]) -> Vec<u8> {
+    let w = cam.width as usize;
+    let bytes = cam.bit_depth as usize / 8;
+    let mut out = vec![0u8; trans.len() * bytes];
+    out.par_chunks_mut(w * bytes)
+        .zip(trans.par_chunks(w))
+        .enumerate()
+        .for_each(|(row, (out, trans))| digitise_row(cam, row as u64, trans, out));
+    out
+}
+
+/// One row of [`digitise`].
+fn digitise_row(cam: &ShadowgraphCamera, row: u64, trans: &[f32], out: &mut [u8]) {
     use rand::RngExt;
     let mut rng = ChaCha8Rng::seed_from_u64(cam.seed);
-    let mut normal = move || {
+    rng.set_stream(row);
+    let full = if cam.bit_depth == 8 { 255.0 } else { 65535.0 };
+    let bytes = cam.bit_depth as usize / 8;
+    for (&t, o) in trans.iter().zip(out.chunks_exact_mut(bytes)) {
         let u1: f64 = rng.random::<f64>().max(f64::MIN_POSITIVE);
         let u2: f64 = rng.random();
-        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-    };
-    let full = if cam.bit_depth == 8 { 255.0 } else { 65535.0 };
-    let mut out = Vec::with_capacity(trans.len() * (cam.bit_depth as usize / 8));
-    for &t in trans {
+        let (sin, cos) = (2.0 * std::f64::consts::PI * u2).sin_cos();
+        let g = (-2.0 * u1.ln()).sqrt();
         let e = cam.full_well_e * t as f64;
-        let e = e + e.max(0.0).sqrt() * normal() + cam.read_noise_e * normal();
+        let e = e + e.max(0.0).sqrt() * g * cos + cam.read_noise_e * g * sin;
         let dn = (e / cam.full_well_e * full).round().clamp(0.0, full);
-        if cam.bit_depth == 8 {
-            out.push(dn as u8);
+        if bytes == 1 {
+            o[0] = dn as u8;
         } else {
-            out.extend_from_slice(&(dn as u16).to_le_bytes());
+            o.copy_from_slice(&(dn as u16).to_le_bytes());
         }
     }
-    out
 }
 
 #[cfg(test)]
@@ -578,6 +749,123 @@ mod tests {
         let mut c = ShadowgraphCamera::side(1e-6);
         c.exposure_s = 0.0;
         assert_eq!(c.validate().unwrap_err().field, "exposure_s");
+    }
+
+    /// A uniform field at transmission t: the counts' mean is t·full scale
+    /// and their variance (e + read²)(full/well)², e = t·well (Poisson shot
+    /// noise and Gaussian read noise); neighbouring rows, which draw from
+    /// different streams, are uncorrelated.
+    #[test]
+    fn digitised_noise_has_the_shot_and_read_variance() {
+        let mut cam = ShadowgraphCamera::rear(1e-6);
+        (cam.width, cam.height, cam.bit_depth) = (512, 512, 16);
+        cam.read_noise_e = 40.0;
+        let t = 0.3f32;
+        let data = digitise(&cam, &vec![t; 512 * 512]);
+        let dn: Vec<f64> = data
+            .chunks_exact(2)
+            .map(|b| u16::from_le_bytes([b[0], b[1]]) as f64)
+            .collect();
+        let scale = 65535.0 / cam.full_well_e;
+        let e = cam.full_well_e * t as f64;
+        let (mean_want, var_want) = (e * scale, (e + 40.0f64.powi(2)) * scale * scale);
+        let n = dn.len() as f64;
+        let mean = dn.iter().sum::<f64>() / n;
+        let var = dn.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0);
+        // 4σ of the mean; the variance's own spread is √(2/n) ≈ 0.3 %.
+        assert!(
+            (mean - mean_want).abs() < 4.0 * (var_want / n).sqrt(),
+            "mean {mean} vs {mean_want}"
+        );
+        assert!(
+            (var / var_want - 1.0).abs() < 0.02,
+            "variance {var} vs {var_want}"
+        );
+        let row = |k: usize| &dn[k * 512..(k + 1) * 512];
+        let corr = |a: &[f64], b: &[f64]| {
+            a.iter()
+                .zip(b)
+                .map(|(x, y)| (x - mean) * (y - mean))
+                .sum::<f64>()
+                / (511.0 * var)
+        };
+        for k in [0, 1, 100, 510] {
+            let c = corr(row(k), row(k + 1));
+            assert!(c.abs() < 0.2, "rows {k} and {} correlate: {c}", k + 1);
+        }
+        assert_ne!(row(0), row(1));
+    }
+
+    /// The frame does not depend on how many threads render it: a shell
+    /// with jets and a fragment cloud, on one thread and on the pool.
+    #[test]
+    fn a_frame_is_the_same_on_one_thread_and_on_many() {
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let many = rayon::ThreadPoolBuilder::new()
+            .num_threads(3)
+            .build()
+            .unwrap();
+        let cases = [
+            (
+                LateTimeParams::tin(24.5e-6, 18.0, 0.0).with_transverse_contrast(0.7, 0.0),
+                10e-6,
+            ),
+            (LateTimeParams::tin(24.5e-6, 100.0, 150.0), 4e-6),
+            (
+                LateTimeParams::tin(24.5e-6, 130.0, 500.0).with_rear_cap(Some(0.14)),
+                1e-6,
+            ),
+        ];
+        for (p, delay) in cases {
+            let m = LateTimeModel::new(p);
+            let mut cam = ShadowgraphCamera::side(delay);
+            // 2 µm pixels at the object: a 512 × 400 µm field.
+            (cam.width, cam.height, cam.pixel_pitch_m) = (256, 200, 20e-6);
+            cam.fall_velocity_m_s = 0.0;
+            let a = one.install(|| render(&cam, &m).unwrap());
+            let b = many.install(|| render(&cam, &m).unwrap());
+            assert_eq!(a.data, b.data);
+            assert_eq!(a.transmission, b.transmission);
+            let darkest = a.transmission.iter().fold(1f32, |m, t| m.min(*t));
+            assert!(
+                darkest < 0.98,
+                "something is in view at {delay} s: {darkest}"
+            );
+        }
+    }
+
+    /// The columns a row renders hold every ray that passes within the
+    /// radius of the centre (brute force over all columns), for the side
+    /// view's tilted line of sight and the rear view's.
+    #[test]
+    fn a_rows_columns_hold_every_ray_near_the_body() {
+        for cam in [ShadowgraphCamera::side(1e-6), ShadowgraphCamera::rear(1e-6)] {
+            let plane = Plane::new(&cam);
+            for (centre, radius) in [
+                (DVec3::new(3e-6, -20e-6, 7e-6), 60e-6),
+                (DVec3::new(-60e-6, 40e-6, -30e-6), 25e-6),
+                (DVec3::new(0.0, 0.0, 150e-6), 200e-6),
+            ] {
+                let mut hits = 0;
+                for row in 0..plane.h {
+                    let cols = plane.columns_within(row, centre, radius);
+                    for col in 0..plane.w {
+                        let d = plane.point(col, row) - centre;
+                        let near = (d - plane.look * d.dot(plane.look)).length() <= radius;
+                        if near {
+                            hits += 1;
+                            assert!(cols.contains(&col), "row {row} col {col} outside {cols:?}");
+                        }
+                    }
+                    // The chord 2r plus the margins and the rounding.
+                    assert!(cols.len() <= (2.0 * radius / plane.px) as usize + 6);
+                }
+                assert!(hits > 0);
+            }
+        }
     }
 
     #[test]
