@@ -33,6 +33,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
          ROS_DOMAIN_ID=42 timeout 60 python3 {peer} leave || exit 3; \
          ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; \
          [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 110 python3 {peer} burst; S=$?; }}; \
+         [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 60 python3 {peer} malformed_request; S=$?; }}; \
          [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 60 python3 {peer} late_reader; S=$?; }}; \
          kill -0 $RIG || S=4; grep -E '^VmHWM' /proc/$RIG/status; kill $RIG 2>/dev/null; wait $RIG 2>/dev/null; exit $S",
         log = log.display(),
@@ -54,8 +55,8 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         .collect();
     assert_eq!(
         results.len(),
-        4,
-        "leave, check, burst and late-reader results: {stdout}"
+        5,
+        "leave, check, burst, malformed and late-reader results: {stdout}"
     );
     assert_eq!(
         results[0]["left"], true,
@@ -79,7 +80,14 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     );
     // Replies to requests sent before the client's reply reader existed
     // were held until the rig matched it (src/ros/replies.rs), not lost.
-    let late = &results[3]["late_reader"];
+    // Three undecodable requests: each skipped with a message naming it,
+    // and the service still answers the late reader's 20 after them.
+    assert_eq!(results[3]["malformed_requests"], 3);
+    let skipped = rig_log
+        .matches("a Fire request could not be read: Deserialization")
+        .count();
+    assert_eq!(skipped, 3, "rig log:\n{rig_log}");
+    let late = &results[4]["late_reader"];
     eprintln!("late reader: {late}");
     assert_eq!(late["answered"], late["requests"]);
     // Memory stays bounded: the rig's peak resident set after the burst.

@@ -136,7 +136,7 @@ impl FireService {
                 }
                 Ok(None) => break,
                 Err(e) => {
-                    eprintln!("droplet-rig: a Fire request could not be read: {e:?}");
+                    eprintln!("droplet-rig: a Fire request could not be read: {e:?} (skipped)");
                     break;
                 }
             }

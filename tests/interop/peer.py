@@ -203,6 +203,30 @@ def burst(req, rep, result, n=1000):
                        "wall_s": time.time() - t0}
 
 
+@dataclass
+class TruncatedFireRequest(IdlStruct, typename="droplet_rig_msgs::srv::dds_::Fire_Request_"):
+    """A Fire request cut short: the Cyclone header's client_guid only."""
+    client_guid: uint64
+
+
+def malformed_request(domain, n=3):
+    """Send n Fire requests too short to decode (on their own participant:
+    one participant cannot hold two types for one topic). The rig must skip
+    each with a message and keep serving."""
+    sqos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(1024))
+    dp = DomainParticipant(domain)
+    w = DataWriter(dp, Topic(dp, "rq/rig/laser/fireRequest", TruncatedFireRequest, qos=sqos), qos=sqos)
+    end = time.time() + 20
+    while not w.get_matched_subscriptions():
+        if time.time() > end:
+            fail("the rig's request reader did not match within 20 s")
+        time.sleep(0.05)
+    for _ in range(n):
+        w.write(TruncatedFireRequest(client_guid=0xBAD))
+    time.sleep(1.0)  # let them arrive before this participant leaves
+    print(json.dumps({"ok": True, "malformed_requests": n}))
+
+
 def late_reader(dp, req, reply_topic, sqos, result, n=20, lateness_s=1.0):
     """The widest form of the discovery race: n requests go out before this
     client's reply reader exists. The rig must hold the replies until it has
@@ -229,6 +253,9 @@ def late_reader(dp, req, reply_topic, sqos, result, n=20, lateness_s=1.0):
 
 def main():
     domain = int(os.environ.get("ROS_DOMAIN_ID", "0"))
+    if len(sys.argv) > 1 and sys.argv[1] == "malformed_request":
+        malformed_request(domain)
+        return
     qos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(10))
     dp = DomainParticipant(domain)
     trig = DataWriter(dp, Topic(dp, "rt/rig/laser/trigger", FireTrigger, qos=qos), qos=qos)
