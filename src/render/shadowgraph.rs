@@ -411,13 +411,8 @@ fn thickness_map(
 ) {
     match body {
         LateTimeBody::Fragments(frags) => {
-            let prints = footprints(frags, plane, offset, na, ell);
-            t.par_chunks_mut(plane.w)
-                .enumerate()
-                .for_each(|(row, line)| {
-                    line.fill(0.0);
-                    fragments_row(&prints, plane.px, row, line);
-                });
+            t.fill(0.0);
+            add_fragments(frags, plane, offset, na, ell, t);
         }
         _ => {
             let bounds = bounding_sphere(body).map(|(c, r)| (c + offset, r));
@@ -503,6 +498,21 @@ impl Footprint {
             },
         })
     }
+}
+
+/// Add the fragments' shadows to the thickness map `t`, rows in parallel.
+fn add_fragments(
+    frags: &[Fragment],
+    plane: &Plane,
+    offset: DVec3,
+    na: f64,
+    ell: f64,
+    t: &mut [f64],
+) {
+    let prints = footprints(frags, plane, offset, na, ell);
+    t.par_chunks_mut(plane.w)
+        .enumerate()
+        .for_each(|(row, line)| fragments_row(&prints, plane.px, row, line));
 }
 
 /// Every fragment's footprint on the image, in the fragments' order.
@@ -597,10 +607,7 @@ pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, R
         // The jets from the lobes, if any, with the body.
         let jets = model.jets_at(t);
         if !jets.is_empty() {
-            let prints = footprints(&jets, &plane, offset, na, ell);
-            map.par_chunks_mut(plane.w)
-                .enumerate()
-                .for_each(|(row, line)| fragments_row(&prints, plane.px, row, line));
+            add_fragments(&jets, &plane, offset, na, ell, &mut map);
         }
         let share = 1.0 / cam.sub_frames as f32;
         trans
