@@ -163,6 +163,10 @@ enum Command {
         /// means, with standard deviations (`shot --replicas`).
         #[arg(long, default_value_t = 1)]
         replicas: u32,
+        /// At which droplet's strain rates the Fig. 9 shots read the
+        /// tensile strength (`shot --strength-scale`).
+        #[arg(long, value_enum, default_value = "simulated")]
+        strength_scale: droplet_rig::shot::StrengthScale,
         /// Output directory.
         #[arg(long, default_value = "recordings/validation")]
         out: PathBuf,
@@ -245,8 +249,9 @@ fn run() -> Result<()> {
             fidelity,
             intensities_w_cm2,
             replicas,
+            strength_scale,
             out,
-        } => cli::validate::run(fidelity, &intensities_w_cm2, replicas, &out),
+        } => cli::validate::run(fidelity, &intensities_w_cm2, replicas, strength_scale, &out),
         Command::Verify { quick, only, json } => {
             cli::verify::run(quick, only.as_deref(), json.as_deref())
         }

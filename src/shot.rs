@@ -113,6 +113,40 @@ pub struct ShotSpec {
     /// at 0.29999, 33.6 at 0.3; README "Validation"). Replicas sample that
     /// spread (`shot --replicas`).
     pub replica: u32,
+    /// At which droplet's strain rates the tensile strength is read.
+    pub strength_scale: StrengthScale,
+}
+
+/// At which droplet's strain rates the rate-dependent tensile strength
+/// σ(ε̇) is read (scene `strength_scale:`, `shot --strength-scale`).
+///
+/// The similarity map scales lengths and times with R and keeps velocities
+/// and pressures, so the simulated droplet's strain rates are R_exp/R_sim
+/// (24.5 for the seed's D = 2 µm standing for 49 µm) times the
+/// experimental droplet's. σ(ε̇) does not scale: read at the simulated
+/// rates it is the strength of a 2 µm droplet, 2.6 times that of the
+/// 49 µm one at 2.45e9 1/s (2.32 against 0.88 GPa with the default fit).
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize, clap::ValueEnum,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum StrengthScale {
+    /// σ(ε̇_sim): the simulated droplet's own rates, as the seed's runs.
+    #[default]
+    Simulated,
+    /// σ(ε̇_sim · R_sim/R_exp): the experimental droplet's rates.
+    Experimental,
+}
+
+impl StrengthScale {
+    /// The tensile strength law of a shot simulating radius `r_sim` for an
+    /// experimental droplet of radius `r_exp`.
+    pub fn strength(self, r_sim: f64, r_exp: f64) -> TensileStrength {
+        match self {
+            StrengthScale::Simulated => TensileStrength::default(),
+            StrengthScale::Experimental => TensileStrength::default().at_rate_scale(r_sim / r_exp),
+        }
+    }
 }
 
 /// The relative CFL change per replica index ([`ShotSpec::replica`]).
@@ -250,6 +284,7 @@ impl Default for ShotSpec {
             allow_out_of_range: false,
             polarization: Polarization::Ignored,
             replica: 0,
+            strength_scale: StrengthScale::Simulated,
         }
     }
 }
@@ -702,7 +737,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         heating_depth_m: spec.heating_depth_m,
         heating: Heating::PerTotalMass(absorbed),
         symmetry: spec.symmetry,
-        fracture: Some(TensileStrength::default()),
+        fracture: Some(spec.strength_scale.strength(r, r_exp)),
         eos,
         absorption: spec.polarization.simulated_absorption(),
     }
@@ -1056,5 +1091,43 @@ mod fidelity_tests {
             assert_eq!(yaml, want);
         }
         assert!(Fidelity::from_str("ultra", false).is_err());
+    }
+}
+
+#[cfg(test)]
+mod strength_scale_tests {
+    use super::*;
+
+    /// Read at the experimental droplet's rates, the 1 µm droplet standing
+    /// for a 24.5 µm one has at 2.45e9 1/s the default fit's strength at
+    /// 1e8 1/s (0.877 GPa, PHYSICS.md §3 table); read at its own rates it
+    /// keeps the fit (2.32 GPa). Both names parse as a launch file and the
+    /// CLI write them.
+    #[test]
+    fn the_experimental_scale_reads_the_strength_at_the_slower_rate() {
+        let (r_sim, r_exp) = (1e-6, 24.5e-6);
+        let fit = TensileStrength::default();
+        let exp = StrengthScale::Experimental.strength(r_sim, r_exp);
+        let sim = StrengthScale::Simulated.strength(r_sim, r_exp);
+        assert!(
+            (exp.at(2.45e9) / 1e9 - 0.877).abs() < 2e-3,
+            "{}",
+            exp.at(2.45e9)
+        );
+        assert_eq!(sim.at(2.45e9), fit.at(2.45e9));
+        assert!((sim.at(2.45e9) / 1e9 - 2.32).abs() < 0.01);
+        assert_eq!(StrengthScale::default(), ShotSpec::default().strength_scale);
+        for (name, want) in [
+            ("simulated", StrengthScale::Simulated),
+            ("experimental", StrengthScale::Experimental),
+        ] {
+            let yaml: StrengthScale = serde_json::from_str(&format!("\"{name}\"")).unwrap();
+            assert_eq!(yaml, want);
+            assert_eq!(
+                <StrengthScale as clap::ValueEnum>::from_str(name, false),
+                Ok(want)
+            );
+        }
+        assert!(serde_json::from_str::<StrengthScale>("\"real\"").is_err());
     }
 }

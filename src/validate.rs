@@ -3,7 +3,7 @@
 //! the CLI prints and writes the results.
 
 use crate::physics::diagnostics::AxialProfile;
-use crate::shot::{Fidelity, LaserInput, ShotError, ShotResult, ShotSpec, run_shot};
+use crate::shot::{Fidelity, LaserInput, ShotError, ShotResult, ShotSpec, StrengthScale, run_shot};
 use serde::Serialize;
 
 /// One compared quantity.
@@ -123,10 +123,14 @@ fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> Sho
 /// means over `replicas` replicas (≥ 1), with their standard deviations:
 /// the rear velocity's standard deviation between replicas is 18, 12 and
 /// 4.5 % of its mean at R/dx = 12, 20 and 32 (README "Validation").
+/// `strength_scale` applies to the Fig. 9 points, the experiment's 49 µm
+/// droplets; the D = 2 and 4 µm cases are the seed's own simulations and
+/// keep the simulated droplet's strength.
 pub fn validate(
     fidelity: Fidelity,
     fig9_intensities_w_cm2: &[f64],
     replicas: u32,
+    strength_scale: StrengthScale,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Validation, ShotError> {
     let n = fidelity.particles_per_radius();
@@ -216,6 +220,7 @@ pub fn validate(
             laser: LaserInput::IntensityWCm2(i),
             fidelity,
             allow_out_of_range: true,
+            strength_scale,
             ..ShotSpec::default()
         };
         let runs = replicated(&spec, replicas)?;

@@ -292,6 +292,8 @@ fn shot_writes_shot_json_and_profiles() {
     }
     // The seed's cos θ deposition by default, written in its text form.
     assert_eq!(shot["spec"]["polarization"], "ignored");
+    // The tensile strength at the simulated droplet's rates by default.
+    assert_eq!(shot["spec"]["strength_scale"], "simulated");
     // Default pulse: 1.66 mJ, 800 fs, 60 um FWHM -> 7.34e13 W/cm^2.
     assert!((shot["intensity_w_cm2"].as_f64().unwrap() - 7.34e13).abs() < 0.01e13);
     // Absorbed: 0.125 * 3 I tau / (4 * 6980 * 24.5e-6) = 3.22e5 J/kg.
@@ -396,6 +398,10 @@ fn shot_refuses_bad_camera_and_viewer_options() {
         ),
         (vec!["--polarization", "linear:200"], "[0, 180) degrees"),
         (vec!["--replicas", "65"], "--replicas must be in [1, 64]"),
+        (
+            vec!["--strength-scale", "real"],
+            "[possible values: simulated, experimental]",
+        ),
     ] {
         let o = bin()
             .args([

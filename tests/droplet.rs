@@ -185,3 +185,44 @@ fn replicas_sample_the_spread_of_the_rear_velocity() {
         other => panic!("{other:?}"),
     }
 }
+
+/// The same preview shot (7.3e13 W/cm², R/dx = 12) with the tensile
+/// strength read at the 49 µm droplet's strain rates, 24.5 times slower
+/// than the simulated 2 µm droplet's (0.88 instead of 2.32 GPa at
+/// 2.45e9 1/s): the weaker tin cavitates and spalls with less of the
+/// pulse's energy spent, so the front rim is faster (106 against 79 m/s
+/// here, README "Validation") and the rear too (108 against 37 m/s; the
+/// rear spreads by 18 % between replicas at this resolution, so it is
+/// asked to be faster by a margin well beyond that).
+#[test]
+fn strength_at_the_experimental_droplets_rates_speeds_both_shells() {
+    use droplet_rig::shot::{Fidelity, ShotSpec, StrengthScale, run_shot};
+    let run = |strength_scale| {
+        run_shot(
+            &ShotSpec {
+                fidelity: Fidelity::Preview,
+                strength_scale,
+                ..ShotSpec::default()
+            },
+            &mut |_: f64| {},
+        )
+        .unwrap()
+    };
+    let (sim, exp) = (
+        run(StrengthScale::Simulated),
+        run(StrengthScale::Experimental),
+    );
+    assert_eq!(exp.spec.strength_scale, StrengthScale::Experimental);
+    assert!(
+        exp.front_transverse_m_s > 1.2 * sim.front_transverse_m_s,
+        "front {} against {} m/s",
+        exp.front_transverse_m_s,
+        sim.front_transverse_m_s
+    );
+    assert!(
+        exp.rear_longitudinal_m_s > 2.0 * sim.rear_longitudinal_m_s,
+        "rear {} against {} m/s",
+        exp.rear_longitudinal_m_s,
+        sim.rear_longitudinal_m_s
+    );
+}

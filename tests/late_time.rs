@@ -5,7 +5,7 @@
 
 use droplet_rig::physics::late_time::LateTimeBody;
 use droplet_rig::ros::convert::late_time_model;
-use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, run_shot};
+use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, StrengthScale, run_shot};
 
 /// A preview shot at intensity `i` (W/cm²) to t* = 4, past the shock's
 /// reflection at the rear (t* ≈ 2) and the spall.
@@ -16,6 +16,21 @@ fn shot(i: f64) -> ShotResult {
             fidelity: Fidelity::Preview,
             end_t_star: 4.0,
             allow_out_of_range: true,
+            ..ShotSpec::default()
+        },
+        &mut |_: f64| {},
+    )
+    .unwrap()
+}
+
+/// A fine (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5.
+fn fine_shot(i: f64, strength_scale: StrengthScale) -> ShotResult {
+    run_shot(
+        &ShotSpec {
+            laser: LaserInput::IntensityWCm2(i),
+            fidelity: Fidelity::Fine,
+            allow_out_of_range: true,
+            strength_scale,
             ..ShotSpec::default()
         },
         &mut |_: f64| {},
@@ -159,18 +174,7 @@ fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
 /// "Shadowgraphs").
 #[test]
 fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
-    let fine = |i: f64| {
-        run_shot(
-            &ShotSpec {
-                laser: LaserInput::IntensityWCm2(i),
-                fidelity: Fidelity::Fine,
-                allow_out_of_range: true,
-                ..ShotSpec::default()
-            },
-            &mut |_: f64| {},
-        )
-        .unwrap()
-    };
+    let fine = |i: f64| fine_shot(i, StrengthScale::Simulated);
     let mid = fine(3e13);
     assert!(mid.spall.detected, "3e13: spall");
     assert!(
@@ -207,4 +211,48 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
         LateTimeBody::Fragments(_) => panic!("1.5e13: fragments at 2 us"),
     };
     assert!(rear <= r0 * (1.0 + 1e-12), "1.5e13: rear {rear} m");
+}
+
+/// The seed's rear-shell trend with the strength read at the 49 µm
+/// droplet's strain rates (`StrengthScale::Experimental`, R/dx = 32, README
+/// "Strength at the 49 µm droplet's strain rates"): at 1.5e13 W/cm² the
+/// rear still spalls but its shell has shrunk behind the front (rear
+/// semi-axis 1.48 R0 against 1.70 R0 across at 2 µs); at 1.1e13 the rear
+/// moves with the front (4.6 and 4.9 m/s), as the seed's expansion rates
+/// coincide there, and the model has no rear shell (below its 5 m/s). With the simulated
+/// droplet's strength nothing spalls at 1.5e13 (the test above).
+#[test]
+fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone_at_1_1e13() {
+    let fine = |i: f64| fine_shot(i, StrengthScale::Experimental);
+    let shrunk = fine(1.5e13);
+    let r0 = 0.5 * shrunk.spec.droplet_diameter_m;
+    assert!(shrunk.spall.detected, "1.5e13: spall");
+    match late_time_model(&shrunk).body_at(2e-6) {
+        LateTimeBody::Shell {
+            rear_m,
+            transverse_m,
+            ..
+        } => {
+            eprintln!("1.5e13: rear {rear_m} m, across {transverse_m} m");
+            assert!(rear_m > 1.2 * r0, "1.5e13: rear semi-axis {rear_m} m");
+            assert!(
+                rear_m < transverse_m,
+                "1.5e13: rear {rear_m} across {transverse_m} m"
+            );
+        }
+        other => panic!("1.5e13: not a shell at 2 us: {other:?}"),
+    }
+    let gone = fine(1.1e13);
+    let (front, rear) = (gone.front_transverse_m_s, gone.rear_longitudinal_m_s);
+    // The seed: "the front and rear shells expansion rates coincide".
+    assert!(
+        front > 2.0 && (rear - front).abs() < 0.15 * front,
+        "1.1e13: front {front} rear {rear} m/s"
+    );
+    let rear = match late_time_model(&gone).body_at(2e-6) {
+        LateTimeBody::Shell { rear_m, .. } => rear_m,
+        LateTimeBody::Collapsed { radius_m, .. } => radius_m,
+        LateTimeBody::Fragments(_) => panic!("1.1e13: fragments at 2 us"),
+    };
+    assert!(rear <= r0 * (1.0 + 1e-12), "1.1e13: rear {rear} m");
 }

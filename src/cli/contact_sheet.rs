@@ -6,7 +6,7 @@
 use anyhow::{Context, Result};
 use droplet_rig::render::{ShadowgraphCamera, render};
 use droplet_rig::rig::camera::View;
-use droplet_rig::shot::{Fidelity, LaserInput, Polarization, ShotSpec, run_shot};
+use droplet_rig::shot::{Fidelity, LaserInput, Polarization, ShotSpec, StrengthScale, run_shot};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -42,6 +42,9 @@ pub struct ContactSheetArgs {
     /// Polarisation of every shot (as `shot --polarization`).
     #[arg(long, default_value = "ignored")]
     pub polarization: Polarization,
+    /// Strain rates of the tensile strength (as `shot --strength-scale`).
+    #[arg(long, value_enum, default_value = "simulated")]
+    pub strength_scale: StrengthScale,
     /// Output PNG.
     #[arg(long, default_value = "recordings/contact_sheet.png")]
     pub out: std::path::PathBuf,
@@ -83,6 +86,7 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
             fidelity: a.fidelity,
             allow_out_of_range: true,
             polarization: a.polarization,
+            strength_scale: a.strength_scale,
             ..ShotSpec::default()
         };
         let r =

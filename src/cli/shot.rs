@@ -45,6 +45,11 @@ pub struct ShotArgs {
     /// Fresnel absorptance of liquid tin; the total absorbed energy is kept.
     #[arg(long, default_value = "ignored")]
     pub polarization: droplet_rig::shot::Polarization,
+    /// At which droplet's strain rates the tensile strength is read:
+    /// `simulated` (the scaled droplet's own, as the seed's runs) or
+    /// `experimental` (rates × R_sim/R_exp, the droplet the shot stands for).
+    #[arg(long, value_enum, default_value = "simulated")]
+    pub strength_scale: droplet_rig::shot::StrengthScale,
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
@@ -274,6 +279,7 @@ pub fn run(a: ShotArgs) -> Result<()> {
         },
         allow_out_of_range: a.allow_out_of_range,
         polarization: a.polarization,
+        strength_scale: a.strength_scale,
         ..a.heating_depth.apply(ShotSpec::default())
     };
     if let Some(e) = a.energy_j {
@@ -384,6 +390,7 @@ fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
         "front_transverse_m_s": r.front_transverse_m_s,
         "rear_longitudinal_m_s": r.rear_longitudinal_m_s,
         "polarization": r.spec.polarization.to_string(),
+        "strength_scale": r.spec.strength_scale,
         "front_azimuthal_contrast": r.front_azimuthal.contrast,
         "rear_azimuthal_contrast": r.rear_azimuthal.contrast,
         "velocities_converged": r.velocities_converged,

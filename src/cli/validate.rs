@@ -1,7 +1,7 @@
 //! `droplet-rig validate`: the shot physics against the seed's numbers.
 
 use anyhow::{Context, Result};
-use droplet_rig::shot::Fidelity;
+use droplet_rig::shot::{Fidelity, StrengthScale};
 use droplet_rig::validate::validate;
 use std::io::Write;
 use std::path::Path;
@@ -10,14 +10,24 @@ use std::path::Path;
 const MAX_REPLICAS: u32 = 16;
 
 /// Run, print the table, write validation.json, fig9.csv and PNG plots.
-pub fn run(fidelity: Fidelity, intensities: &[f64], replicas: u32, out: &Path) -> Result<()> {
+pub fn run(
+    fidelity: Fidelity,
+    intensities: &[f64],
+    replicas: u32,
+    strength_scale: StrengthScale,
+    out: &Path,
+) -> Result<()> {
     if !(1..=MAX_REPLICAS).contains(&replicas) {
         anyhow::bail!("--replicas must be in [1, {MAX_REPLICAS}] (got {replicas})");
     }
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    let v = validate(fidelity, intensities, replicas, &mut |case| {
-        eprintln!("running {case} ...")
-    })?;
+    let v = validate(
+        fidelity,
+        intensities,
+        replicas,
+        strength_scale,
+        &mut |case| eprintln!("running {case} ..."),
+    )?;
     println!(
         "{:<48} {:<52} {:>10} {:>10} {:>8} {:>6}",
         "case", "quantity", "seed", "emulator", "± std", "R/dx"

@@ -100,6 +100,38 @@ impl TensileStrength {
         }
     }
 
+    /// The same law read at `rate_scale` times the strain rate:
+    /// σ'(ε̇) = σ(s·ε̇). A scaled droplet (radius R_sim) runs its strain
+    /// rates R_exp/R_sim times faster than the experimental droplet it
+    /// stands for (seed, "Similarity": t_exp = t_sim R_exp/R_sim), so
+    /// s = R_sim/R_exp gives each pair the strength the experimental
+    /// droplet's tin has at its own, slower rate. For the power law
+    /// A' = A·sⁿ; for the table the rates are divided by s.
+    pub fn at_rate_scale(&self, rate_scale: f64) -> TensileStrength {
+        match self {
+            TensileStrength::PowerLaw {
+                sigma0_pa,
+                coefficient_pa,
+                exponent,
+                cap_pa,
+            } => TensileStrength::PowerLaw {
+                sigma0_pa: *sigma0_pa,
+                coefficient_pa: coefficient_pa * rate_scale.powf(*exponent),
+                exponent: *exponent,
+                cap_pa: *cap_pa,
+            },
+            TensileStrength::Table {
+                strain_rates_s,
+                strengths_pa,
+                cap_pa,
+            } => TensileStrength::Table {
+                strain_rates_s: strain_rates_s.iter().map(|x| x / rate_scale).collect(),
+                strengths_pa: strengths_pa.clone(),
+                cap_pa: *cap_pa,
+            },
+        }
+    }
+
     /// Check the parameters; the error names the field and the range.
     pub fn validate(&self) -> Result<(), String> {
         match self {
@@ -207,6 +239,27 @@ mod tests {
             cap_pa: 1e10,
         };
         assert!(bad.validate().unwrap_err().contains("increasing"));
+    }
+
+    /// σ'(ε̇) = σ(s·ε̇) for both laws, so a law read at s = 1/24.5 gives
+    /// the strength at 1/24.5 of the rate.
+    #[test]
+    fn a_rate_scaled_law_reads_the_law_at_the_scaled_rate() {
+        let table = TensileStrength::Table {
+            strain_rates_s: vec![1e4, 1e7, 1e9],
+            strengths_pa: vec![1e8, 4e8, 2e9],
+            cap_pa: 1e10,
+        };
+        for law in [TensileStrength::default(), table] {
+            let s = 1.0 / 24.5;
+            let scaled = law.at_rate_scale(s);
+            assert!(scaled.validate().is_ok());
+            for rate in [0.0, 3e5, 2e7, 2.45e9, 6e10, 1e14] {
+                let (a, b) = (scaled.at(rate), law.at(s * rate));
+                assert!((a - b).abs() <= 1e-9 * b, "rate {rate}: {a} vs {b}");
+            }
+            assert!(scaled.at(2.45e9) < 0.6 * law.at(2.45e9));
+        }
     }
 
     #[test]

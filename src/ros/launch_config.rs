@@ -12,6 +12,7 @@
 //!   fidelity: preview        # preview | standard | fine | extra
 //!   end_t_star: 3.0          # each shot runs to t* = c0 t / R
 //!   heating_depth: 7.0e-8    # m, or computed (2T table) | computed_fresh (2T run)
+//!   strength_scale: simulated  # strain rates of the tensile strength: simulated | experimental
 //!   queue_capacity: 8        # triggers that may wait
 //!   seed: 1
 //!   record: []               # topics to record (MCAP, a later issue)
@@ -74,6 +75,8 @@ pub struct LaunchSettings {
     pub end_t_star: f64,
     /// Heating depth of each shot: a number (m), `computed` or `computed_fresh`.
     pub heating_depth: crate::shot::HeatingDepthRequest,
+    /// At which droplet's strain rates each shot reads the tensile strength.
+    pub strength_scale: crate::shot::StrengthScale,
     /// Trigger queue length.
     pub queue_capacity: usize,
     /// Random seed of the instruments.
@@ -95,6 +98,7 @@ impl Default for LaunchSettings {
             fidelity: Fidelity::Preview,
             end_t_star: 3.0,
             heating_depth: Default::default(),
+            strength_scale: Default::default(),
             queue_capacity: 8,
             seed: 1,
             record: Vec::new(),
@@ -277,6 +281,27 @@ mod tests {
                 .unwrap_err();
         assert!(
             e.contains("/rig/laser.ros__parameters") && e.contains("polarization"),
+            "{e}"
+        );
+    }
+
+    /// `strength_scale` reaches the target's shots; omitted it is the
+    /// shot default, and a wrong word is refused naming the allowed ones.
+    #[test]
+    fn the_launch_block_sets_the_strength_scale() {
+        use crate::ros::rig::RigOptions;
+        use crate::shot::StrengthScale;
+        let c = LaunchConfig::from_yaml("launch:\n  strength_scale: experimental\n").unwrap();
+        let shot = RigOptions::from_launch(&c).target_shot();
+        assert_eq!(shot.strength_scale, StrengthScale::Experimental);
+        let c = LaunchConfig::from_yaml("launch:\n  fidelity: fine\n").unwrap();
+        assert_eq!(
+            RigOptions::from_launch(&c).target_shot().strength_scale,
+            crate::shot::ShotSpec::default().strength_scale
+        );
+        let e = LaunchConfig::from_yaml("launch: {strength_scale: real}\n").unwrap_err();
+        assert!(
+            e.contains("launch") && e.contains("simulated") && e.contains("experimental"),
             "{e}"
         );
     }

@@ -289,20 +289,11 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     let worker_status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     spin(&mut n.node)?;
-    let (fidelity, end_t_star, heating) =
-        (n.opts.fidelity, n.opts.end_t_star, n.opts.heating_depth);
+    let shot = n.opts.target_shot();
     let (queue, jobs) = sync_channel::<(PulseEvent, DropletEvent)>(n.opts.queue_capacity);
     let worker = std::thread::spawn(move || {
         while let Ok((pulse, droplet)) = jobs.recv() {
-            if let Some(r) = run_target(
-                &pulse,
-                &droplet,
-                fidelity,
-                end_t_star,
-                heating,
-                &worker_status,
-                None,
-            ) {
+            if let Some(r) = run_target(&pulse, &droplet, &shot, &worker_status, None) {
                 publish_shot(
                     pulse.shot_id,
                     pulse.time_s,

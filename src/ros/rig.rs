@@ -54,6 +54,8 @@ pub struct RigOptions {
     pub end_t_star: f64,
     /// Heating depth of each shot.
     pub heating_depth: crate::shot::HeatingDepthRequest,
+    /// At which droplet's strain rates each shot reads the tensile strength.
+    pub strength_scale: crate::shot::StrengthScale,
     /// Seed of the instruments' random streams.
     pub seed: u64,
     /// Triggers that may wait for the target.
@@ -86,7 +88,27 @@ pub struct RigOptions {
     pub rerun_options: crate::viz::SinkOptions,
 }
 
+/// How the target runs each shot (the launch block's `fidelity`,
+/// `end_t_star`, `heating_depth` and `strength_scale`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TargetShot {
+    pub fidelity: Fidelity,
+    pub end_t_star: f64,
+    pub heating_depth: crate::shot::HeatingDepthRequest,
+    pub strength_scale: crate::shot::StrengthScale,
+}
+
 impl RigOptions {
+    /// The shot settings the target node uses.
+    pub(crate) fn target_shot(&self) -> TargetShot {
+        TargetShot {
+            fidelity: self.fidelity,
+            end_t_star: self.end_t_star,
+            heating_depth: self.heating_depth,
+            strength_scale: self.strength_scale,
+        }
+    }
+
     /// Options from a launch file (flags may override them afterwards).
     pub fn from_launch(cfg: &LaunchConfig) -> Self {
         let l = &cfg.launch;
@@ -100,6 +122,7 @@ impl RigOptions {
             fidelity: l.fidelity,
             end_t_star: l.end_t_star,
             heating_depth: l.heating_depth,
+            strength_scale: l.strength_scale,
             seed: l.seed,
             queue_capacity: l.queue_capacity,
             namespace: l.namespace.trim_end_matches('/').to_string(),
@@ -131,6 +154,7 @@ impl Default for RigOptions {
             fidelity: Fidelity::Preview,
             end_t_star: 3.0,
             heating_depth: Default::default(),
+            strength_scale: Default::default(),
             seed: 1,
             queue_capacity: 8,
             namespace: "/rig".into(),
@@ -197,9 +221,7 @@ pub(crate) fn target_status(
 pub(crate) fn run_target(
     pulse: &crate::rig::laser::PulseEvent,
     droplet: &crate::rig::droplet_generator::DropletEvent,
-    fidelity: Fidelity,
-    end_t_star: f64,
-    heating_depth: crate::shot::HeatingDepthRequest,
+    shot: &TargetShot,
     status: &Tapped<TargetStatus>,
     sink: Option<&mut crate::viz::RerunSink>,
 ) -> Option<ShotResult> {
@@ -212,8 +234,11 @@ pub(crate) fn run_target(
         String::new(),
     ));
     let spec = crate::shot::ShotSpec {
-        end_t_star,
-        ..heating_depth.apply(shot_spec(pulse, droplet, fidelity))
+        end_t_star: shot.end_t_star,
+        strength_scale: shot.strength_scale,
+        ..shot
+            .heating_depth
+            .apply(shot_spec(pulse, droplet, shot.fidelity))
     };
     let mut last = 0.0;
     let mut progress = |f: f64| {
@@ -339,9 +364,7 @@ fn process(
     let r = run_target(
         &pulse,
         &droplet,
-        opts.fidelity,
-        opts.end_t_star,
-        opts.heating_depth,
+        &opts.target_shot(),
         &out.status,
         sink.as_mut(),
     )?;
