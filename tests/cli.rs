@@ -432,6 +432,42 @@ fn shot_refuses_bad_camera_and_viewer_options() {
 /// section's silhouette, whole inside the frame, is narrower along E (+y,
 /// the rear view's columns) than across it: the front rim expands slower
 /// in E's plane (README "Polarisation").
+/// `contact-sheet --strength-scale experimental` runs its shots with the
+/// 49 µm droplet's strength: the 7.3e13 W/cm² row's front moves faster
+/// than with the default (106 against 79 m/s at preview fidelity).
+#[test]
+fn contact_sheet_takes_the_strength_scale() {
+    let dir = tmp("contact_strength");
+    let front = |scale: &str| {
+        let o = bin()
+            .args([
+                "contact-sheet",
+                "--intensities-w-cm2",
+                "7.3e13",
+                "--delays-s",
+                "1e-7",
+                "--frame-px",
+                "64",
+                "--strength-scale",
+                scale,
+                "--out",
+            ])
+            .arg(dir.join(format!("{scale}.png")))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert!(o.status.success(), "{err}");
+        let v = err
+            .split("front ")
+            .nth(1)
+            .and_then(|t| t.split(" m/s").next())
+            .and_then(|t| t.parse::<f64>().ok());
+        v.unwrap_or_else(|| panic!("no front velocity in {err}"))
+    };
+    let (sim, exp) = (front("simulated"), front("experimental"));
+    assert!(exp > 1.2 * sim, "front {exp} against {sim} m/s");
+}
+
 #[test]
 fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
     let dir = tmp("contact_rear");
@@ -581,7 +617,9 @@ fn late_time_renders_the_jets_of_given_shells() {
 /// and the Fig. 9 point are the means over two replicas with their
 /// standard deviations, the same numbers `shot --replicas 2` gives for
 /// that shot; the pressure rows are single runs; fig9.csv carries the
-/// spread; `--replicas 17` is refused by name.
+/// spread; `--replicas 17` is refused by name. Both run with the
+/// strength at the 49 µm droplet's rates, so the equality also shows that
+/// `validate --strength-scale` reaches the Fig. 9 shots.
 #[test]
 fn validate_reports_the_velocities_over_replicas() {
     let dir = tmp("validate_replicas");
@@ -594,6 +632,8 @@ fn validate_reports_the_velocities_over_replicas() {
         "7.3e13",
         "--replicas",
         "2",
+        "--strength-scale",
+        "experimental",
         "--out",
         val.to_str().unwrap(),
     ]);
@@ -607,6 +647,8 @@ fn validate_reports_the_velocities_over_replicas() {
         "--no-rerun",
         "--replicas",
         "2",
+        "--strength-scale",
+        "experimental",
         "--out",
         shot.to_str().unwrap(),
     ]);
