@@ -76,6 +76,8 @@ pub struct Validation {
     pub fig9: Vec<VelocityPoint>,
     /// Axial profiles of the D = 2 µm high-intensity run.
     pub profiles_high: Vec<AxialProfile>,
+    /// Whose strain rates the Fig. 9 shots read the tensile strength at.
+    pub fig9_strength_scale: StrengthScale,
 }
 
 /// The front and rear velocities of `runs`.
@@ -265,5 +267,6 @@ pub fn validate(
         comparisons: rows,
         fig9,
         profiles_high: high.profiles,
+        fig9_strength_scale: strength_scale,
     })
 }

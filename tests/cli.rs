@@ -656,6 +656,7 @@ fn validate_reports_the_velocities_over_replicas() {
     let s = read_json(&shot.join("shot.json"));
     let point = &v["fig9"][0];
     assert_eq!(point["replicas"], 2);
+    assert_eq!(v["fig9_strength_scale"], "experimental");
     for (p, key) in [
         ("front", "front_transverse_m_s"),
         ("rear", "rear_longitudinal_m_s"),

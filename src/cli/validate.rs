@@ -39,7 +39,11 @@ pub fn run(
         );
     }
     println!(
-        "\nFig. 9 ({replicas} replicas): intensity (W/cm^2), front transverse ± std (m/s), rear longitudinal ± std (m/s), converged"
+        "\nFig. 9 ({replicas} replicas, strength at the {} droplet's strain rates): intensity (W/cm^2), front transverse ± std (m/s), rear longitudinal ± std (m/s), converged",
+        match strength_scale {
+            StrengthScale::Simulated => "simulated",
+            StrengthScale::Experimental => "experimental",
+        }
     );
     let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("fig9.csv"))?);
     writeln!(
