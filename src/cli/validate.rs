@@ -40,10 +40,9 @@ pub fn run(
     }
     println!(
         "\nFig. 9 ({replicas} replicas, strength at the {} droplet's strain rates): intensity (W/cm^2), front transverse ± std (m/s), rear longitudinal ± std (m/s), converged",
-        match strength_scale {
-            StrengthScale::Simulated => "simulated",
-            StrengthScale::Experimental => "experimental",
-        }
+        clap::ValueEnum::to_possible_value(&strength_scale)
+            .expect("every strength scale has a name")
+            .get_name()
     );
     let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("fig9.csv"))?);
     writeln!(
