@@ -221,9 +221,19 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 /// moves with the front (4.6 and 4.9 m/s), as the seed's expansion rates
 /// coincide there, and the model has no rear shell (below its 5 m/s). With the simulated
 /// droplet's strength nothing spalls at 1.5e13 (the test above).
+///
+/// The rear view's ring (seed §3: a ring at ≥ 1.8e13 W/cm², none at
+/// 1.1e13): the 1.9e13 shell (front 19.7 m/s) breaks up and leaves one;
+/// the 1.5e13 and 1.1e13 shells collapse without one (README "Jets on
+/// the ring").
 #[test]
 fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone_at_1_1e13() {
     let fine = |i: f64| fine_shot(i, StrengthScale::Experimental);
+    let ringed = late_time_model(&fine(1.9e13));
+    assert!(
+        ringed.breakup_time().is_some() && ringed.ring().is_some(),
+        "1.9e13: a ring"
+    );
     let shrunk = fine(1.5e13);
     let r0 = 0.5 * shrunk.spec.droplet_diameter_m;
     assert!(shrunk.spall.detected, "1.5e13: spall");
@@ -255,4 +265,11 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         LateTimeBody::Fragments(_) => panic!("1.1e13: fragments at 2 us"),
     };
     assert!(rear <= r0 * (1.0 + 1e-12), "1.1e13: rear {rear} m");
+    for (what, shot) in [("1.5e13", &shrunk), ("1.1e13", &gone)] {
+        let m = late_time_model(shot);
+        assert!(
+            m.breakup_time().is_none() && m.ring().is_none(),
+            "{what}: no ring"
+        );
+    }
 }

@@ -87,10 +87,16 @@
 //!   A crest that falls back at once leaves no jet and the lobes stay
 //!   lobes.
 //!
-//! Not modelled: the seed's jets on the ring (1.5e13 W/cm²), the lobes of
-//! the rear cap beyond the rear rim (the SPH's sign turns back there), the
-//! inner cavities of "acorn" shapes, the spall layer as a separate body,
-//! gas inside the cavity.
+//! - **Jets on the ring** (the seed's rear views at 1.5e13 W/cm²): a
+//!   shell just above its break-up threshold (thinnest wall h =
+//!   R0³/(3R_max²) below the 1 µm gate: v0 > 16.82 m/s at R0 = 24.5 µm)
+//!   can go nonlinear first; its jets then stand on the ring that forms
+//!   under them. Below the threshold the jets leave a collapsing drop, and
+//!   above the window a ring forms without jets.
+//!
+//! Not modelled: the lobes of the rear cap beyond the rear rim (the SPH's
+//! sign turns back there), the inner cavities of "acorn" shapes, the spall
+//! layer as a separate body, gas inside the cavity.
 
 use super::equatorial_ring::EquatorialRing;
 use super::lobe_jets::{LobeJet, jet_volume, jet_volume_l3};
@@ -1403,6 +1409,64 @@ mod tests {
         );
         let slow = LateTimeModel::new(LateTimeParams::tin(r0, 5.0, 5.0).with_ring(0.3));
         assert!(slow.ring().is_none() && slow.breakup_time().is_none());
+    }
+
+    /// The seed's rear view across the shell's break-up threshold (§3: a
+    /// ring at ≥ 1.8e13 W/cm², "jets are formed on the ring" at 1.5e13,
+    /// only jets at 1.1e13). A round shell breaks up iff its thinnest wall,
+    /// h = R0³/(3R_max²) at R_max² = R0² + (v0/ω)², is below the 1 µm gate
+    /// of the Taylor–Culick criterion: v0 > ω√(R0³/(3·1 µm) − R0²) = 16.82
+    /// m/s at R0 = 24.5 µm. With strong lobes (ε = 0.8, E along z) a shell
+    /// below it throws jets and collapses without a ring (16 m/s); one just
+    /// above throws jets at the lobes' onset, then breaks up into a ring the
+    /// jets reach beyond (17.25 m/s); a faster one breaks up before its
+    /// lobes go nonlinear, a ring without jets (19 m/s).
+    #[test]
+    fn at_the_break_up_threshold_the_ring_carries_jets() {
+        let r0 = 24.5e-6;
+        let w = LateTimeParams::tin(r0, 1.0, 1.0).omega();
+        let v_crit = w * (r0.powi(3) / (3.0 * 1e-6) - r0 * r0).sqrt();
+        assert!((v_crit - 16.82).abs() < 0.01, "{v_crit}");
+        let round = |v: f64| LateTimeModel::new(LateTimeParams::tin(r0, v, v));
+        assert!(round(v_crit - 0.02).breakup_time().is_none());
+        assert!(round(v_crit + 0.02).breakup_time().is_some());
+        let lobed = |v: f64| {
+            LateTimeModel::new(
+                LateTimeParams::tin(r0, v, v)
+                    .with_ring(0.3)
+                    .with_transverse_contrast(0.8, std::f64::consts::FRAC_PI_2),
+            )
+        };
+        // The jets' reach along E (z) and the ring's outer radius at t (m).
+        let reach = |m: &LateTimeModel, t: f64| {
+            m.jets_at(t)
+                .iter()
+                .map(|f| f.position_m.z.abs() + f.radius_m)
+                .fold(0.0, f64::max)
+        };
+        let ring_edge = |m: &LateTimeModel, t: f64| {
+            let ring = m.ring().expect("a ring");
+            ring.motion(t).0 + ring.tube_radius_at(t)
+        };
+        let jets_only = lobed(16.0);
+        assert!(jets_only.breakup_time().is_none() && jets_only.ring().is_none());
+        assert_eq!(jets_only.jets().len(), 2);
+        assert!(reach(&jets_only, 6e-6) > r0 + 40e-6, "16 m/s: jets");
+        let on_ring = lobed(17.25);
+        let tb = on_ring.breakup_time().expect("17.25 m/s breaks up");
+        let onset = on_ring.lobe_nonlinear_s().expect("onset");
+        assert!(onset < tb, "onset {onset} break-up {tb}");
+        assert_eq!(on_ring.jets().len(), 2);
+        for t in [5e-6, 6e-6] {
+            let (jets, edge) = (reach(&on_ring, t), ring_edge(&on_ring, t));
+            assert!(
+                jets > edge + 10e-6,
+                "17.25 m/s at {t}: jets {jets} ring {edge}"
+            );
+        }
+        let ring_only = lobed(19.0);
+        assert!(ring_only.ring().is_some() && ring_only.jets().is_empty());
+        assert!(ring_edge(&ring_only, 6e-6) > 3.0 * r0);
     }
 
     /// The seed's morphology trends, coarsely: with the rear velocity above

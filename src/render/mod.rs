@@ -118,6 +118,27 @@ mod tests {
         }
     }
 
+    /// The rear camera at `delay_s`, 768 × 768 px with a 1 ns exposure (no
+    /// motion blur), and its frame of `model`; `DROPLET_RIG_TEST_PNG=DIR`
+    /// writes the frame as `DIR/<example>`.
+    fn sharp_rear_frame(
+        model: &LateTimeModel,
+        delay_s: f64,
+        example: &str,
+    ) -> (ShadowgraphCamera, Frame) {
+        let cam = ShadowgraphCamera {
+            width: 768,
+            height: 768,
+            exposure_s: 1e-9,
+            ..ShadowgraphCamera::rear(delay_s)
+        };
+        let frame = render(&cam, model).unwrap();
+        if let Ok(dir) = std::env::var("DROPLET_RIG_TEST_PNG") {
+            png::write_png(&frame, &std::path::Path::new(&dir).join(example)).unwrap();
+        }
+        (cam, frame)
+    }
+
     /// Jets in the rear view (image columns along +y, rows along +z): a
     /// polarised shell that throws jets along ±E (18 m/s, ε = 0.7, E along
     /// z; [`crate::physics::lobe_jets`]) has collapsed to a drop by 10 µs;
@@ -131,21 +152,8 @@ mod tests {
                 .with_transverse_contrast(0.7, std::f64::consts::FRAC_PI_2),
         );
         let d = 10e-6;
-        let cam = ShadowgraphCamera {
-            width: 768,
-            height: 768,
-            exposure_s: 1e-9,
-            ..ShadowgraphCamera::rear(d)
-        };
+        let (cam, frame) = sharp_rear_frame(&model, d, "example-jets-rear.png");
         let px = cam.object_pixel_m();
-        let frame = render(&cam, &model).unwrap();
-        if let Ok(dir) = std::env::var("DROPLET_RIG_TEST_PNG") {
-            png::write_png(
-                &frame,
-                &std::path::Path::new(&dir).join("example-jets-rear.png"),
-            )
-            .unwrap();
-        }
         let e = extents(&frame).unwrap();
         assert!((e.horizontal_px - 2.0 * r0 / px).abs() < 3.0, "{e:?}");
         let reach = model
@@ -163,6 +171,47 @@ mod tests {
         let round = LateTimeModel::new(LateTimeParams::tin(r0, 18.0, 0.0));
         let e = extents(&render(&cam, &round).unwrap()).unwrap();
         assert!((e.vertical_px - e.horizontal_px).abs() < 2.0, "{e:?}");
+    }
+
+    /// Jets on the ring in the rear view (the seed's 1.5e13 W/cm² frames):
+    /// a shell just above its break-up threshold (17.25 m/s, ε = 0.8, E
+    /// along z = the rows, 30 % of the mass in the ring) throws its jets at
+    /// the lobes' onset (3.60 µs) and breaks up at 3.95 µs; at 6 µs the
+    /// silhouette is the ring's outer diameter wide (within 3 px) and, with
+    /// the jets, as tall as their reach, more than 20 µm beyond the ring on
+    /// each side; without the contrast the ring is as tall as wide (3 px).
+    /// `DROPLET_RIG_TEST_PNG=DIR` writes the frame as
+    /// `DIR/example-jets-on-ring-rear.png`.
+    #[test]
+    fn the_rear_camera_sees_jets_on_the_ring() {
+        let (r0, v, d) = (24.5e-6, 17.25, 6e-6);
+        let params = LateTimeParams::tin(r0, v, v).with_ring(0.3);
+        let model = LateTimeModel::new(
+            params
+                .clone()
+                .with_transverse_contrast(0.8, std::f64::consts::FRAC_PI_2),
+        );
+        let (cam, frame) = sharp_rear_frame(&model, d, "example-jets-on-ring-rear.png");
+        let px = cam.object_pixel_m();
+        let ring = model.ring().expect("a ring");
+        let edge = ring.motion(d).0 + ring.tube_radius_at(d);
+        let reach = model
+            .jets_at(d)
+            .iter()
+            .map(|f| f.position_m.z.abs() + f.radius_m)
+            .fold(0.0, f64::max);
+        assert!(reach > edge + 10e-6, "jets {reach} ring {edge}");
+        let e = extents(&frame).unwrap();
+        eprintln!("{e:?}: ring edge {edge} m, jets' reach {reach} m");
+        assert!((e.horizontal_px - 2.0 * edge / px).abs() < 3.0, "{e:?}");
+        assert!(
+            (e.vertical_px - 2.0 * reach / px).abs() < 3.0,
+            "{e:?} vs {}",
+            2.0 * reach / px
+        );
+        let plain = LateTimeModel::new(params);
+        let e = extents(&render(&cam, &plain).unwrap()).unwrap();
+        assert!((e.vertical_px - e.horizontal_px).abs() < 3.0, "{e:?}");
     }
 
     /// The ℓ = 3 lobes' four jets in the rear view (15 m/s, rim contrasts
