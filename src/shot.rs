@@ -706,6 +706,28 @@ impl<F: FnMut(f64)> ShotObserver for F {
     }
 }
 
+/// The spall diagnostics at the end of a shot whose last shell velocities
+/// are `last`: the cracked cap and the cap that drives the rear shell.
+fn spall_of(
+    sim: &Simulation,
+    initial: &[DVec3],
+    probe: &ShellProbe,
+    last: &diagnostics::ShellVelocities,
+) -> diagnostics::Spall {
+    let spall = diagnostics::spall(sim, initial, probe.radius_m);
+    diagnostics::Spall {
+        drive_half_angle_rad: diagnostics::rear_drive_half_angle(
+            sim,
+            initial,
+            probe,
+            spall.detected,
+            last.front_transverse_m_s,
+            last.rear_longitudinal_m_s,
+        ),
+        ..spall
+    }
+}
+
 /// Run a shot, reporting to `observer`.
 pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<ShotResult, ShotError> {
     spec.validate()?;
@@ -844,7 +866,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         rear_azimuthal: diagnostics::rear_azimuthal(&sim, &initial, &probe, DVec3::Y),
         shell_history: history,
         cavitation: diagnostics::cavitation(&sim, &initial, r),
-        spall: diagnostics::spall(&sim, &initial, r),
+        spall: spall_of(&sim, &initial, &probe, &last),
         ablated_mass_fraction: ablated_mass / total_mass,
         lit_skin: diagnostics::lit_skin(&sim, &initial, &probe, total_mass),
         ablated_energy_j: ablated_energy,

@@ -69,8 +69,12 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
     assert!(rear <= r0 * (1.0 + 1e-12), "rear {rear} m");
     assert_eq!(m.rear_shape(2e-6), 1.0);
     // The spalled shots' models carry their caps (the shape itself depends
-    // on the shells' velocities, tested in physics::late_time).
+    // on the shells' velocities, tested in physics::late_time): the cap
+    // that drives the rear shell, else (a rear slower than the front, as
+    // in these preview shots) the cracked cap.
     for r in [&high, &mid] {
+        assert!(r.front_transverse_m_s > r.rear_longitudinal_m_s);
+        assert_eq!(r.spall.drive_half_angle_rad, None);
         assert_eq!(
             late_time_model(r).params.rear_cap_half_angle_rad,
             r.spall.cap_half_angle_rad
@@ -166,7 +170,8 @@ fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
 /// (R/dx = 32, about 1 + 2 minutes here): at 3e13 W/cm² the rear still
 /// spalls and runs ahead of the front, as the seed measures at every
 /// intensity, and its late-time rear half has left the elongated
-/// ellipsoid (κ < 0.85 at 2 µs; 1 at 7.3e13; README "Shadowgraphs" gives
+/// ellipsoid (κ < 0.65 at 2 µs with the 20° cap that drives the rear;
+/// 0.72 with the 30° cracked cap; README "Shadowgraphs" gives
 /// the figures and how they moved when the hot skin stopped holding
 /// tension past the spinodal); at 1.5e13 nothing spalls and the model
 /// has no rear shell. The seed's rear shell shrinks at 1.5e13 and is gone
@@ -194,7 +199,7 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
                 "3e13: front {} rear {} m/s, cap {:?} rad, rear semi-axis {rear_m} m, κ {rear_shape}",
                 mid.front_transverse_m_s, mid.rear_longitudinal_m_s, mid.spall.cap_half_angle_rad
             );
-            assert!(rear_shape < 0.85, "3e13: rear shape κ {rear_shape}");
+            assert!(rear_shape < 0.65, "3e13: rear shape κ {rear_shape}");
         }
         other => panic!("3e13: not a shell at 2 us: {other:?}"),
     }
@@ -222,6 +227,10 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 /// coincide there, and the model has no rear shell (below its 5 m/s). With the simulated
 /// droplet's strength nothing spalls at 1.5e13 (the test above).
 ///
+/// The cone (seed §3, Figs. 3B–E): at 3e13 W/cm² the rear layer is
+/// driven through a cap under half as wide as the cracked one (17.7°
+/// against 49.2°), and the rear half is cone-like (κ = −0.69 at 2 µs).
+///
 /// The rear view's ring (seed §3: a ring at ≥ 1.8e13 W/cm², none at
 /// 1.1e13): the 1.9e13 shell (front 19.7 m/s) breaks up and leaves one;
 /// the 1.5e13 and 1.1e13 shells collapse without one (README "Jets on
@@ -229,6 +238,22 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 #[test]
 fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone_at_1_1e13() {
     let fine = |i: f64| fine_shot(i, StrengthScale::Experimental);
+    let coned = fine(3e13);
+    let (drive, crack) = (
+        coned
+            .spall
+            .drive_half_angle_rad
+            .expect("3e13: a driven cap"),
+        coned.spall.cap_half_angle_rad.expect("3e13: a cracked cap"),
+    );
+    assert!(drive < 0.5 * crack, "3e13: drive {drive} crack {crack} rad");
+    match late_time_model(&coned).body_at(2e-6) {
+        LateTimeBody::Shell { rear_shape, .. } => {
+            eprintln!("3e13: drive {drive} crack {crack} rad, κ {rear_shape}");
+            assert!(rear_shape < 0.0, "3e13: rear shape κ {rear_shape}");
+        }
+        other => panic!("3e13: not a shell at 2 us: {other:?}"),
+    }
     let ringed = late_time_model(&fine(1.9e13));
     assert!(
         ringed.breakup_time().is_some() && ringed.ring().is_some(),

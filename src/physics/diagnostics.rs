@@ -158,6 +158,83 @@ pub struct Spall {
     /// in the rear half's outer layer (initial r > 0.6 R, x > 0), if any.
     /// The spalled layer that becomes the rear shell covers this cap.
     pub cap_half_angle_rad: Option<f64>,
+    /// Half-angle of the cap that drives the rear shell (rad, from the rear
+    /// pole): the half-width at half-maximum of the rear outer layer's
+    /// radial-speed excess over the front's transverse speed
+    /// ([`rear_drive_half_angle`]); `None` without spall or unless the
+    /// rear pole outruns the front. Narrower than the cracked cap: the
+    /// crack reaches further from the pole than the fast layer does.
+    pub drive_half_angle_rad: Option<f64>,
+}
+
+/// Width of the polar-angle bins of [`rear_radial_profile`] (rad): 5°.
+const PROFILE_BIN_RAD: f64 = 5.0 * std::f64::consts::PI / 180.0;
+
+/// The rear outer layer's mean radial speed by initial polar angle from
+/// the rear pole: particles with initial x > 0 and initial radius r0 >
+/// R − 2dx, speed v·x̂0 along their initial radius, in 5° bins; (bin
+/// centre (rad), mean speed (m/s)) for the bins that hold particles,
+/// pole first.
+pub fn rear_radial_profile(
+    sim: &Simulation,
+    initial: &[DVec3],
+    probe: &ShellProbe,
+) -> Vec<(f64, f64)> {
+    let n_bins = (std::f64::consts::FRAC_PI_2 / PROFILE_BIN_RAD).round() as usize;
+    let mut bins = vec![(0.0, 0usize); n_bins];
+    let layer = probe.radius_m - 2.0 * probe.spacing_m;
+    for (x0, v) in initial.iter().zip(&sim.particles.velocity) {
+        let r0 = x0.length();
+        if x0.x <= 0.0 || r0 <= layer {
+            continue;
+        }
+        let theta = (x0.x / r0).clamp(-1.0, 1.0).acos();
+        let k = ((theta / PROFILE_BIN_RAD) as usize).min(n_bins - 1);
+        bins[k].0 += v.dot(*x0 / r0);
+        bins[k].1 += 1;
+    }
+    bins.iter()
+        .enumerate()
+        .filter(|(_, b)| b.1 > 0)
+        .map(|(k, b)| ((k as f64 + 0.5) * PROFILE_BIN_RAD, b.0 / b.1 as f64))
+        .collect()
+}
+
+/// The half-width at half-maximum of a rear profile's excess over `v_b`
+/// (rad): the first angle from the pole where `profile` (bin centre,
+/// speed; [`rear_radial_profile`]) falls to (v_r + v_b)/2, linearly
+/// interpolated between bin centres. That is θ_s of the late-time model's
+/// rear surface v(θ) = v_b + (v_r − v_b)·2^(−(θ/θ_s)²)
+/// ([`crate::physics::late_time::rear_shape_kappa`]), which is half-way
+/// at θ = θ_s. `None` unless v_r > v_b and the profile starts above and
+/// then falls below the half-way speed.
+pub fn half_width_at_half_excess(profile: &[(f64, f64)], v_b: f64, v_r: f64) -> Option<f64> {
+    if !(v_r > v_b) {
+        return None;
+    }
+    let half = 0.5 * (v_r + v_b);
+    profile.windows(2).find_map(|w| {
+        let ((a, va), (b, vb)) = (w[0], w[1]);
+        (va > half && vb <= half).then(|| a + (b - a) * (va - half) / (va - vb))
+    })
+}
+
+/// [`Spall::drive_half_angle_rad`] of a shot: the half-width at
+/// half-maximum of [`rear_radial_profile`]'s excess over the front's
+/// transverse speed `v_b`, with the rear pole's `v_r`; `None` without
+/// spall.
+pub fn rear_drive_half_angle(
+    sim: &Simulation,
+    initial: &[DVec3],
+    probe: &ShellProbe,
+    spall_detected: bool,
+    v_b: f64,
+    v_r: f64,
+) -> Option<f64> {
+    if !spall_detected {
+        return None;
+    }
+    half_width_at_half_excess(&rear_radial_profile(sim, initial, probe), v_b, v_r)
 }
 
 /// Shell expansion velocities as the seed's Fig. 9 defines them.
@@ -353,6 +430,7 @@ pub fn spall(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Spall {
         depth_over_r: (!cracked.is_empty()).then(|| (radius_m - outer) / radius_m),
         cap_half_angle_rad: (!cracked.is_empty() && !angles.is_empty())
             .then(|| angles[(angles.len() * 9 / 10).min(angles.len() - 1)]),
+        drive_half_angle_rad: None,
     }
 }
 
@@ -466,5 +544,37 @@ pub fn lit_skin(
     LitSkin {
         mass_fraction: m / total_mass,
         mean_radial_speed_m_s: if m > 0.0 { mv / m } else { 0.0 },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The late-time model's rear surface v(θ) = v_b + (v_r − v_b)·
+    /// 2^(−(θ/θ_s)²), sampled at the 5° bin centres, gives back θ_s to
+    /// the linear interpolation's error (< 0.3° for θ_s = 12–40°); a rear
+    /// no faster than the front, or a profile that never falls to half
+    /// way, has no half-width.
+    #[test]
+    fn the_half_width_of_the_model_profile_is_its_cap_angle() {
+        let (v_b, v_r) = (47.5, 100.3);
+        let profile = |cap: f64| -> Vec<(f64, f64)> {
+            (0..18)
+                .map(|k| {
+                    let th = (k as f64 + 0.5) * PROFILE_BIN_RAD;
+                    (th, v_b + (v_r - v_b) * 2f64.powf(-(th / cap).powi(2)))
+                })
+                .collect()
+        };
+        for cap_deg in [12.0f64, 20.0, 30.0, 40.0] {
+            let got = half_width_at_half_excess(&profile(cap_deg.to_radians()), v_b, v_r)
+                .expect("a half-width")
+                .to_degrees();
+            assert!((got - cap_deg).abs() < 0.3, "{cap_deg}°: {got}°");
+        }
+        assert_eq!(half_width_at_half_excess(&profile(0.3), v_r, v_b), None);
+        let flat: Vec<(f64, f64)> = profile(0.3).iter().map(|&(t, _)| (t, v_r)).collect();
+        assert_eq!(half_width_at_half_excess(&flat, v_b, v_r), None);
     }
 }

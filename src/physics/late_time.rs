@@ -36,7 +36,8 @@
 //!   (u = 0, radius b) and the tip (u = 1): κ = 1 is the half-ellipsoid,
 //!   κ = −1 the cone. κ comes from where the spall layer drives the rear:
 //!   a cap of half-angle θ_s about the rear pole (the SPH's
-//!   `Spall::cap_half_angle_rad`; narrower at lower intensity). The rear
+//!   `Spall::drive_half_angle_rad`, where the rear layer's radial speed is
+//!   half-way between v_r and v_b; the cracked cap where v_r ≤ v_b). The rear
 //!   surface moves radially at v(θ) = v_b + (v_r − v_b)·2^(−(θ/θ_s)²); that
 //!   ballistic surface at t, scaled to unit tip and rim, fixes κ by its
 //!   radius at mid-length, ρ̂(½)² = (1 + κ/2)/2 ([`rear_shape_kappa`]). A

@@ -108,7 +108,7 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
         converged: r.velocities_converged,
         cavitation: r.cavitation.present,
         spall: r.spall.detected,
-        rear_cap_half_angle_rad: r.spall.cap_half_angle_rad.unwrap_or(0.0),
+        rear_cap_half_angle_rad: rear_cap_of(&r.spall),
         ring_mass_fraction: ring_fraction_of(&r.cavitation),
         front_azimuthal_contrast: match r.spec.polarization {
             Polarization::Linear { .. } => r.front_azimuthal.contrast,
@@ -123,6 +123,20 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
             _ => 0.0,
         },
     }
+}
+
+/// The rear cap that shapes the late-time rear shell (rad; 0 without
+/// spall): the cap that drives it (the half-width of the rear layer's
+/// speed excess, [`Spall::drive_half_angle_rad`]), else, with a rear no
+/// faster than the front (where the cap does not change the shape), the
+/// cracked cap.
+///
+/// [`Spall::drive_half_angle_rad`]: crate::physics::diagnostics::Spall::drive_half_angle_rad
+pub fn rear_cap_of(s: &crate::physics::diagnostics::Spall) -> f64 {
+    s.drive_half_angle_rad
+        .or(s.cap_half_angle_rad)
+        .filter(|_| s.detected)
+        .unwrap_or(0.0)
 }
 
 /// The ring's mass fraction from the cavity's shape: semi-axes half its
