@@ -111,7 +111,9 @@ pub struct ShellVelocities {
     pub cavitation: bool,
     /// Rear spall.
     pub spall: bool,
-    /// Half-angle of the spalled rear cap (rad); 0 without spall.
+    /// Half-angle of the rear cap that drives the rear shell (rad; where
+    /// the rear layer's speed is half-way between rear and front, else the
+    /// cracked cap); 0 without spall.
     pub rear_cap_half_angle_rad: f64,
     /// Mass fraction in the thick equatorial band (0–1).
     pub ring_mass_fraction: f64,

@@ -9,7 +9,9 @@ float64 rear_longitudinal_m_s
 bool converged
 bool cavitation
 bool spall
-# Half-angle of the spalled rear cap, from the rear pole (rad); 0 without spall.
+# Half-angle of the rear cap that drives the rear shell, from the rear pole (rad):
+# where the rear layer's speed is half-way between rear and front (else the cracked cap);
+# 0 without spall.
 float64 rear_cap_half_angle_rad
 # Mass fraction in the shell's thick equatorial band, the ring-to-be (0-1).
 float64 ring_mass_fraction
