@@ -715,15 +715,15 @@ fn spall_of(
     last: &diagnostics::ShellVelocities,
 ) -> diagnostics::Spall {
     let spall = diagnostics::spall(sim, initial, probe.radius_m);
-    diagnostics::Spall {
-        drive_half_angle_rad: diagnostics::rear_drive_half_angle(
-            sim,
-            initial,
-            probe,
-            spall.detected,
+    let drive = || {
+        diagnostics::half_width_at_half_excess(
+            &diagnostics::rear_radial_profile(sim, initial, probe),
             last.front_transverse_m_s,
             last.rear_longitudinal_m_s,
-        ),
+        )
+    };
+    diagnostics::Spall {
+        drive_half_angle_rad: spall.detected.then(drive).flatten(),
         ..spall
     }
 }

@@ -161,9 +161,10 @@ pub struct Spall {
     /// Half-angle of the cap that drives the rear shell (rad, from the rear
     /// pole): the half-width at half-maximum of the rear outer layer's
     /// radial-speed excess over the front's transverse speed
-    /// ([`rear_drive_half_angle`]); `None` without spall or unless the
-    /// rear pole outruns the front. Narrower than the cracked cap: the
-    /// crack reaches further from the pole than the fast layer does.
+    /// ([`half_width_at_half_excess`] of [`rear_radial_profile`]); `None`
+    /// without spall or unless the rear pole outruns the front. Narrower
+    /// than the cracked cap: the crack reaches further from the pole than
+    /// the fast layer does.
     pub drive_half_angle_rad: Option<f64>,
 }
 
@@ -217,24 +218,6 @@ pub fn half_width_at_half_excess(profile: &[(f64, f64)], v_b: f64, v_r: f64) -> 
         let ((a, va), (b, vb)) = (w[0], w[1]);
         (va > half && vb <= half).then(|| a + (b - a) * (va - half) / (va - vb))
     })
-}
-
-/// [`Spall::drive_half_angle_rad`] of a shot: the half-width at
-/// half-maximum of [`rear_radial_profile`]'s excess over the front's
-/// transverse speed `v_b`, with the rear pole's `v_r`; `None` without
-/// spall.
-pub fn rear_drive_half_angle(
-    sim: &Simulation,
-    initial: &[DVec3],
-    probe: &ShellProbe,
-    spall_detected: bool,
-    v_b: f64,
-    v_r: f64,
-) -> Option<f64> {
-    if !spall_detected {
-        return None;
-    }
-    half_width_at_half_excess(&rear_radial_profile(sim, initial, probe), v_b, v_r)
 }
 
 /// Shell expansion velocities as the seed's Fig. 9 defines them.
