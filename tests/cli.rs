@@ -519,7 +519,7 @@ fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
 /// shell with contrast 0.7 and E along z throws two jets along ±z
 /// (late_time.json), and at 10 µs the rear camera's silhouette (the
 /// collapsed drop with its jets) is far taller than wide; a contrast, an
-/// angle, a cap, a ring fraction or a diameter out of range is refused by
+/// angle, a cap, a ring fraction, a thinnest-wall ratio or a diameter out of range is refused by
 /// option name and range, writing nothing.
 #[test]
 fn late_time_renders_the_jets_of_given_shells() {
@@ -598,6 +598,7 @@ fn late_time_renders_the_jets_of_given_shells() {
         ("--e-field-angle-deg", "180", "[0, 180) deg"),
         ("--rear-cap-half-angle-deg", "95", "[0, 90] deg"),
         ("--ring-mass-fraction", "1.5", "--ring-mass-fraction"),
+        ("--thinnest-wall-ratio", "1.5", "--thinnest-wall-ratio"),
         ("--diameter-m", "0", "[1e-6, 1e-3] m"),
     ] {
         let o = bin()
@@ -611,6 +612,29 @@ fn late_time_renders_the_jets_of_given_shells() {
         assert!(err.contains(want), "{err}");
         assert!(!bad.exists());
     }
+}
+
+/// `late-time --thinnest-wall-ratio`: a round 12 m/s shell collapses whole with
+/// a uniform wall (its thinnest, mean wall 1.8 µm at the most expansion)
+/// and breaks up with its thinnest wall half the mean (0.9 µm, under the
+/// 1 µm gate), as late_time.json says.
+#[test]
+fn late_time_breaks_a_shell_at_its_thinnest_wall() {
+    let dir = tmp("late_time_thin_wall");
+    let round = [
+        "--front-transverse-m-s",
+        "12",
+        "--rear-longitudinal-m-s",
+        "12",
+    ];
+    let uniform = late_time_json(&round, &dir.join("uniform"));
+    assert_eq!(uniform["late_time"]["thinnest_wall_ratio"], 1.0);
+    assert!(uniform["late_time"]["breakup_time_s"].is_null());
+    let thin_args = [&round[..], &["--thinnest-wall-ratio", "0.5"]].concat();
+    let thin = late_time_json(&thin_args, &dir.join("thin"));
+    assert_eq!(thin["late_time"]["thinnest_wall_ratio"], 0.5);
+    let tb = thin["late_time"]["breakup_time_s"].as_f64().unwrap();
+    assert!(tb < thin["late_time"]["collapse_time_s"].as_f64().unwrap());
 }
 
 /// `validate --replicas 2` (preview, one Fig. 9 point): the velocity rows

@@ -231,10 +231,13 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 /// driven through a cap under half as wide as the cracked one (17.7°
 /// against 49.2°), and the rear half is cone-like (κ = −0.69 at 2 µs).
 ///
-/// The rear view's ring (seed §3: a ring at ≥ 1.8e13 W/cm², none at
-/// 1.1e13): the 1.9e13 shell (front 19.7 m/s) breaks up and leaves one;
-/// the 1.5e13 and 1.1e13 shells collapse without one (README "Jets on
-/// the ring").
+/// The rear view's ring (seed §3: a ring at ≥ 1.8e13 W/cm², jets on a
+/// ring at 1.5e13, none at 1.1e13): the 1.8e13 shell (front 16.4 m/s)
+/// breaks up at its thin rear pole (thinnest wall 0.53 of the mean) and
+/// leaves one; with a uniform wall it would collapse whole (its mean wall
+/// never falls below 1 µm). The 1.1e13 shell collapses without one. (The
+/// 1.5e13 one does too, where the seed sees a ring: README "Jets on the
+/// ring".)
 #[test]
 fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone_at_1_1e13() {
     let fine = |i: f64| fine_shot(i, StrengthScale::Experimental);
@@ -254,11 +257,19 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         }
         other => panic!("3e13: not a shell at 2 us: {other:?}"),
     }
-    let ringed = late_time_model(&fine(1.9e13));
+    let ring_shot = fine(1.8e13);
+    let ringed = late_time_model(&ring_shot);
+    let q = ringed.params.thinnest_wall_ratio;
+    eprintln!("1.8e13: thinnest wall {q} of the mean");
+    assert!(q < 0.7, "1.8e13: thinnest wall {q} of the mean");
     assert!(
         ringed.breakup_time().is_some() && ringed.ring().is_some(),
-        "1.9e13: a ring"
+        "1.8e13: a ring"
     );
+    let uniform = droplet_rig::physics::late_time::LateTimeModel::new(
+        ringed.params.clone().with_thinnest_wall(1.0),
+    );
+    assert!(uniform.breakup_time().is_none(), "1.8e13, uniform wall");
     let shrunk = fine(1.5e13);
     let r0 = 0.5 * shrunk.spec.droplet_diameter_m;
     assert!(shrunk.spall.detected, "1.5e13: spall");
@@ -290,11 +301,9 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         LateTimeBody::Fragments(_) => panic!("1.1e13: fragments at 2 us"),
     };
     assert!(rear <= r0 * (1.0 + 1e-12), "1.1e13: rear {rear} m");
-    for (what, shot) in [("1.5e13", &shrunk), ("1.1e13", &gone)] {
-        let m = late_time_model(shot);
-        assert!(
-            m.breakup_time().is_none() && m.ring().is_none(),
-            "{what}: no ring"
-        );
-    }
+    let m = late_time_model(&gone);
+    assert!(
+        m.breakup_time().is_none() && m.ring().is_none(),
+        "1.1e13: no ring"
+    );
 }

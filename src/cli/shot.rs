@@ -200,6 +200,8 @@ pub(crate) fn write_model_shadowgraphs(
             "rear_velocity_m_s": model.params.rear_velocity_m_s,
             "transverse_contrast": model.params.transverse_contrast,
             "rear_transverse_contrast": model.params.rear_transverse_contrast,
+            "ring_mass_fraction": model.params.ring_mass_fraction,
+            "thinnest_wall_ratio": model.params.thinnest_wall_ratio,
             "lobe_nonlinear_s": model.lobe_nonlinear_s(),
             "l3_lobe_nonlinear_s": model.l3_lobe_nonlinear_s(),
             "jets": model.jets().iter().map(|j| serde_json::json!({

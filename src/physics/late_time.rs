@@ -15,8 +15,11 @@
 //!   leaving) gives no rear shell: the rear half then stays at R0.
 //! - **Thinning.** Volume conservation, h = R0³/(3 R_eq²) with R_eq the
 //!   radius of the sphere of the same area as the shell (§7, h(R)).
-//! - **Break-up.** Once the Taylor–Culick speed v_TC = √(2σ/(ρh)) exceeds the
-//!   expansion speed, or h falls below [`LateTimeParams::rupture_thickness_m`],
+//! - **Break-up.** Where the wall is thinnest (seed §4: at the poles),
+//!   h_min = q·h with q from the SPH cavity ([`super::shell_wall`]; 1 for a
+//!   uniform wall): once its Taylor–Culick speed v_TC = √(2σ/(ρh_min))
+//!   exceeds the expansion speed while h_min < 1 µm, or h_min falls below
+//!   [`LateTimeParams::rupture_thickness_m`],
 //!   the shell turns into ballistic fragments of diameter d = 1.9 l_RT,
 //!   l_RT = √(σ/(ρ|R̈|)) at break-up (Rayleigh–Taylor of the decelerating
 //!   rim, Rayleigh–Plateau drops ≈ 1.89 d_l), each carrying the local shell
@@ -89,8 +92,9 @@
 //!   lobes.
 //!
 //! - **Jets on the ring** (the seed's rear views at 1.5e13 W/cm²): a
-//!   shell just above its break-up threshold (thinnest wall h =
-//!   R0³/(3R_max²) below the 1 µm gate: v0 > 16.82 m/s at R0 = 24.5 µm)
+//!   shell just above its break-up threshold (thinnest wall h_min =
+//!   qR0³/(3R_max²) below the 1 µm gate: v0 > ω√(qR0³/(3·1 µm) − R0²),
+//!   16.82 m/s at R0 = 24.5 µm for a uniform wall, q = 1)
 //!   can go nonlinear first; its jets then stand on the ring that forms
 //!   under them. Below the threshold the jets leave a collapsing drop, and
 //!   above the window a ring forms without jets.
@@ -131,6 +135,9 @@ pub struct LateTimeParams {
     /// Mass fraction in the thick equatorial band that becomes a ring when
     /// the shell breaks up ([`super::equatorial_ring`]); 0: no ring.
     pub ring_mass_fraction: f64,
+    /// The wall's thinnest part over its mean, q ∈ [0.01, 1]
+    /// ([`super::shell_wall`]); 1: a uniform wall.
+    pub thinnest_wall_ratio: f64,
     /// Contrast ε = (v_E − v_⊥)/(v_E + v_⊥) of the transverse expansion
     /// along and across the E field (0: axially symmetric): the front
     /// rim's.
@@ -159,6 +166,7 @@ impl LateTimeParams {
             centre_velocity_m_s: 0.0,
             rear_cap_half_angle_rad: None,
             ring_mass_fraction: 0.0,
+            thinnest_wall_ratio: 1.0,
             transverse_contrast: 0.0,
             rear_transverse_contrast: None,
             e_field_angle_rad: 0.0,
@@ -207,6 +215,21 @@ impl LateTimeParams {
                 mass_fraction.clamp(0.0, 1.0)
             } else {
                 0.0
+            },
+            ..self
+        }
+    }
+
+    /// The same with the wall's thinnest part over its mean (clamped to
+    /// [[`MIN_RATIO`], 1]; not finite: 1, a uniform wall).
+    ///
+    /// [`MIN_RATIO`]: super::shell_wall::MIN_RATIO
+    pub fn with_thinnest_wall(self, ratio: f64) -> Self {
+        LateTimeParams {
+            thinnest_wall_ratio: if ratio.is_finite() {
+                ratio.clamp(super::shell_wall::MIN_RATIO, 1.0)
+            } else {
+                1.0
             },
             ..self
         }
@@ -622,21 +645,30 @@ impl LateTimeModel {
         4.0 / 3.0 * std::f64::consts::PI * self.params.radius_m.powi(3) / self.area(t).max(1e-30)
     }
 
-    /// Taylor–Culick hole speed √(2σ/(ρh)) (m/s).
-    pub fn taylor_culick(&self, t: f64) -> f64 {
-        (2.0 * self.params.surface_tension_n_m / (self.params.density_kg_m3 * self.thickness(t)))
-            .sqrt()
+    /// The thinnest wall q·h (m): where the shell breaks
+    /// ([`super::shell_wall`]).
+    pub fn thinnest_wall(&self, t: f64) -> f64 {
+        self.params.thinnest_wall_ratio * self.thickness(t)
     }
 
-    /// Break-up: the first time (before collapse) holes outrun the
-    /// expansion or the sheet is thinner than the rupture thickness.
+    /// Taylor–Culick hole speed √(2σ/(ρh_min)) in the thinnest wall (m/s).
+    pub fn taylor_culick(&self, t: f64) -> f64 {
+        (2.0 * self.params.surface_tension_n_m
+            / (self.params.density_kg_m3 * self.thinnest_wall(t)))
+        .sqrt()
+    }
+
+    /// Break-up: the first time (before collapse) holes in the thinnest
+    /// wall outrun the expansion or it is thinner than the rupture
+    /// thickness.
     fn find_breakup(&self) -> Option<(f64, Vec<Fragment>)> {
         let end = self.collapse_s.min(100e-6);
         let mut t = 1e-9;
         while t < end {
             let v_exp = self.transverse.velocity(t).max(0.0);
-            if self.thickness(t) < self.params.rupture_thickness_m
-                || (v_exp > 0.0 && self.taylor_culick(t) > v_exp && self.thickness(t) < 1e-6)
+            let h = self.thinnest_wall(t);
+            if h < self.params.rupture_thickness_m
+                || (v_exp > 0.0 && self.taylor_culick(t) > v_exp && h < 1e-6)
             {
                 return Some((t, self.fragments_at(t)));
             }
@@ -1410,6 +1442,47 @@ mod tests {
         );
         let slow = LateTimeModel::new(LateTimeParams::tin(r0, 5.0, 5.0).with_ring(0.3));
         assert!(slow.ring().is_none() && slow.breakup_time().is_none());
+    }
+
+    /// A wall thinner at the poles than on average (q < 1) breaks there
+    /// first: the round shell's threshold falls to v0 > ω√(qR0³/(3·1 µm)
+    /// − R0²) (11.03 m/s at q = 1/2), while the mean wall it reports is
+    /// the uniform one's.
+    #[test]
+    fn a_thin_pole_lowers_the_break_up_threshold() {
+        let r0 = 24.5e-6;
+        let w = LateTimeParams::tin(r0, 1.0, 1.0).omega();
+        let v_crit = |q: f64| w * (q * r0.powi(3) / (3.0 * 1e-6) - r0 * r0).sqrt();
+        let (q, v) = (0.5, v_crit(0.5));
+        assert!((v - 11.03).abs() < 0.01, "{v}");
+        let round = |v: f64, q: f64| {
+            LateTimeModel::new(LateTimeParams::tin(r0, v, v).with_thinnest_wall(q))
+        };
+        assert!(round(v - 0.02, q).breakup_time().is_none());
+        assert!(round(v + 0.02, q).breakup_time().is_some());
+        assert!(round(v + 0.02, 1.0).breakup_time().is_none());
+        let (thin, uniform) = (round(v - 0.02, q), round(v - 0.02, 1.0));
+        assert_eq!(thin.thickness(2e-6), uniform.thickness(2e-6));
+        assert!((thin.thinnest_wall(2e-6) / uniform.thickness(2e-6) - q).abs() < 1e-12);
+        // Out-of-range ratios are clamped, not taken.
+        assert_eq!(
+            LateTimeParams::tin(r0, v, v)
+                .with_thinnest_wall(f64::NAN)
+                .thinnest_wall_ratio,
+            1.0
+        );
+        assert_eq!(
+            LateTimeParams::tin(r0, v, v)
+                .with_thinnest_wall(0.0)
+                .thinnest_wall_ratio,
+            0.01
+        );
+        assert_eq!(
+            LateTimeParams::tin(r0, v, v)
+                .with_thinnest_wall(2.0)
+                .thinnest_wall_ratio,
+            1.0
+        );
     }
 
     /// The seed's rear view across the shell's break-up threshold (§3: a

@@ -23,6 +23,7 @@ pub mod particles;
 pub mod rates;
 pub mod riemann;
 pub mod shell_lobes;
+pub mod shell_wall;
 pub mod solver;
 pub mod sym_tensor;
 pub mod two_temp;

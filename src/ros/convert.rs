@@ -110,6 +110,7 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
         spall: r.spall.detected,
         rear_cap_half_angle_rad: rear_cap_of(&r.spall),
         ring_mass_fraction: ring_fraction_of(&r.cavitation),
+        thinnest_wall_ratio: thinnest_wall_of(&r.cavitation),
         front_azimuthal_contrast: match r.spec.polarization {
             Polarization::Linear { .. } => r.front_azimuthal.contrast,
             _ => 0.0,
@@ -150,6 +151,20 @@ pub fn ring_fraction_of(c: &crate::physics::diagnostics::Cavitation) -> f64 {
             crate::physics::equatorial_ring::ring_mass_fraction(0.5 * (hi - lo), perp)
         }
         _ => 0.0,
+    }
+}
+
+/// The wall's thinnest part over its mean from the cavity's axial extent
+/// and transverse extent ([`thinnest_wall_ratio`]); 1 (a uniform wall)
+/// without cavitation.
+///
+/// [`thinnest_wall_ratio`]: crate::physics::shell_wall::thinnest_wall_ratio
+pub fn thinnest_wall_of(c: &crate::physics::diagnostics::Cavitation) -> f64 {
+    match (c.zone_x_over_r, c.zone_transverse_over_r) {
+        (Some((lo, hi)), Some(perp)) if c.present => {
+            crate::physics::shell_wall::thinnest_wall_ratio(lo, hi, perp)
+        }
+        _ => 1.0,
     }
 }
 
@@ -347,6 +362,7 @@ pub fn check_shells(sv: &ShellVelocities) -> Result<(), String> {
             "rad",
         ),
         ("ring_mass_fraction", sv.ring_mass_fraction, 0.0, 1.0, ""),
+        ("thinnest_wall_ratio", sv.thinnest_wall_ratio, 0.0, 1.0, ""),
         (
             "front_azimuthal_contrast",
             sv.front_azimuthal_contrast,
@@ -379,7 +395,8 @@ pub fn check_shells(sv: &ShellVelocities) -> Result<(), String> {
 
 /// The late-time model of a droplet of `diameter_m` from its
 /// `ShellVelocities` (negative velocities count as 0; a cap angle of 0,
-/// no spall, leaves the rear half an ellipsoid).
+/// no spall, leaves the rear half an ellipsoid; a thinnest-wall ratio of
+/// 0, not measured, a uniform wall).
 pub fn late_time_from_shells(
     sv: &ShellVelocities,
     diameter_m: f64,
@@ -394,6 +411,11 @@ pub fn late_time_from_shells(
         )
         .with_rear_cap(cap)
         .with_ring(sv.ring_mass_fraction)
+        .with_thinnest_wall(if sv.thinnest_wall_ratio > 0.0 {
+            sv.thinnest_wall_ratio
+        } else {
+            1.0
+        })
         .with_transverse_contrast(sv.front_azimuthal_contrast, sv.e_field_angle_rad)
         .with_rear_transverse_contrast(Some(sv.rear_azimuthal_contrast)),
     )
@@ -466,6 +488,32 @@ mod tests {
         assert_eq!(m.params.ring_mass_fraction, f);
         assert!(m.ring().is_some());
         assert_eq!(check_shells(&sv), Ok(()));
+        // The wall's thin pole: from the cavity, through the message, into
+        // the model; 0 in the message (not measured) is a uniform wall.
+        let q = thinnest_wall_of(&cav);
+        assert_eq!(
+            q,
+            crate::physics::shell_wall::thinnest_wall_ratio(-0.7, 0.72, 0.36)
+        );
+        assert!(q > 0.01 && q < 1.0, "{q}");
+        assert_eq!(
+            thinnest_wall_of(&Cavitation {
+                present: false,
+                ..cav.clone()
+            }),
+            1.0
+        );
+        let thin = ShellVelocities {
+            thinnest_wall_ratio: q,
+            ..sv.clone()
+        };
+        assert_eq!(
+            late_time_from_shells(&thin, 49e-6)
+                .params
+                .thinnest_wall_ratio,
+            q
+        );
+        assert_eq!(m.params.thinnest_wall_ratio, 1.0);
         let no_spall = late_time_from_shells(
             &ShellVelocities {
                 spall: false,
@@ -541,6 +589,20 @@ mod tests {
                     ..sv.clone()
                 },
                 "rear_cap_half_angle_rad",
+            ),
+            (
+                ShellVelocities {
+                    thinnest_wall_ratio: 1.2,
+                    ..sv.clone()
+                },
+                "thinnest_wall_ratio",
+            ),
+            (
+                ShellVelocities {
+                    thinnest_wall_ratio: -0.1,
+                    ..sv.clone()
+                },
+                "thinnest_wall_ratio",
             ),
             (
                 ShellVelocities {

@@ -117,6 +117,9 @@ pub struct ShellVelocities {
     pub rear_cap_half_angle_rad: f64,
     /// Mass fraction in the thick equatorial band (0–1).
     pub ring_mass_fraction: f64,
+    /// The wall's thinnest part over its mean, where the shell breaks
+    /// ((0, 1]; 0: not measured, a uniform wall).
+    pub thinnest_wall_ratio: f64,
     /// Front rim's transverse contrast along/across E, [−1, 1]; 0 unless
     /// linearly polarised.
     pub front_azimuthal_contrast: f64,

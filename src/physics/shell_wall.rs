@@ -1,0 +1,126 @@
+//! Where the wall the SPH cavity leaves is thinnest (seed §4: "The
+//! thickness of the central shell is minimal on the rear and front sides
+//! and much wider in the region of the equator"), for the late-time
+//! model's break-up ([`super::late_time`]): a shell breaks where it is
+//! thinnest, not where it is of mean thickness.
+//!
+//! The cavity is the SPH's cavitated zone ([`super::diagnostics::Cavitation`],
+//! initial positions in units of R0): an ellipsoid about the laser axis x
+//! spanning [x_lo, x_hi] (semi-axis c_x = (x_hi − x_lo)/2, centre x_c =
+//! (x_hi + x_lo)/2) with transverse semi-axis c_⊥. As in
+//! [`super::equatorial_ring`], the wall in direction θ (from +x, seen from
+//! the droplet's centre) holds the mass outside the cavity on that ray,
+//! ∝ 1 − (s_b³ − s_a³) per solid angle, [s_a, s_b] the ray's chord
+//! through the cavity clipped to the droplet (0 ≤ s ≤ 1). A shell that
+//! keeps each direction's mass thins everywhere in proportion, so the
+//! thinnest wall is the mean (V/A) times
+//!
+//! ```text
+//! q = min_θ w(θ) / ⟨w⟩,   ⟨w⟩ = ∫ w dΩ / 4π
+//! ```
+//!
+//! Unlike the ring's band, which takes the cavity centred, q keeps the
+//! centre's offset: the SPH's cavity lies towards the rear pole (x_hi ≈
+//! 0.83 against x_lo ≈ −0.6 at 1.5e13–1.9e13 W/cm²), where the wall is
+//! thinnest.
+
+/// Quadrature points in θ over [0, π].
+const N: usize = 4000;
+
+/// Thinnest wall over the mean, q ∈ [[`MIN_RATIO`], 1] (module doc), of the
+/// wall left by a cavity spanning [`x_lo`, `x_hi`] along the axis with
+/// transverse semi-axis `c_perp` (units of R0); 1 (a uniform wall) for an
+/// empty or degenerate cavity.
+pub fn thinnest_wall_ratio(x_lo: f64, x_hi: f64, c_perp: f64) -> f64 {
+    let (cx, xc) = (0.5 * (x_hi - x_lo), 0.5 * (x_hi + x_lo));
+    if !(cx > 0.0 && c_perp > 0.0 && cx.is_finite() && c_perp.is_finite() && xc.is_finite()) {
+        return 1.0;
+    }
+    let (mut thinnest, mut mean, mut weight) = (f64::INFINITY, 0.0, 0.0);
+    for k in 0..N {
+        let th = (k as f64 + 0.5) / N as f64 * std::f64::consts::PI;
+        let (s, c) = th.sin_cos();
+        let w = 1.0 - chord_cubed(c, s, xc, cx, c_perp);
+        thinnest = thinnest.min(w);
+        mean += s * w;
+        weight += s;
+    }
+    mean /= weight;
+    if mean > 0.0 {
+        (thinnest.max(0.0) / mean).clamp(MIN_RATIO, 1.0)
+    } else {
+        MIN_RATIO
+    }
+}
+
+/// The smallest ratio reported: a cavity that reaches the surface leaves
+/// no wall there, and the shell breaks at once.
+pub const MIN_RATIO: f64 = 0.01;
+
+/// s_b³ − s_a³ of the ray (cos θ, sin θ) from the centre through the
+/// ellipsoid ((x − x_c)/c_x)² + (r/c_⊥)² = 1, clipped to 0 ≤ s ≤ 1
+/// (0 if it misses).
+fn chord_cubed(cos: f64, sin: f64, xc: f64, cx: f64, cp: f64) -> f64 {
+    let a = cos * cos / (cx * cx) + sin * sin / (cp * cp);
+    let b = -2.0 * xc * cos / (cx * cx);
+    let c = xc * xc / (cx * cx) - 1.0;
+    let disc = b * b - 4.0 * a * c;
+    if disc <= 0.0 {
+        return 0.0;
+    }
+    let root = disc.sqrt();
+    let (s1, s2) = ((-b - root) / (2.0 * a), (-b + root) / (2.0 * a));
+    let (lo, hi) = (s1.max(0.0), s2.min(1.0));
+    if hi > lo {
+        hi.powi(3) - lo.powi(3)
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A centred spherical cavity leaves a uniform wall.
+    #[test]
+    fn a_centred_spherical_cavity_leaves_a_uniform_wall() {
+        assert!((thinnest_wall_ratio(-0.6, 0.6, 0.6) - 1.0).abs() < 1e-9);
+        assert_eq!(thinnest_wall_ratio(0.3, 0.3, 0.5), 1.0);
+        assert_eq!(thinnest_wall_ratio(-0.5, 0.5, 0.0), 1.0);
+    }
+
+    /// Centred ellipsoids: the mean cavity share of a star-shaped cavity
+    /// is its volume fraction c_x c_⊥², and the thinnest wall is at the
+    /// poles, 1 − c_x³, for an elongated one and at the equator, 1 − c_⊥³,
+    /// for a flattened one.
+    #[test]
+    fn centred_ellipsoids_thin_the_wall_at_their_longest_axis() {
+        for (cx, cp, thin) in [
+            (0.7, 0.4, 1.0 - 0.7f64.powi(3)),
+            (0.3, 0.6, 1.0 - 0.6f64.powi(3)),
+        ] {
+            let q = thinnest_wall_ratio(-cx, cx, cp);
+            let exact = thin / (1.0 - cx * cp * cp);
+            assert!((q - exact).abs() < 1e-5, "{cx} {cp}: {q} vs {exact}");
+        }
+    }
+
+    /// A spherical cavity of radius c moved a distance d towards the rear:
+    /// the wall at the rear pole is 1 − (d + c)³, its mean 1 − c³.
+    #[test]
+    fn an_offset_cavity_thins_the_wall_at_its_near_pole() {
+        let (c, d) = (0.5, 0.3);
+        let q = thinnest_wall_ratio(d - c, d + c, c);
+        let exact = (1.0 - (d + c).powi(3)) / (1.0 - c * c * c);
+        assert!((q - exact).abs() < 1e-5, "{q} vs {exact}");
+        // The same cavity centred is uniform: the offset alone thins it.
+        assert!(q < 0.7);
+    }
+
+    /// A cavity that reaches the surface leaves no wall: the floor.
+    #[test]
+    fn a_cavity_through_the_surface_leaves_the_floor() {
+        assert_eq!(thinnest_wall_ratio(-0.5, 1.2, 0.5), MIN_RATIO);
+    }
+}
