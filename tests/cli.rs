@@ -598,7 +598,11 @@ fn late_time_renders_the_jets_of_given_shells() {
         ("--e-field-angle-deg", "180", "[0, 180) deg"),
         ("--rear-cap-half-angle-deg", "95", "[0, 90] deg"),
         ("--ring-mass-fraction", "1.5", "--ring-mass-fraction"),
-        ("--thinnest-wall-ratio", "1.5", "--thinnest-wall-ratio"),
+        (
+            "--rear-thinnest-wall-ratio",
+            "2.5",
+            "--rear-thinnest-wall-ratio",
+        ),
         ("--diameter-m", "0", "[1e-6, 1e-3] m"),
     ] {
         let o = bin()
@@ -614,12 +618,13 @@ fn late_time_renders_the_jets_of_given_shells() {
     }
 }
 
-/// `late-time --thinnest-wall-ratio`: a round 12 m/s shell collapses whole with
-/// a uniform wall (its thinnest, mean wall 1.8 µm at the most expansion)
-/// and breaks up with its thinnest wall half the mean (0.9 µm, under the
-/// 1 µm gate), as late_time.json says.
+/// `late-time --rear-thinnest-wall-ratio/--front-thinnest-wall-ratio`: a
+/// round 12 m/s shell collapses whole with a uniform wall (mean wall 1.8
+/// µm at the most expansion); with the rear half's thinnest wall half the
+/// mean (0.9 µm, under the 1 µm gate) the rear half breaks alone, and with
+/// both halves' the whole shell breaks, as late_time.json says.
 #[test]
-fn late_time_breaks_a_shell_at_its_thinnest_wall() {
+fn late_time_breaks_each_half_at_its_thinnest_wall() {
     let dir = tmp("late_time_thin_wall");
     let round = [
         "--front-transverse-m-s",
@@ -627,14 +632,28 @@ fn late_time_breaks_a_shell_at_its_thinnest_wall() {
         "--rear-longitudinal-m-s",
         "12",
     ];
-    let uniform = late_time_json(&round, &dir.join("uniform"));
-    assert_eq!(uniform["late_time"]["thinnest_wall_ratio"], 1.0);
-    assert!(uniform["late_time"]["breakup_time_s"].is_null());
-    let thin_args = [&round[..], &["--thinnest-wall-ratio", "0.5"]].concat();
-    let thin = late_time_json(&thin_args, &dir.join("thin"));
-    assert_eq!(thin["late_time"]["thinnest_wall_ratio"], 0.5);
-    let tb = thin["late_time"]["breakup_time_s"].as_f64().unwrap();
-    assert!(tb < thin["late_time"]["collapse_time_s"].as_f64().unwrap());
+    let run = |extra: &[&str], name: &str| {
+        late_time_json(&[&round[..], extra].concat(), &dir.join(name))["late_time"].clone()
+    };
+    let uniform = run(&[], "uniform");
+    assert_eq!(uniform["thinnest_walls"]["rear"], 1.0);
+    assert!(uniform["breakup_time_s"].is_null() && uniform["half_breakup"].is_null());
+    let rear = run(&["--rear-thinnest-wall-ratio", "0.5"], "rear");
+    assert_eq!(rear["thinnest_walls"]["rear"], 0.5);
+    assert_eq!(rear["half_breakup"]["half"], "Rear");
+    assert!(rear["breakup_time_s"].is_null());
+    let both = run(
+        &[
+            "--rear-thinnest-wall-ratio",
+            "0.5",
+            "--front-thinnest-wall-ratio",
+            "0.5",
+        ],
+        "both",
+    );
+    let tb = both["breakup_time_s"].as_f64().unwrap();
+    assert!(tb < both["collapse_time_s"].as_f64().unwrap());
+    assert!(both["half_breakup"].is_null());
 }
 
 /// `validate --replicas 2` (preview, one Fig. 9 point): the velocity rows

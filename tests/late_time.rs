@@ -3,7 +3,7 @@
 //! is gone below the spall threshold, and the late-time model built from
 //! each shot carries it.
 
-use droplet_rig::physics::late_time::LateTimeBody;
+use droplet_rig::physics::late_time::{Half, LateTimeBody, LateTimeModel};
 use droplet_rig::ros::convert::late_time_model;
 use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, StrengthScale, run_shot};
 
@@ -21,6 +21,12 @@ fn shot(i: f64) -> ShotResult {
         &mut |_: f64| {},
     )
     .unwrap()
+}
+
+/// The same late-time model with a uniform wall (both halves' thinnest
+/// wall the mean).
+fn uniform_wall(m: &LateTimeModel) -> LateTimeModel {
+    LateTimeModel::new(m.params.clone().with_thinnest_wall(1.0))
 }
 
 /// A fine (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5.
@@ -231,13 +237,14 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 /// driven through a cap under half as wide as the cracked one (17.7°
 /// against 49.2°), and the rear half is cone-like (κ = −0.69 at 2 µs).
 ///
-/// The rear view's ring (seed §3: a ring at ≥ 1.8e13 W/cm², jets on a
-/// ring at 1.5e13, none at 1.1e13): the 1.8e13 shell (front 16.4 m/s)
-/// breaks up at its thin rear pole (thinnest wall 0.53 of the mean) and
-/// leaves one; with a uniform wall it would collapse whole (its mean wall
-/// never falls below 1 µm). The 1.1e13 shell collapses without one. (The
-/// 1.5e13 one does too, where the seed sees a ring: README "Jets on the
-/// ring".)
+/// The break-up at the thinnest walls (seed §4: the shell "begins to
+/// break down at the poles"; §3: a ring in the rear view at ≥ 1.8e13
+/// W/cm², none at 1.1e13): the 1.8e13 shell's rear half (its spall layer
+/// 0.36 of the mean wall) breaks first, then its front (0.86), and the
+/// equatorial band is left as a ring, where a uniform wall would collapse
+/// whole. At 1.5e13 the rear half breaks alone after 2 µs (0.35; a uniform
+/// wall, never). The 1.1e13 shell collapses whole (README "Jets on the
+/// ring").
 #[test]
 fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone_at_1_1e13() {
     let fine = |i: f64| fine_shot(i, StrengthScale::Experimental);
@@ -257,19 +264,6 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         }
         other => panic!("3e13: not a shell at 2 us: {other:?}"),
     }
-    let ring_shot = fine(1.8e13);
-    let ringed = late_time_model(&ring_shot);
-    let q = ringed.params.thinnest_wall_ratio;
-    eprintln!("1.8e13: thinnest wall {q} of the mean");
-    assert!(q < 0.7, "1.8e13: thinnest wall {q} of the mean");
-    assert!(
-        ringed.breakup_time().is_some() && ringed.ring().is_some(),
-        "1.8e13: a ring"
-    );
-    let uniform = droplet_rig::physics::late_time::LateTimeModel::new(
-        ringed.params.clone().with_thinnest_wall(1.0),
-    );
-    assert!(uniform.breakup_time().is_none(), "1.8e13, uniform wall");
     let shrunk = fine(1.5e13);
     let r0 = 0.5 * shrunk.spec.droplet_diameter_m;
     assert!(shrunk.spall.detected, "1.5e13: spall");
@@ -288,6 +282,30 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         }
         other => panic!("1.5e13: not a shell at 2 us: {other:?}"),
     }
+    let rear_first = late_time_model(&shrunk);
+    let q = rear_first.params.thinnest_walls;
+    eprintln!("1.5e13: thinnest walls {q:?} of the mean");
+    assert!(q.rear < 0.45 && q.front > 0.7, "1.5e13: {q:?}");
+    let (t_rear, half) = rear_first
+        .half_breakup()
+        .expect("1.5e13: the rear half breaks");
+    assert!(
+        half == Half::Rear && t_rear > 2e-6,
+        "1.5e13: {half:?} at {t_rear} s"
+    );
+    assert!(uniform_wall(&rear_first).half_breakup().is_none());
+    assert!(uniform_wall(&rear_first).breakup_time().is_none());
+    let ringed = late_time_model(&fine(1.8e13));
+    let (_, half) = ringed.half_breakup().expect("1.8e13: a half breaks first");
+    assert_eq!(half, Half::Rear, "1.8e13");
+    assert!(
+        ringed.breakup_time().is_some() && ringed.ring().is_some(),
+        "1.8e13: a ring"
+    );
+    assert!(
+        uniform_wall(&ringed).breakup_time().is_none(),
+        "1.8e13, uniform wall"
+    );
     let gone = fine(1.1e13);
     let (front, rear) = (gone.front_transverse_m_s, gone.rear_longitudinal_m_s);
     // The seed: "the front and rear shells expansion rates coincide".
@@ -303,7 +321,7 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
     assert!(rear <= r0 * (1.0 + 1e-12), "1.1e13: rear {rear} m");
     let m = late_time_model(&gone);
     assert!(
-        m.breakup_time().is_none() && m.ring().is_none(),
-        "1.1e13: no ring"
+        m.half_breakup().is_none() && m.breakup_time().is_none() && m.ring().is_none(),
+        "1.1e13: no break-up, no ring"
     );
 }

@@ -27,11 +27,14 @@ pub struct LateTimeArgs {
     /// the break-up (0–1).
     #[arg(long, default_value_t = 0.0)]
     pub ring_mass_fraction: f64,
-    /// The wall's thinnest part over its mean, where the shell breaks
-    /// first ((0, 1]; 1 or 0: a uniform wall; a shot's
-    /// `late_time.thinnest_wall_ratio`).
+    /// The rear half's thinnest wall over the mean wall, where it breaks
+    /// ((0, 2]; 1 or 0: the mean; a shot's
+    /// `late_time.thinnest_walls.rear`).
     #[arg(long, default_value_t = 1.0)]
-    pub thinnest_wall_ratio: f64,
+    pub rear_thinnest_wall_ratio: f64,
+    /// The same for the front half.
+    #[arg(long, default_value_t = 1.0)]
+    pub front_thinnest_wall_ratio: f64,
     /// Contrast (v_E − v_perp)/(v_E + v_perp) of the front rim's speed
     /// along and across the E field ([−1, 1]; 0 unless linearly polarised).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -81,7 +84,8 @@ impl LateTimeArgs {
             spall: self.rear_cap_half_angle_deg.is_some(),
             rear_cap_half_angle_rad: cap_deg.to_radians(),
             ring_mass_fraction: self.ring_mass_fraction,
-            thinnest_wall_ratio: self.thinnest_wall_ratio,
+            rear_thinnest_wall_ratio: self.rear_thinnest_wall_ratio,
+            front_thinnest_wall_ratio: self.front_thinnest_wall_ratio,
             front_azimuthal_contrast: self.front_azimuthal_contrast,
             rear_azimuthal_contrast: self
                 .rear_azimuthal_contrast

@@ -201,7 +201,11 @@ pub(crate) fn write_model_shadowgraphs(
             "transverse_contrast": model.params.transverse_contrast,
             "rear_transverse_contrast": model.params.rear_transverse_contrast,
             "ring_mass_fraction": model.params.ring_mass_fraction,
-            "thinnest_wall_ratio": model.params.thinnest_wall_ratio,
+            "thinnest_walls": model.params.thinnest_walls,
+            "half_breakup": model.half_breakup().map(|(t, half)| serde_json::json!({
+                "time_s": t,
+                "half": half,
+            })),
             "lobe_nonlinear_s": model.lobe_nonlinear_s(),
             "l3_lobe_nonlinear_s": model.l3_lobe_nonlinear_s(),
             "jets": model.jets().iter().map(|j| serde_json::json!({

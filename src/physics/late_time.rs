@@ -15,11 +15,15 @@
 //!   leaving) gives no rear shell: the rear half then stays at R0.
 //! - **Thinning.** Volume conservation, h = R0³/(3 R_eq²) with R_eq the
 //!   radius of the sphere of the same area as the shell (§7, h(R)).
-//! - **Break-up.** Where the wall is thinnest (seed §4: at the poles),
-//!   h_min = q·h with q from the SPH cavity ([`super::shell_wall`]; 1 for a
-//!   uniform wall): once its Taylor–Culick speed v_TC = √(2σ/(ρh_min))
-//!   exceeds the expansion speed while h_min < 1 µm, or h_min falls below
-//!   [`LateTimeParams::rupture_thickness_m`],
+//! - **Break-up.** Each half breaks where its wall is thinnest (seed §4:
+//!   at the poles), h_min = q·h with its q from the SPH cavity
+//!   ([`super::shell_wall`]; 1 for a uniform wall): once the Taylor–Culick
+//!   speed v_TC = √(2σ/(ρh_min)) there exceeds the expansion speed while
+//!   h_min < 1 µm, or h_min falls below
+//!   [`LateTimeParams::rupture_thickness_m`]. A half that breaks first
+//!   (seed §3 at 4e13 W/cm²: "the rear shell fragments faster than the
+//!   front shell") leaves its fragments (its half of the samples below)
+//!   and the other half-shell open at x = 0; when that half breaks too,
 //!   the shell turns into ballistic fragments of diameter d = 1.9 l_RT,
 //!   l_RT = √(σ/(ρ|R̈|)) at break-up (Rayleigh–Taylor of the decelerating
 //!   rim, Rayleigh–Plateau drops ≈ 1.89 d_l), each carrying the local shell
@@ -108,6 +112,7 @@ use super::lobe_jets::{LobeJet, jet_volume, jet_volume_l3};
 use super::lobe_modes::{L3_CREST_COS, half_lobe, initial_rates};
 use super::materials::tin;
 use super::shell_lobes::ShellMode;
+use super::shell_wall::HalfWalls;
 use glam::DVec3;
 
 /// Parameters of the late-time model (SI).
@@ -135,9 +140,9 @@ pub struct LateTimeParams {
     /// Mass fraction in the thick equatorial band that becomes a ring when
     /// the shell breaks up ([`super::equatorial_ring`]); 0: no ring.
     pub ring_mass_fraction: f64,
-    /// The wall's thinnest part over its mean, q ∈ [0.01, 1]
-    /// ([`super::shell_wall`]); 1: a uniform wall.
-    pub thinnest_wall_ratio: f64,
+    /// Each half's thinnest wall over the mean wall, q ∈ [0.01, 2]
+    /// ([`super::shell_wall`]); 1 and 1: a uniform wall.
+    pub thinnest_walls: HalfWalls,
     /// Contrast ε = (v_E − v_⊥)/(v_E + v_⊥) of the transverse expansion
     /// along and across the E field (0: axially symmetric): the front
     /// rim's.
@@ -166,7 +171,7 @@ impl LateTimeParams {
             centre_velocity_m_s: 0.0,
             rear_cap_half_angle_rad: None,
             ring_mass_fraction: 0.0,
-            thinnest_wall_ratio: 1.0,
+            thinnest_walls: HalfWalls::UNIFORM,
             transverse_contrast: 0.0,
             rear_transverse_contrast: None,
             e_field_angle_rad: 0.0,
@@ -220,16 +225,33 @@ impl LateTimeParams {
         }
     }
 
-    /// The same with the wall's thinnest part over its mean (clamped to
-    /// [[`MIN_RATIO`], 1]; not finite: 1, a uniform wall).
+    /// The same with both halves' thinnest wall over the mean `ratio`
+    /// ([`Self::with_thinnest_walls`]).
+    pub fn with_thinnest_wall(self, ratio: f64) -> Self {
+        self.with_thinnest_walls(HalfWalls {
+            rear: ratio,
+            front: ratio,
+        })
+    }
+
+    /// The same with each half's thinnest wall over the mean (clamped to
+    /// [[`MIN_RATIO`], [`MAX_RATIO`]]; not finite: 1, the mean).
     ///
     /// [`MIN_RATIO`]: super::shell_wall::MIN_RATIO
-    pub fn with_thinnest_wall(self, ratio: f64) -> Self {
-        LateTimeParams {
-            thinnest_wall_ratio: if ratio.is_finite() {
-                ratio.clamp(super::shell_wall::MIN_RATIO, 1.0)
+    /// [`MAX_RATIO`]: super::shell_wall::MAX_RATIO
+    pub fn with_thinnest_walls(self, q: HalfWalls) -> Self {
+        use super::shell_wall::{MAX_RATIO, MIN_RATIO};
+        let clamp = |r: f64| {
+            if r.is_finite() {
+                r.clamp(MIN_RATIO, MAX_RATIO)
             } else {
                 1.0
+            }
+        };
+        LateTimeParams {
+            thinnest_walls: HalfWalls {
+                rear: clamp(q.rear),
+                front: clamp(q.front),
             },
             ..self
         }
@@ -339,6 +361,26 @@ pub enum LateTimeBody {
     },
 }
 
+/// One half of the shell, split at x = 0 (the centre's plane across the
+/// laser axis).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum Half {
+    /// x < 0, the laser side.
+    Front,
+    /// x > 0.
+    Rear,
+}
+
+impl Half {
+    /// The other half.
+    pub fn other(self) -> Half {
+        match self {
+            Half::Front => Half::Rear,
+            Half::Rear => Half::Front,
+        }
+    }
+}
+
 /// The late-time model: the three oscillators and the break-up.
 #[derive(Clone, Debug)]
 pub struct LateTimeModel {
@@ -347,7 +389,11 @@ pub struct LateTimeModel {
     transverse: Oscillator,
     front: Oscillator,
     rear: Oscillator,
+    /// The (last) break-up: its time and the fragments of what was still
+    /// shell then.
     breakup: Option<(f64, Vec<Fragment>)>,
+    /// A half that broke before the other: when, which, its fragments.
+    half_breakup: Option<(f64, Half, Vec<Fragment>)>,
     ring: Option<EquatorialRing>,
     collapse_s: f64,
     lobes: Option<ShellMode>,
@@ -386,6 +432,7 @@ impl LateTimeModel {
             front: osc(params.front_velocity_m_s),
             rear: osc(rear_v),
             breakup: None,
+            half_breakup: None,
             ring: None,
             collapse_s: f64::INFINITY,
             lobes: None,
@@ -401,7 +448,9 @@ impl LateTimeModel {
             0.0
         };
         (m.lobes, m.lobes_l3) = m.integrate_lobes();
-        m.breakup = m.find_breakup();
+        let (first, last) = m.find_breakups();
+        m.breakup = last.map(|t| (t, Vec::new()));
+        m.half_breakup = first.map(|(t, half)| (t, half, Vec::new()));
         m.ring = m.form_ring();
         let (l2, l3) = (m.form_jets(), m.form_l3_jets());
         m.jet_onsets = [
@@ -409,11 +458,17 @@ impl LateTimeModel {
             l3.first().map(|j| j.formed_s),
         ];
         m.jets = l2.into_iter().chain(l3).collect();
-        // The lobes' excess left with the jets: a later break-up scatters
-        // a round shell.
-        if !m.jets.is_empty() {
-            m.breakup = m.breakup.take().map(|(tb, _)| (tb, m.fragments_at(tb)));
-        }
+        // Sampled after the jets: the lobes' excess left with them, and a
+        // later break-up scatters a round shell.
+        let first_half = m.half_breakup.as_ref().map(|h| h.1);
+        m.half_breakup = m
+            .half_breakup
+            .take()
+            .map(|(t, half, _)| (t, half, m.fragments_of(t, Some(half))));
+        m.breakup = m
+            .breakup
+            .take()
+            .map(|(tb, _)| (tb, m.fragments_of(tb, first_half.map(Half::other))));
         m
     }
 
@@ -587,6 +642,22 @@ impl LateTimeModel {
         &self.jets
     }
 
+    /// What has left the body by t, to draw with it: the jets' pieces
+    /// ([`Self::jets_at`]) and the fragments of a half that broke first,
+    /// moving ballistically from its break-up.
+    pub fn detached_at(&self, t: f64) -> Vec<Fragment> {
+        let mut pieces = self.jets_at(t);
+        if let Some((th, _, frags)) = &self.half_breakup
+            && t >= *th
+        {
+            pieces.extend(frags.iter().map(|f| Fragment {
+                position_m: f.position_m + f.velocity_m_s * (t - th),
+                ..*f
+            }));
+        }
+        pieces
+    }
+
     /// The jets at t as spheres (ligaments, then their drops), to draw
     /// with the body.
     pub fn jets_at(&self, t: f64) -> Vec<Fragment> {
@@ -645,36 +716,83 @@ impl LateTimeModel {
         4.0 / 3.0 * std::f64::consts::PI * self.params.radius_m.powi(3) / self.area(t).max(1e-30)
     }
 
-    /// The thinnest wall q·h (m): where the shell breaks
+    /// The thinnest wall of `half`, q·h (m): where it breaks
     /// ([`super::shell_wall`]).
-    pub fn thinnest_wall(&self, t: f64) -> f64 {
-        self.params.thinnest_wall_ratio * self.thickness(t)
+    pub fn thinnest_wall(&self, t: f64, half: Half) -> f64 {
+        let q = &self.params.thinnest_walls;
+        let ratio = match half {
+            Half::Rear => q.rear,
+            Half::Front => q.front,
+        };
+        ratio * self.thickness(t)
     }
 
-    /// Taylor–Culick hole speed √(2σ/(ρh_min)) in the thinnest wall (m/s).
-    pub fn taylor_culick(&self, t: f64) -> f64 {
-        (2.0 * self.params.surface_tension_n_m
-            / (self.params.density_kg_m3 * self.thinnest_wall(t)))
-        .sqrt()
+    /// Taylor–Culick hole speed √(2σ/(ρh)) in a wall of thickness h (m/s).
+    fn taylor_culick(&self, h: f64) -> f64 {
+        (2.0 * self.params.surface_tension_n_m / (self.params.density_kg_m3 * h)).sqrt()
     }
 
-    /// Break-up: the first time (before collapse) holes in the thinnest
-    /// wall outrun the expansion or it is thinner than the rupture
-    /// thickness.
-    fn find_breakup(&self) -> Option<(f64, Vec<Fragment>)> {
+    /// When `half` breaks: the first time (before collapse) holes in its
+    /// thinnest wall outrun the expansion or it is thinner than the
+    /// rupture thickness.
+    fn breakup_of(&self, half: Half) -> Option<f64> {
         let end = self.collapse_s.min(100e-6);
         let mut t = 1e-9;
         while t < end {
             let v_exp = self.transverse.velocity(t).max(0.0);
-            let h = self.thinnest_wall(t);
+            let h = self.thinnest_wall(t, half);
             if h < self.params.rupture_thickness_m
-                || (v_exp > 0.0 && self.taylor_culick(t) > v_exp && h < 1e-6)
+                || (v_exp > 0.0 && self.taylor_culick(h) > v_exp && h < 1e-6)
             {
-                return Some((t, self.fragments_at(t)));
+                return Some(t);
             }
             t += 1e-9;
         }
         None
+    }
+
+    /// The halves' break-ups: a half that breaks strictly before the other
+    /// (time, half), and the time the shell is gone (both broken); a half
+    /// that breaks while the other never does is the first and there is no
+    /// last.
+    fn find_breakups(&self) -> (Option<(f64, Half)>, Option<f64>) {
+        match (self.breakup_of(Half::Front), self.breakup_of(Half::Rear)) {
+            (Some(f), Some(r)) if f == r => (None, Some(f)),
+            (Some(f), Some(r)) if r < f => (Some((r, Half::Rear)), Some(f)),
+            (Some(f), Some(r)) => (Some((f, Half::Front)), Some(r)),
+            (Some(f), None) => (Some((f, Half::Front)), None),
+            (None, Some(r)) => (Some((r, Half::Rear)), None),
+            (None, None) => (None, None),
+        }
+    }
+
+    /// The half that broke first, and when, if one did.
+    pub fn half_breakup(&self) -> Option<(f64, Half)> {
+        self.half_breakup.as_ref().map(|(t, h, _)| (*t, *h))
+    }
+
+    /// [`Self::fragments_at`] of `half` only (its samples: the rear's at
+    /// x ≥ the centre, their radii scaled to hold half the volume), all
+    /// with `None`.
+    fn fragments_of(&self, t: f64, half: Option<Half>) -> Vec<Fragment> {
+        let all = self.fragments_at(t);
+        let Some(half) = half else {
+            return all;
+        };
+        let centre = self.params.centre_velocity_m_s * t;
+        let n = all.len();
+        let mine: Vec<Fragment> = all
+            .into_iter()
+            .filter(|f| (f.position_m.x >= centre) == (half == Half::Rear))
+            .collect();
+        // An odd sample count puts the middle sample on the rear side.
+        let scale = (0.5 * n as f64 / mine.len().max(1) as f64).cbrt();
+        mine.into_iter()
+            .map(|f| Fragment {
+                radius_m: f.radius_m * scale,
+                ..f
+            })
+            .collect()
     }
 
     /// Fragments from the shell at t: d = 1.9 l_RT, l_RT = √(σ/(ρ|R̈|)),
@@ -760,13 +878,27 @@ impl LateTimeModel {
             }
             return LateTimeBody::Fragments(pieces);
         }
+        let broken = self
+            .half_breakup
+            .as_ref()
+            .filter(|(th, _, _)| t >= *th)
+            .map(|(_, h, _)| *h);
         if t >= self.collapse_s {
+            // What is left of a shell that lost a half: half the volume.
+            let left = if broken.is_some() { 0.5 } else { 1.0 };
             return LateTimeBody::Collapsed {
                 centre_m: centre,
-                radius_m: self.params.radius_m,
+                radius_m: self.params.radius_m * f64::cbrt(left),
             };
         }
         let (f, r, b) = self.axes(t);
+        // A half that broke first is gone from the shell (its fragments
+        // are in `detached_at`); the other stays open at x = 0.
+        let (f, r) = match broken {
+            Some(Half::Front) => (0.0, r),
+            Some(Half::Rear) => (f, 0.0),
+            None => (f, r),
+        };
         LateTimeBody::Shell {
             centre_m: centre,
             front_m: f.max(0.0),
@@ -1463,26 +1595,96 @@ mod tests {
         assert!(round(v + 0.02, 1.0).breakup_time().is_none());
         let (thin, uniform) = (round(v - 0.02, q), round(v - 0.02, 1.0));
         assert_eq!(thin.thickness(2e-6), uniform.thickness(2e-6));
-        assert!((thin.thinnest_wall(2e-6) / uniform.thickness(2e-6) - q).abs() < 1e-12);
+        for half in [Half::Front, Half::Rear] {
+            let ratio = thin.thinnest_wall(2e-6, half) / uniform.thickness(2e-6);
+            assert!((ratio - q).abs() < 1e-12);
+        }
+        // Both halves break together: no half first.
+        assert!(round(v + 0.02, q).half_breakup().is_none());
         // Out-of-range ratios are clamped, not taken.
         assert_eq!(
             LateTimeParams::tin(r0, v, v)
                 .with_thinnest_wall(f64::NAN)
-                .thinnest_wall_ratio,
+                .thinnest_walls
+                .rear,
             1.0
         );
         assert_eq!(
             LateTimeParams::tin(r0, v, v)
                 .with_thinnest_wall(0.0)
-                .thinnest_wall_ratio,
+                .thinnest_walls
+                .front,
             0.01
         );
         assert_eq!(
             LateTimeParams::tin(r0, v, v)
-                .with_thinnest_wall(2.0)
-                .thinnest_wall_ratio,
-            1.0
+                .with_thinnest_wall(3.0)
+                .thinnest_walls
+                .rear,
+            2.0
         );
+    }
+
+    /// A rear half thinner than the front breaks first (seed §3: "the rear
+    /// shell fragments faster than the front shell"): from its break-up
+    /// the shell is the front half alone, open at x = 0, and the rear
+    /// half's fragments, half the volume, all behind the centre, fly on
+    /// ballistically beside it; when the front breaks too, its fragments
+    /// hold the other half. A rear that breaks while the front never does
+    /// leaves the front half to collapse into a drop of half the volume.
+    #[test]
+    fn a_thin_rear_half_breaks_first_and_leaves_the_front_half_shell() {
+        let r0: f64 = 24.5e-6;
+        let pi = std::f64::consts::PI;
+        let ball = |f: &Fragment| 4.0 / 3.0 * pi * f.radius_m.powi(3);
+        let v0 = 4.0 / 3.0 * pi * r0.powi(3);
+        let walls = |rear: f64, front: f64| HalfWalls { rear, front };
+        let m = LateTimeModel::new(
+            LateTimeParams::tin(r0, 60.0, 120.0).with_thinnest_walls(walls(0.3, 1.0)),
+        );
+        let (tr, half) = m.half_breakup().expect("the rear breaks first");
+        let tb = m.breakup_time().expect("the front breaks later");
+        assert_eq!(half, Half::Rear);
+        assert!(tr < tb, "{tr} {tb}");
+        let uniform = LateTimeModel::new(LateTimeParams::tin(r0, 60.0, 120.0));
+        assert_eq!(
+            uniform.breakup_time(),
+            Some(tb),
+            "the front breaks as a uniform wall does"
+        );
+        let t = 0.5 * (tr + tb);
+        let LateTimeBody::Shell {
+            front_m, rear_m, ..
+        } = m.body_at(t)
+        else {
+            panic!("the front half-shell between the break-ups")
+        };
+        assert!(front_m > r0 && rear_m == 0.0, "{front_m} {rear_m}");
+        let rear: Vec<Fragment> = m.detached_at(t);
+        assert!(rear.iter().all(|f| f.position_m.x > 0.0));
+        let vol: f64 = rear.iter().map(ball).sum();
+        assert!((vol / v0 - 0.5).abs() < 1e-9, "{vol}");
+        // Ballistic from the rear's break-up.
+        let later = m.detached_at(t + 1e-7);
+        for (a, b) in rear.iter().zip(&later) {
+            assert!((b.position_m - a.position_m - a.velocity_m_s * 1e-7).length() < 1e-15);
+        }
+        let LateTimeBody::Fragments(front) = m.body_at(tb + 1e-7) else {
+            panic!("fragments after the front's break-up")
+        };
+        assert!(front.iter().all(|f| f.position_m.x < 0.0));
+        let vol: f64 = front.iter().map(ball).sum();
+        assert!((vol / v0 - 0.5).abs() < 1e-9, "{vol}");
+        // A slow shell: only the thin rear breaks; the front collapses.
+        let slow = LateTimeModel::new(
+            LateTimeParams::tin(r0, 12.0, 12.0).with_thinnest_walls(walls(0.4, 1.0)),
+        );
+        assert!(slow.half_breakup().is_some() && slow.breakup_time().is_none());
+        let LateTimeBody::Collapsed { radius_m, .. } = slow.body_at(slow.collapse_time() + 1e-7)
+        else {
+            panic!("a drop")
+        };
+        assert!((radius_m / (r0 * 0.5f64.cbrt()) - 1.0).abs() < 1e-12);
     }
 
     /// The seed's rear view across the shell's break-up threshold (§3: a

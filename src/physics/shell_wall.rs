@@ -1,8 +1,9 @@
 //! Where the wall the SPH cavity leaves is thinnest (seed §4: "The
 //! thickness of the central shell is minimal on the rear and front sides
 //! and much wider in the region of the equator"), for the late-time
-//! model's break-up ([`super::late_time`]): a shell breaks where it is
-//! thinnest, not where it is of mean thickness.
+//! model's break-up ([`super::late_time`]): each half of the shell breaks
+//! where it is thinnest, not where it is of mean thickness (seed §3: "the
+//! rear shell fragments faster than the front shell").
 //!
 //! The cavity is the SPH's cavitated zone ([`super::diagnostics::Cavitation`],
 //! initial positions in units of R0): an ellipsoid about the laser axis x
@@ -12,50 +13,89 @@
 //! the droplet's centre) holds the mass outside the cavity on that ray,
 //! ∝ 1 − (s_b³ − s_a³) per solid angle, [s_a, s_b] the ray's chord
 //! through the cavity clipped to the droplet (0 ≤ s ≤ 1). A shell that
-//! keeps each direction's mass thins everywhere in proportion, so the
-//! thinnest wall is the mean (V/A) times
+//! keeps each direction's mass thins everywhere in proportion, so each
+//! half's thinnest wall is the mean (V/A) times
 //!
 //! ```text
 //! q = min_θ w(θ) / ⟨w⟩,   ⟨w⟩ = ∫ w dΩ / 4π
 //! ```
 //!
+//! with the minimum over that half: θ < π/2 for the rear (θ from the rear
+//! pole +x), θ > π/2 for the front, split at x = 0 as the late-time
+//! model's halves are.
+//!
 //! Unlike the ring's band, which takes the cavity centred, q keeps the
-//! centre's offset: the SPH's cavity lies towards the rear pole (x_hi ≈
-//! 0.83 against x_lo ≈ −0.6 at 1.5e13–1.9e13 W/cm²), where the wall is
-//! thinnest.
+//! centre's offset: the SPH's cavity lies towards the rear pole, where
+//! the wall is thinnest. (The cavitated zone counts only initial r < 0.85
+//! R, so x_hi stops at 0.83 at R/dx = 32; where the rear has spalled the
+//! caller takes x_hi on to the crack, 1 − the spall depth: 0.86–0.89 at
+//! 1.3e13–1.9e13 W/cm² against x_lo ≈ −0.5 to −0.7.)
 
 /// Quadrature points in θ over [0, π].
 const N: usize = 4000;
 
-/// Thinnest wall over the mean, q ∈ [[`MIN_RATIO`], 1] (module doc), of the
-/// wall left by a cavity spanning [`x_lo`, `x_hi`] along the axis with
-/// transverse semi-axis `c_perp` (units of R0); 1 (a uniform wall) for an
-/// empty or degenerate cavity.
-pub fn thinnest_wall_ratio(x_lo: f64, x_hi: f64, c_perp: f64) -> f64 {
+/// Each half's thinnest wall over the mean wall.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct HalfWalls {
+    /// q of the rear half (x > 0, away from the laser).
+    pub rear: f64,
+    /// q of the front half (x < 0, the laser side).
+    pub front: f64,
+}
+
+impl HalfWalls {
+    /// A uniform wall: q = 1 on both halves.
+    pub const UNIFORM: HalfWalls = HalfWalls {
+        rear: 1.0,
+        front: 1.0,
+    };
+}
+
+/// Each half's thinnest wall over the mean, q ∈ [[`MIN_RATIO`],
+/// [`MAX_RATIO`]] (module doc; above 1 where the cavity lies in the other
+/// half), of the wall left by a cavity spanning [`x_lo`, `x_hi`]
+/// along the axis with transverse semi-axis `c_perp` (units of R0);
+/// [`HalfWalls::UNIFORM`] for an empty or degenerate cavity.
+pub fn thinnest_walls(x_lo: f64, x_hi: f64, c_perp: f64) -> HalfWalls {
     let (cx, xc) = (0.5 * (x_hi - x_lo), 0.5 * (x_hi + x_lo));
     if !(cx > 0.0 && c_perp > 0.0 && cx.is_finite() && c_perp.is_finite() && xc.is_finite()) {
-        return 1.0;
+        return HalfWalls::UNIFORM;
     }
-    let (mut thinnest, mut mean, mut weight) = (f64::INFINITY, 0.0, 0.0);
+    let (mut rear, mut front) = (f64::INFINITY, f64::INFINITY);
+    let (mut mean, mut weight) = (0.0, 0.0);
     for k in 0..N {
         let th = (k as f64 + 0.5) / N as f64 * std::f64::consts::PI;
         let (s, c) = th.sin_cos();
         let w = 1.0 - chord_cubed(c, s, xc, cx, c_perp);
-        thinnest = thinnest.min(w);
+        if c > 0.0 {
+            rear = rear.min(w);
+        } else {
+            front = front.min(w);
+        }
         mean += s * w;
         weight += s;
     }
     mean /= weight;
-    if mean > 0.0 {
-        (thinnest.max(0.0) / mean).clamp(MIN_RATIO, 1.0)
-    } else {
-        MIN_RATIO
+    let ratio = |w: f64| {
+        if mean > 0.0 {
+            (w.max(0.0) / mean).clamp(MIN_RATIO, MAX_RATIO)
+        } else {
+            MIN_RATIO
+        }
+    };
+    HalfWalls {
+        rear: ratio(rear),
+        front: ratio(front),
     }
 }
 
 /// The smallest ratio reported: a cavity that reaches the surface leaves
 /// no wall there, and the shell breaks at once.
 pub const MIN_RATIO: f64 = 0.01;
+
+/// The largest ratio reported (a half whose thinnest wall is twice the
+/// mean is as good as unbreakable here).
+pub const MAX_RATIO: f64 = 2.0;
 
 /// s_b³ − s_a³ of the ray (cos θ, sin θ) from the centre through the
 /// ellipsoid ((x − x_c)/c_x)² + (r/c_⊥)² = 1, clipped to 0 ≤ s ≤ 1
@@ -85,9 +125,10 @@ mod tests {
     /// A centred spherical cavity leaves a uniform wall.
     #[test]
     fn a_centred_spherical_cavity_leaves_a_uniform_wall() {
-        assert!((thinnest_wall_ratio(-0.6, 0.6, 0.6) - 1.0).abs() < 1e-9);
-        assert_eq!(thinnest_wall_ratio(0.3, 0.3, 0.5), 1.0);
-        assert_eq!(thinnest_wall_ratio(-0.5, 0.5, 0.0), 1.0);
+        let q = thinnest_walls(-0.6, 0.6, 0.6);
+        assert!((q.rear - 1.0).abs() < 1e-9 && (q.front - 1.0).abs() < 1e-9);
+        assert_eq!(thinnest_walls(0.3, 0.3, 0.5), HalfWalls::UNIFORM);
+        assert_eq!(thinnest_walls(-0.5, 0.5, 0.0), HalfWalls::UNIFORM);
     }
 
     /// Centred ellipsoids: the mean cavity share of a star-shaped cavity
@@ -100,27 +141,38 @@ mod tests {
             (0.7, 0.4, 1.0 - 0.7f64.powi(3)),
             (0.3, 0.6, 1.0 - 0.6f64.powi(3)),
         ] {
-            let q = thinnest_wall_ratio(-cx, cx, cp);
+            let q = thinnest_walls(-cx, cx, cp);
             let exact = thin / (1.0 - cx * cp * cp);
-            assert!((q - exact).abs() < 1e-5, "{cx} {cp}: {q} vs {exact}");
+            assert!((q.rear - exact).abs() < 1e-5, "{cx} {cp}: {q:?} vs {exact}");
+            assert!(
+                (q.front - exact).abs() < 1e-5,
+                "{cx} {cp}: {q:?} vs {exact}"
+            );
         }
     }
 
     /// A spherical cavity of radius c moved a distance d towards the rear:
-    /// the wall at the rear pole is 1 − (d + c)³, its mean 1 − c³.
+    /// the rear half's thinnest wall is at its pole, 1 − (d + c)³, the
+    /// front half's at the equator, 1 − (c² − d²)^(3/2) (the cavity's
+    /// reach d cos θ + √(c² − d² sin²θ) falls from the rear pole to the
+    /// front one); the mean is 1 − c³.
     #[test]
     fn an_offset_cavity_thins_the_wall_at_its_near_pole() {
         let (c, d) = (0.5, 0.3);
-        let q = thinnest_wall_ratio(d - c, d + c, c);
-        let exact = (1.0 - (d + c).powi(3)) / (1.0 - c * c * c);
-        assert!((q - exact).abs() < 1e-5, "{q} vs {exact}");
-        // The same cavity centred is uniform: the offset alone thins it.
-        assert!(q < 0.7);
+        let q = thinnest_walls(d - c, d + c, c);
+        let mean = 1.0 - c * c * c;
+        let rear = (1.0 - (d + c).powi(3)) / mean;
+        let front = (1.0 - (c * c - d * d).powf(1.5)) / mean;
+        assert!((q.rear - rear).abs() < 1e-5, "{q:?} vs {rear}");
+        assert!((q.front - front).abs() < 1e-4, "{q:?} vs {front}");
+        // The same cavity centred is uniform: the offset alone thins the
+        // rear and leaves the front thicker than the mean.
+        assert!(q.rear < 0.7 && q.front > 1.0);
     }
 
     /// A cavity that reaches the surface leaves no wall: the floor.
     #[test]
     fn a_cavity_through_the_surface_leaves_the_floor() {
-        assert_eq!(thinnest_wall_ratio(-0.5, 1.2, 0.5), MIN_RATIO);
+        assert_eq!(thinnest_walls(-0.5, 1.2, 0.5).rear, MIN_RATIO);
     }
 }

@@ -604,8 +604,9 @@ pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, R
         let offset = DVec3::NEG_Z * cam.fall_velocity_m_s * t;
         let (na, ell) = (cam.numerical_aperture, cam.absorption_length_m);
         thickness_map(&body, &plane, offset, na, ell, &mut map);
-        // The jets from the lobes, if any, with the body.
-        let jets = model.jets_at(t);
+        // The jets from the lobes and the fragments of a half that broke
+        // first, if any, with the body.
+        let jets = model.detached_at(t);
         if !jets.is_empty() {
             add_fragments(&jets, &plane, offset, na, ell, &mut map);
         }

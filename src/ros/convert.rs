@@ -110,7 +110,8 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
         spall: r.spall.detected,
         rear_cap_half_angle_rad: rear_cap_of(&r.spall),
         ring_mass_fraction: ring_fraction_of(&r.cavitation),
-        thinnest_wall_ratio: thinnest_wall_of(&r.cavitation),
+        rear_thinnest_wall_ratio: thinnest_walls_of(&r.cavitation, &r.spall).rear,
+        front_thinnest_wall_ratio: thinnest_walls_of(&r.cavitation, &r.spall).front,
         front_azimuthal_contrast: match r.spec.polarization {
             Polarization::Linear { .. } => r.front_azimuthal.contrast,
             _ => 0.0,
@@ -154,17 +155,27 @@ pub fn ring_fraction_of(c: &crate::physics::diagnostics::Cavitation) -> f64 {
     }
 }
 
-/// The wall's thinnest part over its mean from the cavity's axial extent
-/// and transverse extent ([`thinnest_wall_ratio`]); 1 (a uniform wall)
-/// without cavitation.
+/// Each half's thinnest wall over the mean from the cavity's axial extent
+/// and transverse extent ([`thinnest_walls`]); a uniform wall without
+/// cavitation. The cavitated zone counts only the interior
+/// (initial r < 0.85 R), so its rear end stops at the last lattice point
+/// inside that; where the rear has spalled, the crack reaches on to the
+/// spall depth (`Spall::depth_over_r`, read out to the surface), and the
+/// rear wall is the spall layer: the zone's rear end is then 1 − depth
+/// where that is further out.
 ///
-/// [`thinnest_wall_ratio`]: crate::physics::shell_wall::thinnest_wall_ratio
-pub fn thinnest_wall_of(c: &crate::physics::diagnostics::Cavitation) -> f64 {
+/// [`thinnest_walls`]: crate::physics::shell_wall::thinnest_walls
+pub fn thinnest_walls_of(
+    c: &crate::physics::diagnostics::Cavitation,
+    s: &crate::physics::diagnostics::Spall,
+) -> crate::physics::shell_wall::HalfWalls {
+    let crack_end = s.depth_over_r.filter(|_| s.detected).map(|d| 1.0 - d);
     match (c.zone_x_over_r, c.zone_transverse_over_r) {
         (Some((lo, hi)), Some(perp)) if c.present => {
-            crate::physics::shell_wall::thinnest_wall_ratio(lo, hi, perp)
+            let hi = crack_end.map_or(hi, |x| hi.max(x));
+            crate::physics::shell_wall::thinnest_walls(lo, hi, perp)
         }
-        _ => 1.0,
+        _ => crate::physics::shell_wall::HalfWalls::UNIFORM,
     }
 }
 
@@ -362,7 +373,20 @@ pub fn check_shells(sv: &ShellVelocities) -> Result<(), String> {
             "rad",
         ),
         ("ring_mass_fraction", sv.ring_mass_fraction, 0.0, 1.0, ""),
-        ("thinnest_wall_ratio", sv.thinnest_wall_ratio, 0.0, 1.0, ""),
+        (
+            "rear_thinnest_wall_ratio",
+            sv.rear_thinnest_wall_ratio,
+            0.0,
+            2.0,
+            "",
+        ),
+        (
+            "front_thinnest_wall_ratio",
+            sv.front_thinnest_wall_ratio,
+            0.0,
+            2.0,
+            "",
+        ),
         (
             "front_azimuthal_contrast",
             sv.front_azimuthal_contrast,
@@ -396,7 +420,7 @@ pub fn check_shells(sv: &ShellVelocities) -> Result<(), String> {
 /// The late-time model of a droplet of `diameter_m` from its
 /// `ShellVelocities` (negative velocities count as 0; a cap angle of 0,
 /// no spall, leaves the rear half an ellipsoid; a thinnest-wall ratio of
-/// 0, not measured, a uniform wall).
+/// 0, not measured, is the mean wall).
 pub fn late_time_from_shells(
     sv: &ShellVelocities,
     diameter_m: f64,
@@ -411,14 +435,18 @@ pub fn late_time_from_shells(
         )
         .with_rear_cap(cap)
         .with_ring(sv.ring_mass_fraction)
-        .with_thinnest_wall(if sv.thinnest_wall_ratio > 0.0 {
-            sv.thinnest_wall_ratio
-        } else {
-            1.0
+        .with_thinnest_walls(crate::physics::shell_wall::HalfWalls {
+            rear: measured_or_mean(sv.rear_thinnest_wall_ratio),
+            front: measured_or_mean(sv.front_thinnest_wall_ratio),
         })
         .with_transverse_contrast(sv.front_azimuthal_contrast, sv.e_field_angle_rad)
         .with_rear_transverse_contrast(Some(sv.rear_azimuthal_contrast)),
     )
+}
+
+/// A thinnest-wall ratio from a message: 0 (not measured) is the mean, 1.
+fn measured_or_mean(ratio: f64) -> f64 {
+    if ratio > 0.0 { ratio } else { 1.0 }
 }
 
 /// `SettingStatistics` of one scan setting.
@@ -488,32 +516,49 @@ mod tests {
         assert_eq!(m.params.ring_mass_fraction, f);
         assert!(m.ring().is_some());
         assert_eq!(check_shells(&sv), Ok(()));
-        // The wall's thin pole: from the cavity, through the message, into
-        // the model; 0 in the message (not measured) is a uniform wall.
-        let q = thinnest_wall_of(&cav);
+        // The wall's thin pole: from the cavity (its rear end carried on to
+        // a deeper-reaching spall crack), through the message, into the
+        // model; 0 in the message (not measured) is a uniform wall.
+        use crate::physics::diagnostics::Spall;
+        use crate::physics::shell_wall::{HalfWalls, thinnest_walls};
+        let spalled = |depth: f64| Spall {
+            detected: true,
+            depth_over_r: Some(depth),
+            cap_half_angle_rad: Some(0.5),
+            drive_half_angle_rad: None,
+        };
+        let no_spall = Spall {
+            detected: false,
+            ..spalled(0.1)
+        };
+        let q = thinnest_walls_of(&cav, &no_spall);
+        assert_eq!(q, thinnest_walls(-0.7, 0.72, 0.36));
+        assert!(q.rear > 0.01 && q.rear < 1.0, "{q:?}");
+        let deeper = thinnest_walls_of(&cav, &spalled(0.1));
+        assert_eq!(deeper, thinnest_walls(-0.7, 0.9, 0.36));
+        assert!(deeper.rear < q.rear);
+        // A crack short of the zone's end changes nothing.
+        assert_eq!(thinnest_walls_of(&cav, &spalled(0.4)), q);
         assert_eq!(
-            q,
-            crate::physics::shell_wall::thinnest_wall_ratio(-0.7, 0.72, 0.36)
-        );
-        assert!(q > 0.01 && q < 1.0, "{q}");
-        assert_eq!(
-            thinnest_wall_of(&Cavitation {
-                present: false,
-                ..cav.clone()
-            }),
-            1.0
+            thinnest_walls_of(
+                &Cavitation {
+                    present: false,
+                    ..cav.clone()
+                },
+                &spalled(0.1)
+            ),
+            HalfWalls::UNIFORM
         );
         let thin = ShellVelocities {
-            thinnest_wall_ratio: q,
+            rear_thinnest_wall_ratio: deeper.rear,
+            front_thinnest_wall_ratio: deeper.front,
             ..sv.clone()
         };
         assert_eq!(
-            late_time_from_shells(&thin, 49e-6)
-                .params
-                .thinnest_wall_ratio,
-            q
+            late_time_from_shells(&thin, 49e-6).params.thinnest_walls,
+            deeper
         );
-        assert_eq!(m.params.thinnest_wall_ratio, 1.0);
+        assert_eq!(m.params.thinnest_walls, HalfWalls::UNIFORM);
         let no_spall = late_time_from_shells(
             &ShellVelocities {
                 spall: false,
@@ -592,17 +637,17 @@ mod tests {
             ),
             (
                 ShellVelocities {
-                    thinnest_wall_ratio: 1.2,
+                    rear_thinnest_wall_ratio: 2.5,
                     ..sv.clone()
                 },
-                "thinnest_wall_ratio",
+                "rear_thinnest_wall_ratio",
             ),
             (
                 ShellVelocities {
-                    thinnest_wall_ratio: -0.1,
+                    front_thinnest_wall_ratio: -0.1,
                     ..sv.clone()
                 },
-                "thinnest_wall_ratio",
+                "front_thinnest_wall_ratio",
             ),
             (
                 ShellVelocities {

@@ -117,9 +117,11 @@ pub struct ShellVelocities {
     pub rear_cap_half_angle_rad: f64,
     /// Mass fraction in the thick equatorial band (0–1).
     pub ring_mass_fraction: f64,
-    /// The wall's thinnest part over its mean, where the shell breaks
-    /// ((0, 1]; 0: not measured, a uniform wall).
-    pub thinnest_wall_ratio: f64,
+    /// The rear half's thinnest wall over the mean wall, where it breaks
+    /// ((0, 2]; 0: not measured, the mean).
+    pub rear_thinnest_wall_ratio: f64,
+    /// The same for the front half.
+    pub front_thinnest_wall_ratio: f64,
     /// Front rim's transverse contrast along/across E, [−1, 1]; 0 unless
     /// linearly polarised.
     pub front_azimuthal_contrast: f64,

@@ -66,7 +66,8 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
     spall: bool
     rear_cap_half_angle_rad: float64
     ring_mass_fraction: float64
-    thinnest_wall_ratio: float64
+    rear_thinnest_wall_ratio: float64
+    front_thinnest_wall_ratio: float64
     front_azimuthal_contrast: float64
     rear_azimuthal_contrast: float64
     e_field_angle_rad: float64

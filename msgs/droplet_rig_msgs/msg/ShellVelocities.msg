@@ -15,9 +15,10 @@ bool spall
 float64 rear_cap_half_angle_rad
 # Mass fraction in the shell's thick equatorial band, the ring-to-be (0-1).
 float64 ring_mass_fraction
-# The shell wall's thinnest part (at a pole) over its mean, from the cavity's shape and offset:
-# where the late-time shell breaks first ((0, 1]; 0: not measured, a uniform wall).
-float64 thinnest_wall_ratio
+# Each half's thinnest wall over the shell's mean wall, from the cavity's shape and offset
+# (and the spall depth): where the late-time half breaks ((0, 2]; 0: not measured, the mean).
+float64 rear_thinnest_wall_ratio
+float64 front_thinnest_wall_ratio
 # Front rim's transverse expansion along and across the laser's E field,
 # (v_along - v_across)/(v_along + v_across), in [-1, 1]; 0 unless linearly polarised.
 float64 front_azimuthal_contrast
