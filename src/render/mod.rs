@@ -139,6 +139,66 @@ mod tests {
         (cam, frame)
     }
 
+    /// A rear half that broke first ([`LateTimeModel::detached_at`]):
+    /// between its break-up and the front's, the side camera draws the
+    /// front half-shell and, beside it, the rear's fragments. The front
+    /// half (x ≤ 0, semi-axes f and b) reaches at most √3/2·b along the
+    /// image's horizontal axis u = (½, −√3/2, 0) (at its rim); dark pixels
+    /// beyond that, where the rear's fragments fly, are the fragments.
+    #[test]
+    fn the_side_camera_sees_the_fragments_of_a_rear_that_broke_first() {
+        use crate::physics::late_time::LateTimeBody;
+        use crate::physics::shell_wall::HalfWalls;
+        let r0 = 24.5e-6;
+        let walls = HalfWalls {
+            rear: 0.3,
+            front: 1.0,
+        };
+        let model =
+            LateTimeModel::new(LateTimeParams::tin(r0, 60.0, 120.0).with_thinnest_walls(walls));
+        let (tr, _) = model.half_breakup().expect("the rear breaks first");
+        let d = 0.5 * (tr + model.breakup_time().expect("then the front"));
+        let LateTimeBody::Shell {
+            rear_m,
+            transverse_m,
+            ..
+        } = model.body_at(d)
+        else {
+            panic!("the front half-shell")
+        };
+        assert_eq!(rear_m, 0.0);
+        let cam = ShadowgraphCamera {
+            width: 1024,
+            height: 1024,
+            exposure_s: 1e-9,
+            ..ShadowgraphCamera::side(d)
+        };
+        let (u, _, _) = cam.view.axes();
+        let frame = render(&cam, &model).unwrap();
+        let px = cam.object_pixel_m();
+        let front_reach = 3f64.sqrt() / 2.0 * transverse_m;
+        let debris_reach = model
+            .detached_at(d)
+            .iter()
+            .map(|f| f.position_m.dot(u) + f.radius_m)
+            .fold(0.0, f64::max);
+        assert!(
+            debris_reach > front_reach + 20e-6,
+            "{debris_reach} {front_reach}"
+        );
+        // Columns past the front half's reach (and 3 px of blur) that hold
+        // a pixel darker than half the background.
+        let first = (frame.width as f64 / 2.0 + front_reach / px + 3.0).ceil() as usize;
+        let dark = 0.5 * extents(&frame).unwrap().background;
+        let dark_columns = (first..frame.width as usize)
+            .filter(|&c| (0..frame.height as usize).any(|r| frame.value(c, r) < dark))
+            .count();
+        assert!(
+            dark_columns as f64 > 10e-6 / px,
+            "{dark_columns} dark columns"
+        );
+    }
+
     /// Jets in the rear view (image columns along +y, rows along +z): a
     /// polarised shell that throws jets along ±E (18 m/s, ε = 0.7, E along
     /// z; [`crate::physics::lobe_jets`]) has collapsed to a drop by 10 µs;
