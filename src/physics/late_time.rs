@@ -31,7 +31,8 @@
 //! - **Collapse.** The thin-shell solution reaches R = 0 at t_collapse =
 //!   (π − atan(ωR0/v0))/ω (§7), but once R is back at R0 (at 2 t_max) the
 //!   wall is R0/3 thick and the shell is no longer thin: the model ends the
-//!   shell there and draws a drop of radius R0 at the centre of mass. (For
+//!   shell there and draws a drop of radius R0 at the centre of mass (of
+//!   R0/∛2, half the volume, from a half-shell whose other half broke). (For
 //!   v0 = 5 m/s that is 5.2 µs, against the thin-shell 8.75 µs; the seed
 //!   sees the collapse after about 6 µs.) A droplet without an expanding
 //!   shell (v0 ≤ 0) stays a drop.
