@@ -169,7 +169,8 @@ pub fn run_recording(json: Option<&Path>) -> Result<()> {
 /// Shadowgraph rendering of 1024 × 1024 frames (8 sub-frames over 30 ns):
 /// an intact shell, the same with a polarisation-elliptical section, a
 /// cone-shaped rear shell, a fragment cloud and a
-/// ring with cap fragments, best of `repeats`; with the time to build each
+/// ring with cap fragments, jets, and a front half-shell beside the
+/// fragments of a rear that broke first, best of `repeats`; with the time to build each
 /// late-time model (its break-up search).
 pub fn run_shadowgraph(repeats: usize) -> Result<()> {
     use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
@@ -219,6 +220,16 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
                 .with_rear_transverse_contrast(Some(0.7)),
             10e-6,
         ),
+        (
+            "rear broken first, 3 us",
+            LateTimeParams::tin(24.5e-6, 60.0, 120.0)
+                .with_ring(0.3)
+                .with_thinnest_walls(droplet_rig::physics::shell_wall::HalfWalls {
+                    rear: 0.3,
+                    front: 1.0,
+                }),
+            3e-6,
+        ),
     ];
     println!(
         "{:<30} {:>10} {:>10} {:>10} {:>10}",
@@ -243,7 +254,7 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
         let frags = match model.body_at(delay) {
             droplet_rig::physics::late_time::LateTimeBody::Fragments(f) => f.len(),
             _ => 0,
-        } + model.jets_at(delay).len();
+        } + model.detached_at(delay).len();
         println!(
             "{what:<30} {:>10.1} {:>10.1} {frags:>10} {model_ms:>10.1}",
             best * 1e3,

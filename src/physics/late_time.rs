@@ -757,7 +757,15 @@ impl LateTimeModel {
     /// that breaks while the other never does is the first and there is no
     /// last.
     fn find_breakups(&self) -> (Option<(f64, Half)>, Option<f64>) {
-        match (self.breakup_of(Half::Front), self.breakup_of(Half::Rear)) {
+        let q = &self.params.thinnest_walls;
+        let front = self.breakup_of(Half::Front);
+        // Equal walls break together: one search.
+        let rear = if q.rear == q.front {
+            front
+        } else {
+            self.breakup_of(Half::Rear)
+        };
+        match (front, rear) {
             (Some(f), Some(r)) if f == r => (None, Some(f)),
             (Some(f), Some(r)) if r < f => (Some((r, Half::Rear)), Some(f)),
             (Some(f), Some(r)) => (Some((f, Half::Front)), Some(r)),
