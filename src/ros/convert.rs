@@ -100,6 +100,7 @@ pub fn pulse_event(m: &LaserPulse) -> Result<PulseEvent, String> {
 
 /// `ShellVelocities` of a finished shot.
 pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelocities {
+    let walls = thinnest_walls_of(&r.cavitation, &r.spall);
     ShellVelocities {
         header: header(t_pulse_s, "droplet"),
         shot_id,
@@ -110,8 +111,8 @@ pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelociti
         spall: r.spall.detected,
         rear_cap_half_angle_rad: rear_cap_of(&r.spall),
         ring_mass_fraction: ring_fraction_of(&r.cavitation),
-        rear_thinnest_wall_ratio: thinnest_walls_of(&r.cavitation, &r.spall).rear,
-        front_thinnest_wall_ratio: thinnest_walls_of(&r.cavitation, &r.spall).front,
+        rear_thinnest_wall_ratio: walls.rear,
+        front_thinnest_wall_ratio: walls.front,
         front_azimuthal_contrast: match r.spec.polarization {
             Polarization::Linear { .. } => r.front_azimuthal.contrast,
             _ => 0.0,
