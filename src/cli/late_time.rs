@@ -35,6 +35,11 @@ pub struct LateTimeArgs {
     /// The same for the front half.
     #[arg(long, default_value_t = 1.0)]
     pub front_thinnest_wall_ratio: f64,
+    /// Hold each half's thinnest wall ratio as given instead of evolving
+    /// the uneven wall's mass modes (README "Uneven walls evolve"): the
+    /// fidelity comparison.
+    #[arg(long)]
+    pub frozen_walls: bool,
     /// Contrast (v_E − v_perp)/(v_E + v_perp) of the front rim's speed
     /// along and across the E field ([−1, 1]; 0 unless linearly polarised).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -105,7 +110,11 @@ impl LateTimeArgs {
 /// Render the model at each delay, write late_time.json and print it.
 pub fn run(a: LateTimeArgs) -> Result<()> {
     let sv = a.shells()?;
-    let model = late_time_from_shells(&sv, a.diameter_m);
+    let mut model = late_time_from_shells(&sv, a.diameter_m);
+    if a.frozen_walls {
+        model =
+            droplet_rig::physics::late_time::LateTimeModel::new(model.params.with_frozen_walls());
+    }
     std::fs::create_dir_all(&a.out)?;
     let json = super::shot::write_model_shadowgraphs(
         &model,

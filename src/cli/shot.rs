@@ -2,6 +2,7 @@
 
 use anyhow::{Context, Result};
 use droplet_rig::physics::droplet::Symmetry;
+use droplet_rig::physics::late_time::{Half, LateTimeModel};
 use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, run_shot};
 use std::io::Write;
 use std::path::Path;
@@ -160,7 +161,7 @@ fn write_shadowgraphs(
 /// OUT/camera/<view>/, and the images' metadata with the model's
 /// late-time events (break-up, collapse, lobes, jets).
 pub(crate) fn write_model_shadowgraphs(
-    model: &droplet_rig::physics::late_time::LateTimeModel,
+    model: &LateTimeModel,
     delays: &[f64],
     bit_depth: u8,
     out: &Path,
@@ -202,10 +203,16 @@ pub(crate) fn write_model_shadowgraphs(
             "rear_transverse_contrast": model.params.rear_transverse_contrast,
             "ring_mass_fraction": model.params.ring_mass_fraction,
             "thinnest_walls": model.params.thinnest_walls,
+            "walls_evolve": model.params.walls_evolve,
             "half_breakup": model.half_breakup().map(|(t, half)| serde_json::json!({
                 "time_s": t,
                 "half": half,
+                "pole": pole_json(model, t, half),
             })),
+            "breakup_pole": model.breakup_time().map(|t| {
+                let last = model.half_breakup().map_or(Half::Rear, |(_, h)| h.other());
+                serde_json::json!({ "half": last, "pole": pole_json(model, t, last) })
+            }),
             "lobe_nonlinear_s": model.lobe_nonlinear_s(),
             "l3_lobe_nonlinear_s": model.l3_lobe_nonlinear_s(),
             "jets": model.jets().iter().map(|j| serde_json::json!({
@@ -488,4 +495,15 @@ fn write_outputs(
         )?;
     }
     Ok(())
+}
+
+/// A pole's wall at t: its ratio to the mean wall and, where the wall
+/// evolves, its mass ratio and its lag behind the mean shell (over R).
+fn pole_json(model: &LateTimeModel, t: f64, half: Half) -> serde_json::Value {
+    let state = model.pole_wall_state(t, half);
+    serde_json::json!({
+        "thinnest_wall_ratio": model.thinnest_wall_ratio(t, half),
+        "mass_ratio": state.map(|s| s.0),
+        "lag_over_r": state.map(|s| s.1),
+    })
 }

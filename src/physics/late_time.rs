@@ -28,6 +28,27 @@
 //!   l_RT = √(σ/(ρ|R̈|)) at break-up (Rayleigh–Taylor of the decelerating
 //!   rim, Rayleigh–Plateau drops ≈ 1.89 d_l), each carrying the local shell
 //!   velocity; their total volume is the shell's.
+//! - **Uneven walls evolve** (seed §1: at low intensity "the shell
+//!   finally breaks apart on internal nonuniformities"; §3: convexities
+//!   from about 4 µs). The wall's mass per solid angle through the two
+//!   poles' q, μ/μ̄ = 1 − D₁P₁(cos θ) − D₂P₂(cos θ)
+//!   ([`HalfWalls::pole_modes`]), starts the membrane's axially symmetric
+//!   ℓ = 1 and ℓ = 2 shape modes ([`super::shell_lobes`] with Y =
+//!   P_ℓ(cos θ): the lobes' equations, which do not depend on the
+//!   azimuthal order) at δ = δ̇ = 0 on the transverse oscillator. A thin
+//!   pole decelerates faster and lags the mean shell (δ < 0), which
+//!   thickens its wall; past the maximum the tension draws its mass
+//!   towards the thicker equator (D grows) and the pole drains. Each
+//!   half's thinnest wall is then q(t)·h with q(t) = (1 ∓ D₁ − D₂)/(1 +
+//!   (±δ₁ + δ₂)/R)² (upper signs the rear pole,
+//!   [`LateTimeModel::thinnest_wall_ratio`]). The modes are linear in D
+//!   and δ/R: once q(t) falls to a few per cent the pole has drained and
+//!   the rupture thickness breaks it, which is where the linear model
+//!   ends. The semi-axes carry the modes' displacement at the poles and
+//!   the equator (r = R + δ₁P₁ + δ₂P₂: the front pole −δ₁ + δ₂, the rear
+//!   δ₁ + δ₂, the equator −δ₂/2), the fragments their rates. After one
+//!   half has broken the other half's modes go on as the whole shell's.
+//!   [`LateTimeParams::walls_evolve`] false holds q as given.
 //! - **Collapse.** The thin-shell solution reaches R = 0 at t_collapse =
 //!   (π − atan(ωR0/v0))/ω (§7), but once R is back at R0 (at 2 t_max) the
 //!   wall is R0/3 thick and the shell is no longer thin: the model ends the
@@ -144,6 +165,11 @@ pub struct LateTimeParams {
     /// Each half's thinnest wall over the mean wall, q ∈ [0.01, 2]
     /// ([`super::shell_wall`]); 1 and 1: a uniform wall.
     pub thinnest_walls: HalfWalls,
+    /// Whether the uneven wall's mass modes evolve under the tension
+    /// (module doc, "Uneven walls evolve"; the default) or each half's q
+    /// stays as given (the limit ωt ≪ 1), to measure what the evolution
+    /// changes.
+    pub walls_evolve: bool,
     /// Contrast ε = (v_E − v_⊥)/(v_E + v_⊥) of the transverse expansion
     /// along and across the E field (0: axially symmetric): the front
     /// rim's.
@@ -173,6 +199,7 @@ impl LateTimeParams {
             rear_cap_half_angle_rad: None,
             ring_mass_fraction: 0.0,
             thinnest_walls: HalfWalls::UNIFORM,
+            walls_evolve: true,
             transverse_contrast: 0.0,
             rear_transverse_contrast: None,
             e_field_angle_rad: 0.0,
@@ -254,6 +281,15 @@ impl LateTimeParams {
                 rear: clamp(q.rear),
                 front: clamp(q.front),
             },
+            ..self
+        }
+    }
+
+    /// The same with the walls' q held as given ([`Self::walls_evolve`]
+    /// false).
+    pub fn with_frozen_walls(self) -> Self {
+        LateTimeParams {
+            walls_evolve: false,
             ..self
         }
     }
@@ -399,6 +435,9 @@ pub struct LateTimeModel {
     collapse_s: f64,
     lobes: Option<ShellMode>,
     lobes_l3: Option<ShellMode>,
+    /// The uneven wall's ℓ = 1 and ℓ = 2 mass modes (None for a uniform
+    /// or frozen wall).
+    wall_modes: Option<[ShellMode; 2]>,
     /// When the ℓ = 2 and the ℓ = 3 lobes left as jets (then that mode
     /// is gone from the shell).
     jet_onsets: [Option<f64>; 2],
@@ -438,6 +477,7 @@ impl LateTimeModel {
             collapse_s: f64::INFINITY,
             lobes: None,
             lobes_l3: None,
+            wall_modes: None,
             jet_onsets: [None, None],
             jets: Vec::new(),
             params,
@@ -449,6 +489,7 @@ impl LateTimeModel {
             0.0
         };
         (m.lobes, m.lobes_l3) = m.integrate_lobes();
+        m.wall_modes = m.integrate_wall_modes();
         let (first, last) = m.find_breakups();
         m.breakup = last.map(|t| (t, Vec::new()));
         m.half_breakup = first.map(|(t, half)| (t, half, Vec::new()));
@@ -679,15 +720,36 @@ impl LateTimeModel {
         self.ring.as_ref()
     }
 
-    /// The semi-axes (front, rear, transverse) at t (m); a rear half
+    /// The semi-axes (front, rear, transverse) at t (m), each moved by
+    /// the uneven wall's modes ([`Self::wall_mode_offsets`]); a rear half
     /// without its own shell keeps R0 (≥ the oscillator's value there).
     fn axes(&self, t: f64) -> (f64, f64, f64) {
+        let ([df, dr, db], _) = self.wall_mode_offsets(t);
         let rear = if self.rear.v0_m_s > 0.0 {
-            self.rear.radius(t)
+            self.rear.radius(t) + dr
         } else {
             self.params.radius_m.min(self.transverse.radius(t).max(0.0))
         };
-        (self.front.radius(t), rear, self.transverse.radius(t))
+        (
+            self.front.radius(t) + df,
+            rear,
+            self.transverse.radius(t) + db,
+        )
+    }
+
+    /// How far the uneven wall's ℓ = 1 and ℓ = 2 modes move the front
+    /// pole, the rear pole and the equator at t, r = R + δ₁P₁ + δ₂P₂:
+    /// [−δ₁ + δ₂, δ₁ + δ₂, −δ₂/2] (m), and their rates (m/s); zero for a
+    /// uniform or frozen wall.
+    fn wall_mode_offsets(&self, t: f64) -> ([f64; 3], [f64; 3]) {
+        let Some([m1, m2]) = &self.wall_modes else {
+            return ([0.0; 3], [0.0; 3]);
+        };
+        let ([d1, v1, _], [d2, v2, _]) = (m1.at(t), m2.at(t));
+        (
+            [-d1 + d2, d1 + d2, -0.5 * d2],
+            [-v1 + v2, v1 + v2, -0.5 * v2],
+        )
     }
 
     /// Shell area (m²): the front half-spheroid and the rear half of shape
@@ -717,15 +779,71 @@ impl LateTimeModel {
         4.0 / 3.0 * std::f64::consts::PI * self.params.radius_m.powi(3) / self.area(t).max(1e-30)
     }
 
-    /// The thinnest wall of `half`, q·h (m): where it breaks
-    /// ([`super::shell_wall`]).
+    /// The thinnest wall of `half`, q(t)·h (m): where it breaks
+    /// ([`super::shell_wall`], [`Self::thinnest_wall_ratio`]).
     pub fn thinnest_wall(&self, t: f64, half: Half) -> f64 {
-        let q = &self.params.thinnest_walls;
-        let ratio = match half {
-            Half::Rear => q.rear,
-            Half::Front => q.front,
+        self.thinnest_wall_ratio(t, half) * self.thickness(t)
+    }
+
+    /// q(t) of `half`, its pole's wall over the mean wall at t: the given
+    /// q for a uniform or frozen wall; else the pole's mass over its
+    /// stretch (module doc, "Uneven walls evolve"),
+    /// (1 ∓ D₁ − D₂)/(1 + (±δ₁ + δ₂)/R)² (upper signs the rear pole),
+    /// clamped to [[`MIN_RATIO`], [`MAX_RATIO`]].
+    ///
+    /// [`MIN_RATIO`]: super::shell_wall::MIN_RATIO
+    /// [`MAX_RATIO`]: super::shell_wall::MAX_RATIO
+    pub fn thinnest_wall_ratio(&self, t: f64, half: Half) -> f64 {
+        use super::shell_wall::{MAX_RATIO, MIN_RATIO};
+        let Some((mass, lag)) = self.pole_wall_state(t, half) else {
+            let q = &self.params.thinnest_walls;
+            return match half {
+                Half::Rear => q.rear,
+                Half::Front => q.front,
+            };
         };
-        ratio * self.thickness(t)
+        let stretch = (1.0 + lag).max(1e-3);
+        (mass / (stretch * stretch)).clamp(MIN_RATIO, MAX_RATIO)
+    }
+
+    /// The pole of `half` at t under the wall's mass modes: its mass per
+    /// solid angle over the mean, 1 ∓ D₁ − D₂, and its displacement
+    /// over the transverse radius, (±δ₁ + δ₂)/R (negative: the pole lags
+    /// behind the mean shell); None for a uniform or frozen wall.
+    pub fn pole_wall_state(&self, t: f64, half: Half) -> Option<(f64, f64)> {
+        let [m1, m2] = self.wall_modes.as_ref()?;
+        let sign = match half {
+            Half::Rear => 1.0,
+            Half::Front => -1.0,
+        };
+        let ([d1, _, big_d1], [d2, _, big_d2]) = (m1.at(t), m2.at(t));
+        let r = self.transverse.radius(t).max(1e-12);
+        Some((1.0 - sign * big_d1 - big_d2, (sign * d1 + d2) / r))
+    }
+
+    /// The wall's ℓ = 1 and ℓ = 2 mass modes ([`HalfWalls::pole_modes`])
+    /// integrated as [`ShellMode`]s on the transverse oscillator from δ =
+    /// δ̇ = Ḋ = 0 (the SPH's shell leaves at one speed); None for a
+    /// uniform or frozen wall or without an expanding shell.
+    fn integrate_wall_modes(&self) -> Option<[ShellMode; 2]> {
+        let p = &self.params;
+        let [d1, d2] = p.thinnest_walls.pole_modes();
+        if !p.walls_evolve || self.transverse.v0_m_s <= 0.0 || (d1 == 0.0 && d2 == 0.0) {
+            return None;
+        }
+        let base = |t: f64| (self.transverse.radius(t), self.transverse.velocity(t));
+        let end = self.collapse_s.min(100e-6);
+        let mode = |degree: u32, big_d: f64| {
+            ShellMode::integrate(
+                degree,
+                self.transverse.omega,
+                base,
+                [0.0, 0.0, big_d, 0.0],
+                end,
+                1e-9,
+            )
+        };
+        Some([mode(1, d1), mode(2, d2)])
     }
 
     /// Taylor–Culick hole speed √(2σ/(ρh)) in a wall of thickness h (m/s).
@@ -734,17 +852,15 @@ impl LateTimeModel {
     }
 
     /// When `half` breaks: the first time (before collapse) holes in its
-    /// thinnest wall outrun the expansion or it is thinner than the
-    /// rupture thickness.
+    /// thinnest wall outrun the expansion (any hole does while the shell
+    /// falls back) or it is thinner than the rupture thickness.
     fn breakup_of(&self, half: Half) -> Option<f64> {
         let end = self.collapse_s.min(100e-6);
         let mut t = 1e-9;
         while t < end {
             let v_exp = self.transverse.velocity(t).max(0.0);
             let h = self.thinnest_wall(t, half);
-            if h < self.params.rupture_thickness_m
-                || (v_exp > 0.0 && self.taylor_culick(h) > v_exp && h < 1e-6)
-            {
+            if h < self.params.rupture_thickness_m || (self.taylor_culick(h) > v_exp && h < 1e-6) {
                 return Some(t);
             }
             t += 1e-9;
@@ -821,14 +937,15 @@ impl LateTimeModel {
         let radius = (volume / n as f64 / (4.0 / 3.0 * std::f64::consts::PI)).cbrt();
         let (f, r, b) = self.axes(t);
         let kappa = self.rear_shape(t);
+        let (_, [uf, ur, ub]) = self.wall_mode_offsets(t);
         let (vf, vr, vb) = (
-            self.front.velocity(t),
+            self.front.velocity(t) + uf,
             if self.rear.v0_m_s > 0.0 {
-                self.rear.velocity(t)
+                self.rear.velocity(t) + ur
             } else {
                 0.0
             },
-            self.transverse.velocity(t),
+            self.transverse.velocity(t) + ub,
         );
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
         let halves = [self.lobe_half(t, false), self.lobe_half(t, true)];
@@ -867,6 +984,12 @@ impl LateTimeModel {
     /// break up first.
     pub fn collapse_time(&self) -> f64 {
         self.collapse_s
+    }
+
+    /// When the transverse semi-axis is largest, t_max (s): the shell
+    /// turns back after it.
+    pub fn transverse_time_of_max(&self) -> f64 {
+        self.transverse.time_of_max()
     }
 
     /// The droplet at time t after the pulse (s).
@@ -1585,10 +1708,10 @@ mod tests {
         assert!(slow.ring().is_none() && slow.breakup_time().is_none());
     }
 
-    /// A wall thinner at the poles than on average (q < 1) breaks there
-    /// first: the round shell's threshold falls to v0 > ω√(qR0³/(3·1 µm)
-    /// − R0²) (11.03 m/s at q = 1/2), while the mean wall it reports is
-    /// the uniform one's.
+    /// A wall thinner at the poles than on average (q < 1, held frozen)
+    /// breaks there first: the round shell's threshold falls to v0 >
+    /// ω√(qR0³/(3·1 µm) − R0²) (11.03 m/s at q = 1/2), while the mean
+    /// wall it reports is the uniform one's.
     #[test]
     fn a_thin_pole_lowers_the_break_up_threshold() {
         let r0 = 24.5e-6;
@@ -1597,7 +1720,11 @@ mod tests {
         let (q, v) = (0.5, v_crit(0.5));
         assert!((v - 11.03).abs() < 0.01, "{v}");
         let round = |v: f64, q: f64| {
-            LateTimeModel::new(LateTimeParams::tin(r0, v, v).with_thinnest_wall(q))
+            LateTimeModel::new(
+                LateTimeParams::tin(r0, v, v)
+                    .with_thinnest_wall(q)
+                    .with_frozen_walls(),
+            )
         };
         assert!(round(v - 0.02, q).breakup_time().is_none());
         assert!(round(v + 0.02, q).breakup_time().is_some());
@@ -1634,6 +1761,89 @@ mod tests {
         );
     }
 
+    /// Uneven walls evolve (module doc): at first each pole lags by the
+    /// extra deceleration of its missing mass, δ ≈ −ω²(1 − q)(R0t²/2 +
+    /// v0t³/6) (the modes' δ̈(0) = −ω²R·D summed over ℓ = 1, 2 at that
+    /// pole), which thickens its wall, q(t) = q/(1 + δ/R)², while its mass
+    /// has not yet moved (D − D0 ∝ t⁴). The drawn shell lags at the thin
+    /// rear pole by that δ and widens at the equator (a 12 m/s shell at 2
+    /// µs, rear 0.5 and front 0.9). Past the maximum the tension
+    /// drains the thin poles into the equator: a round shell below the
+    /// frozen wall's threshold (10.5 m/s at q = 1/2, 11.03 m/s frozen)
+    /// breaks there on its way back, once its pole is thinner than at the
+    /// maximum and than the frozen q, and the frozen wall never does.
+    #[test]
+    fn uneven_walls_lag_at_first_and_drain_after_the_maximum() {
+        let r0 = 24.5e-6;
+        let (v0, t) = (17.0, 0.3e-6);
+        let walls = HalfWalls {
+            rear: 0.4,
+            front: 0.9,
+        };
+        let m = LateTimeModel::new(LateTimeParams::tin(r0, v0, v0).with_thinnest_walls(walls));
+        let w = m.params.omega();
+        let r = m.transverse.radius(t);
+        for (half, q) in [(Half::Rear, 0.4), (Half::Front, 0.9)] {
+            let (mass, lag) = m.pole_wall_state(t, half).expect("an uneven wall");
+            let expect = -w * w * (1.0 - q) * (r0 * t * t / 2.0 + v0 * t.powi(3) / 6.0) / r;
+            assert!(
+                (lag / expect - 1.0).abs() < 0.02,
+                "{half:?}: lag {lag} against {expect}"
+            );
+            assert!((mass - q).abs() < 1e-4 * q, "{half:?}: mass {mass}");
+            let ratio = m.thinnest_wall_ratio(t, half);
+            assert!(
+                (ratio - mass / (1.0 + lag).powi(2)).abs() < 1e-12,
+                "{ratio}"
+            );
+        }
+        // The drawn shell lags at the thin rear pole by the same δ and
+        // widens at the thick equator.
+        let m = LateTimeModel::new(LateTimeParams::tin(r0, 12.0, 12.0).with_thinnest_walls(
+            HalfWalls {
+                rear: 0.5,
+                front: 0.9,
+            },
+        ));
+        let frozen = LateTimeModel::new(m.params.clone().with_frozen_walls());
+        let t3 = 2e-6;
+        assert!(frozen.half_breakup().is_none_or(|(t, _)| t > t3));
+        assert!(m.half_breakup().is_none_or(|(t, _)| t > t3));
+        let shape = |m: &LateTimeModel| match m.body_at(t3) {
+            LateTimeBody::Shell {
+                rear_m,
+                transverse_m,
+                ..
+            } => (rear_m, transverse_m),
+            other => panic!("a shell at 2 us: {other:?}"),
+        };
+        let ((rear, across), (rear0, across0)) = (shape(&m), shape(&frozen));
+        let (_, lag) = m.pole_wall_state(t3, Half::Rear).unwrap();
+        let r3 = m.transverse.radius(t3);
+        assert!(
+            (rear - rear0 - lag * r3).abs() < 1e-12 * r0,
+            "{rear} {rear0}"
+        );
+        assert!(lag < -0.03 && across > across0, "{lag} {across} {across0}");
+        let round = |p: LateTimeParams| LateTimeModel::new(p.with_thinnest_wall(0.5));
+        let slow = LateTimeParams::tin(r0, 10.5, 10.5);
+        let (evolving, frozen) = (round(slow.clone()), round(slow.with_frozen_walls()));
+        assert!(frozen.breakup_time().is_none());
+        let t_max = evolving.transverse.time_of_max();
+        let tb = evolving.breakup_time().expect("the drained poles break");
+        assert!(tb > t_max && tb < evolving.collapse_time(), "{tb} s");
+        assert!(evolving.thinnest_wall_ratio(0.5 * t_max, Half::Rear) > 0.5);
+        let q_tb = evolving.thinnest_wall_ratio(tb, Half::Rear);
+        assert!(
+            q_tb < 0.5 && q_tb < evolving.thinnest_wall_ratio(t_max, Half::Rear),
+            "q {q_tb} at the break-up"
+        );
+        eprintln!(
+            "10.5 m/s, q = 1/2: breaks at {tb} s (max at {t_max} s), pole {:?}",
+            evolving.pole_wall_state(tb, Half::Rear)
+        );
+    }
+
     /// A rear half thinner than the front breaks first (seed §3: "the rear
     /// shell fragments faster than the front shell"): from its break-up
     /// the shell is the front half alone, open at x = 0, and the rear
@@ -1649,7 +1859,9 @@ mod tests {
         let v0 = 4.0 / 3.0 * pi * r0.powi(3);
         let walls = |rear: f64, front: f64| HalfWalls { rear, front };
         let m = LateTimeModel::new(
-            LateTimeParams::tin(r0, 60.0, 120.0).with_thinnest_walls(walls(0.3, 1.0)),
+            LateTimeParams::tin(r0, 60.0, 120.0)
+                .with_thinnest_walls(walls(0.3, 1.0))
+                .with_frozen_walls(),
         );
         let (tr, half) = m.half_breakup().expect("the rear breaks first");
         let tb = m.breakup_time().expect("the front breaks later");
@@ -1686,7 +1898,9 @@ mod tests {
         assert!((vol / v0 - 0.5).abs() < 1e-9, "{vol}");
         // A slow shell: only the thin rear breaks; the front collapses.
         let slow = LateTimeModel::new(
-            LateTimeParams::tin(r0, 12.0, 12.0).with_thinnest_walls(walls(0.4, 1.0)),
+            LateTimeParams::tin(r0, 12.0, 12.0)
+                .with_thinnest_walls(walls(0.4, 1.0))
+                .with_frozen_walls(),
         );
         assert!(slow.half_breakup().is_some() && slow.breakup_time().is_none());
         let LateTimeBody::Collapsed { radius_m, .. } = slow.body_at(slow.collapse_time() + 1e-7)

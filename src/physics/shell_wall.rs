@@ -49,6 +49,27 @@ impl HalfWalls {
         rear: 1.0,
         front: 1.0,
     };
+
+    /// The wall's axially symmetric ℓ = 1 and ℓ = 2 mass modes through
+    /// the poles, [D₁, D₂]: the mass per solid angle over its mean,
+    /// μ/μ̄ = 1 − D₁P₁(cos θ) − D₂P₂(cos θ) (θ from the rear pole, the
+    /// convention of [`super::shell_lobes`]), is `rear` at the rear pole,
+    /// `front` at the front pole and 1 on average:
+    ///
+    /// ```text
+    /// D₁ = (front − rear)/2,   D₂ = 1 − (rear + front)/2
+    /// ```
+    ///
+    /// taking each half's thinnest wall at its pole (seed §4: "minimal on
+    /// the rear and front sides"). The equator then holds 1 + D₂/2 of the
+    /// mean ("much wider in the region of the equator"). Zero for a
+    /// uniform wall.
+    pub fn pole_modes(&self) -> [f64; 2] {
+        [
+            0.5 * (self.front - self.rear),
+            1.0 - 0.5 * (self.rear + self.front),
+        ]
+    }
 }
 
 /// Each half's thinnest wall over the mean, q ∈ [[`MIN_RATIO`],
@@ -121,6 +142,27 @@ fn chord_cubed(cos: f64, sin: f64, xc: f64, cx: f64, cp: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The two pole modes give back both poles' walls and keep the mean
+    /// mass: ∫ (1 − D₁P₁ − D₂P₂) d(cos θ)/2 = 1 (midpoint rule, 1e-9).
+    #[test]
+    fn the_pole_modes_hold_both_poles_and_the_mean() {
+        let q = HalfWalls {
+            rear: 0.35,
+            front: 0.88,
+        };
+        let [d1, d2] = q.pole_modes();
+        let mu = |c: f64| 1.0 - d1 * c - d2 * 0.5 * (3.0 * c * c - 1.0);
+        assert!((mu(1.0) - 0.35).abs() < 1e-12 && (mu(-1.0) - 0.88).abs() < 1e-12);
+        let n = 100_000;
+        let mean: f64 = (0..n)
+            .map(|k| mu(-1.0 + (k as f64 + 0.5) * 2.0 / n as f64))
+            .sum::<f64>()
+            / n as f64;
+        assert!((mean - 1.0).abs() < 1e-9, "mean {mean}");
+        assert!((mu(0.0) - 1.1925).abs() < 1e-12, "equator {}", mu(0.0));
+        assert_eq!(HalfWalls::UNIFORM.pole_modes(), [0.0, 0.0]);
+    }
 
     /// A centred spherical cavity leaves a uniform wall.
     #[test]
