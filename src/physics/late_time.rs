@@ -46,8 +46,8 @@
 //!   the rupture thickness breaks it, which is where the linear model
 //!   ends. The semi-axes carry the modes' displacement at the poles and
 //!   the equator (r = R + δ₁P₁ + δ₂P₂: the front pole −δ₁ + δ₂, the rear
-//!   δ₁ + δ₂, the equator −δ₂/2), the fragments their rates. After one
-//!   half has broken the other half's modes go on as the whole shell's.
+//!   δ₁ + δ₂, the equator −δ₂/2), the fragments, the ring and the
+//!   equatorial jets their rates. After one half has broken the other half's modes go on as the whole shell's.
 //!   [`LateTimeParams::walls_evolve`] false holds q as given.
 //! - **Collapse.** The thin-shell solution reaches R = 0 at t_collapse =
 //!   (π − atan(ωR0/v0))/ω (§7), but once R is back at R0 (at 2 t_max) the
@@ -515,17 +515,19 @@ impl LateTimeModel {
     }
 
     /// The equatorial ring, formed at the break-up from the shell's
-    /// thick band (none without break-up or without a band).
+    /// thick band at the shell's equator, moved by the wall's modes (none
+    /// without break-up or without a band).
     fn form_ring(&self) -> Option<EquatorialRing> {
         let p = &self.params;
         let tb = self.breakup_time()?;
+        let ([_, _, db], [_, _, ub]) = self.wall_mode_offsets(tb);
         (p.ring_mass_fraction > 0.0).then(|| EquatorialRing {
             centre_m: p.centre_velocity_m_s * tb,
             centre_velocity_m_s: p.centre_velocity_m_s,
             ..EquatorialRing::form(
                 tb,
-                self.transverse.radius(tb),
-                self.transverse.velocity(tb),
+                self.transverse.radius(tb) + db,
+                self.transverse.velocity(tb) + ub,
                 p.ring_mass_fraction * self.volume(),
                 p.density_kg_m3,
                 p.surface_tension_n_m,
@@ -671,10 +673,16 @@ impl LateTimeModel {
 
     /// The body's radius across the laser axis and its rate at t
     /// ([`Self::body_radius`]): the transverse oscillator's exact b̄ and
-    /// its rate (m, m/s).
+    /// its rate, with the equator's offset by the wall's modes (m, m/s).
     fn body_radius_across(&self, t: f64) -> (f64, f64) {
         self.body_radius(
-            |t| (self.transverse.radius(t), self.transverse.velocity(t)),
+            |t| {
+                let ([_, _, db], [_, _, ub]) = self.wall_mode_offsets(t);
+                (
+                    self.transverse.radius(t) + db,
+                    self.transverse.velocity(t) + ub,
+                )
+            },
             t,
         )
     }
@@ -1771,7 +1779,8 @@ mod tests {
     /// drains the thin poles into the equator: a round shell below the
     /// frozen wall's threshold (10.5 m/s at q = 1/2, 11.03 m/s frozen)
     /// breaks there on its way back, once its pole is thinner than at the
-    /// maximum and than the frozen q, and the frozen wall never does.
+    /// maximum and than the frozen q, and the frozen wall never does; its
+    /// ring starts at the drawn equator.
     #[test]
     fn uneven_walls_lag_at_first_and_drain_after_the_maximum() {
         let r0 = 24.5e-6;
@@ -1838,6 +1847,20 @@ mod tests {
             q_tb < 0.5 && q_tb < evolving.thinnest_wall_ratio(t_max, Half::Rear),
             "q {q_tb} at the break-up"
         );
+        // Its ring starts at the drawn (widened) equator, with its rate.
+        let ringed = round(LateTimeParams::tin(r0, 10.5, 10.5).with_ring(0.3));
+        let ring = ringed.ring().expect("a ring at the break-up");
+        let LateTimeBody::Shell { transverse_m, .. } = ringed.body_at(tb - 1e-9) else {
+            panic!("a shell just before the break-up")
+        };
+        let (_, [_, _, ub]) = ringed.wall_mode_offsets(tb);
+        assert!(ringed.breakup_time() == Some(tb) && ub > 0.0);
+        assert!(
+            (ring.radius_m - transverse_m).abs() < 1e-3 * r0,
+            "{} {transverse_m}",
+            ring.radius_m
+        );
+        assert!(ring.speed_m_s > ringed.transverse.velocity(tb));
         eprintln!(
             "10.5 m/s, q = 1/2: breaks at {tb} s (max at {t_max} s), pole {:?}",
             evolving.pole_wall_state(tb, Half::Rear)
