@@ -620,10 +620,11 @@ fn late_time_renders_the_jets_of_given_shells() {
 
 /// `late-time --rear-thinnest-wall-ratio/--front-thinnest-wall-ratio`: a
 /// round 12 m/s shell collapses whole with a uniform wall (mean wall 1.8
-/// µm at the most expansion); with the rear half's thinnest wall half the
-/// mean (0.9 µm, under the 1 µm gate) the rear half breaks alone, later
-/// than with `--frozen-walls` (its lagging pole's wall is thicker), and
-/// with both halves' the whole shell breaks, as late_time.json says.
+/// µm at the most expansion). With `--frozen-walls` and the rear half's
+/// thinnest wall half the mean (0.9 µm, under the 1 µm gate) the rear half
+/// breaks alone, and with both halves' the whole shell breaks. With the
+/// walls evolving (the default) the thin rear pole lags and its wall
+/// thickens past the gate: nothing breaks, and late_time.json says which.
 #[test]
 fn late_time_breaks_each_half_at_its_thinnest_wall() {
     let dir = tmp("late_time_thin_wall");
@@ -639,36 +640,35 @@ fn late_time_breaks_each_half_at_its_thinnest_wall() {
     let uniform = run(&[], "uniform");
     assert_eq!(uniform["thinnest_walls"]["rear"], 1.0);
     assert!(uniform["breakup_time_s"].is_null() && uniform["half_breakup"].is_null());
-    let rear = run(&["--rear-thinnest-wall-ratio", "0.5"], "rear");
-    assert_eq!(rear["thinnest_walls"]["rear"], 0.5);
-    assert_eq!(rear["half_breakup"]["half"], "Rear");
-    assert!(rear["breakup_time_s"].is_null());
-    // The evolving wall's thin pole lags, so its wall is thicker than the
-    // frozen one's and breaks later; --frozen-walls holds it at 0.5.
-    assert_eq!(rear["walls_evolve"], true);
-    let pole = &rear["half_breakup"]["pole"];
-    assert!(pole["lag_over_r"].as_f64().unwrap() < 0.0, "{pole}");
-    let frozen = run(
+    let rear = run(
         &["--rear-thinnest-wall-ratio", "0.5", "--frozen-walls"],
-        "frozen",
+        "rear",
     );
-    assert_eq!(frozen["walls_evolve"], false);
-    let pole0 = &frozen["half_breakup"]["pole"];
-    assert!(pole0["lag_over_r"].is_null() && pole0["thinnest_wall_ratio"] == 0.5);
-    let t = |j: &serde_json::Value| j["half_breakup"]["time_s"].as_f64().unwrap();
-    assert!(t(&frozen) < t(&rear), "{} {}", t(&frozen), t(&rear));
+    assert_eq!(rear["thinnest_walls"]["rear"], 0.5);
+    assert_eq!(rear["walls_evolve"], false);
+    assert_eq!(rear["half_breakup"]["half"], "Rear");
+    let pole = &rear["half_breakup"]["pole"];
+    assert!(pole["lag_over_r"].is_null() && pole["thinnest_wall_ratio"] == 0.5);
+    assert!(rear["breakup_time_s"].is_null());
     let both = run(
         &[
             "--rear-thinnest-wall-ratio",
             "0.5",
             "--front-thinnest-wall-ratio",
             "0.5",
+            "--frozen-walls",
         ],
         "both",
     );
     let tb = both["breakup_time_s"].as_f64().unwrap();
     assert!(tb < both["collapse_time_s"].as_f64().unwrap());
     assert!(both["half_breakup"].is_null());
+    let evolving = run(&["--rear-thinnest-wall-ratio", "0.5"], "evolving");
+    assert_eq!(evolving["walls_evolve"], true);
+    assert!(
+        evolving["half_breakup"].is_null() && evolving["breakup_time_s"].is_null(),
+        "{evolving}"
+    );
 }
 
 /// `validate --replicas 2` (preview, one Fig. 9 point): the velocity rows

@@ -242,11 +242,10 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 /// W/cm², none at 1.1e13): the 1.8e13 shell's rear half (its spall layer
 /// 0.36 of the mean wall) breaks first, then its front (0.86), and the
 /// equatorial band is left as a ring, where a uniform wall would collapse
-/// whole. At 1.5e13 the rear half breaks first, after 2 µs (0.35; a
-/// uniform wall, never), and the front on its way back once its pole has
-/// drained (README "Uneven walls evolve"), leaving the seed's ring there,
-/// where frozen walls leave the front half-shell to collapse. The 1.1e13
-/// shell collapses whole (README "Jets on the ring").
+/// whole. At 1.5e13 the rear half breaks first with frozen walls, after 2
+/// µs (0.35; a uniform wall, never); with the walls evolving (README
+/// "Uneven walls evolve") its lagging pole's thinnest wall is thicker.
+/// The 1.1e13 shell collapses whole (README "Jets on the ring").
 #[test]
 fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone_at_1_1e13() {
     let fine = |i: f64| fine_shot(i, StrengthScale::Experimental);
@@ -284,7 +283,8 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         }
         other => panic!("1.5e13: not a shell at 2 us: {other:?}"),
     }
-    let rear_first = late_time_model(&shrunk);
+    let evolving = late_time_model(&shrunk);
+    let rear_first = LateTimeModel::new(evolving.params.clone().with_frozen_walls());
     let q = rear_first.params.thinnest_walls;
     eprintln!("1.5e13: thinnest walls {q:?} of the mean");
     assert!(q.rear < 0.45 && q.front > 0.7, "1.5e13: {q:?}");
@@ -297,17 +297,19 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
     );
     assert!(uniform_wall(&rear_first).half_breakup().is_none());
     assert!(uniform_wall(&rear_first).breakup_time().is_none());
-    // The seed's ring at 1.5e13: the front pole drains on the way back.
-    let tb = rear_first.breakup_time().expect("1.5e13: the front breaks");
+    // Evolving, the thin rear pole lags and its wall thickens: its
+    // thinnest over the shell's life is thicker than the frozen one's.
+    let thinnest = |m: &LateTimeModel| {
+        (0..2000)
+            .map(|k| k as f64 * 1e-3 * m.collapse_time())
+            .map(|t| m.thinnest_wall(t, Half::Rear))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (h_evolving, h_frozen) = (thinnest(&evolving), thinnest(&rear_first));
+    eprintln!("1.5e13: thinnest rear wall {h_evolving} m evolving, {h_frozen} m frozen");
     assert!(
-        tb > rear_first.transverse_time_of_max() && rear_first.ring().is_some(),
-        "1.5e13: front at {tb} s, ring {:?}",
-        rear_first.ring().is_some()
-    );
-    let frozen = LateTimeModel::new(rear_first.params.clone().with_frozen_walls());
-    assert!(
-        frozen.breakup_time().is_none() && frozen.ring().is_none(),
-        "1.5e13, frozen walls"
+        h_evolving > 1.1 * h_frozen,
+        "1.5e13: {h_evolving} {h_frozen} m"
     );
     let ringed = late_time_model(&fine(1.8e13));
     let (_, half) = ringed.half_breakup().expect("1.8e13: a half breaks first");

@@ -32,23 +32,25 @@
 //!   finally breaks apart on internal nonuniformities"; §3: convexities
 //!   from about 4 µs). The wall's mass per solid angle through the two
 //!   poles' q, μ/μ̄ = 1 − D₁P₁(cos θ) − D₂P₂(cos θ)
-//!   ([`HalfWalls::pole_modes`]), starts the membrane's axially symmetric
-//!   ℓ = 1 and ℓ = 2 shape modes ([`super::shell_lobes`] with Y =
-//!   P_ℓ(cos θ): the lobes' equations, which do not depend on the
-//!   azimuthal order) at δ = δ̇ = 0 on the transverse oscillator. A thin
-//!   pole decelerates faster and lags the mean shell (δ < 0), which
-//!   thickens its wall; past the maximum the tension draws its mass
-//!   towards the thicker equator (D grows) and the pole drains. Each
-//!   half's thinnest wall is then q(t)·h with q(t) = (1 ∓ D₁ − D₂)/(1 +
-//!   (±δ₁ + δ₂)/R)² (upper signs the rear pole,
-//!   [`LateTimeModel::thinnest_wall_ratio`]). The modes are linear in D
-//!   and δ/R: once q(t) falls to a few per cent the pole has drained and
-//!   the rupture thickness breaks it, which is where the linear model
-//!   ends. The semi-axes carry the modes' displacement at the poles and
-//!   the equator (r = R + δ₁P₁ + δ₂P₂: the front pole −δ₁ + δ₂, the rear
-//!   δ₁ + δ₂, the equator −δ₂/2), the fragments, the ring and the
-//!   equatorial jets their rates. After one half has broken the other half's modes go on as the whole shell's.
-//!   [`LateTimeParams::walls_evolve`] false holds q as given.
+//!   ([`HalfWalls::pole_modes`]), loads a nonlinear axially symmetric
+//!   liquid membrane ([`super::membrane`]: Lagrangian nodes on the
+//!   meridian, tension 2σ, no in-plane stiffness) that starts on the
+//!   sphere R0 at the transverse speed. Surface tension pulls equally on
+//!   thin and thick wall, so a thin pole decelerates faster, lags the
+//!   uniform shell and its wall thickens (at first δ = −ω²(1/q −
+//!   1)(R0t²/2 + v0t³/6)); as the shell falls back the pole thins
+//!   again. Each half's thinnest wall is q(t)·h with q(t) the membrane's
+//!   wall over a 6° cap about that pole over its mean wall
+//!   ([`LateTimeModel::thinnest_wall_ratio`]). The semi-axes carry the
+//!   membrane's displacement of each pole and of the equator from the
+//!   uniform shell R(t) (the front and rear axes keep their own
+//!   oscillators), and the fragments, the ring and the equatorial jets
+//!   start with its rates. After one half has broken the other half goes
+//!   on as on the closed membrane. [`LateTimeParams::walls_evolve`] false
+//!   holds q as given. (A linear version, the ℓ = 1, 2 modes of
+//!   [`super::shell_lobes`] started from D, was tried first: it agrees
+//!   early, but past about 3 µs at D ≈ 0.4 it drains the poles to nothing
+//!   while the membrane keeps them at 0.2–0.5 of the mean; README.)
 //! - **Collapse.** The thin-shell solution reaches R = 0 at t_collapse =
 //!   (π − atan(ωR0/v0))/ω (§7), but once R is back at R0 (at 2 t_max) the
 //!   wall is R0/3 thick and the shell is no longer thin: the model ends the
@@ -133,6 +135,7 @@ use super::equatorial_ring::EquatorialRing;
 use super::lobe_jets::{LobeJet, jet_volume, jet_volume_l3};
 use super::lobe_modes::{L3_CREST_COS, half_lobe, initial_rates};
 use super::materials::tin;
+use super::membrane::{Membrane, MembraneSetup};
 use super::shell_lobes::ShellMode;
 use super::shell_wall::HalfWalls;
 use glam::DVec3;
@@ -435,14 +438,22 @@ pub struct LateTimeModel {
     collapse_s: f64,
     lobes: Option<ShellMode>,
     lobes_l3: Option<ShellMode>,
-    /// The uneven wall's ℓ = 1 and ℓ = 2 mass modes (None for a uniform
-    /// or frozen wall).
-    wall_modes: Option<[ShellMode; 2]>,
+    /// The uneven wall's membrane (None for a uniform or frozen wall).
+    membrane: Option<Membrane>,
     /// When the ℓ = 2 and the ℓ = 3 lobes left as jets (then that mode
     /// is gone from the shell).
     jet_onsets: [Option<f64>; 2],
     jets: Vec<LobeJet>,
 }
+
+/// Steps of θ of the uneven wall's membrane (its caps converge: a test in
+/// [`super::membrane`]).
+const MEMBRANE_SEGMENTS: usize = 400;
+
+/// Time step of that membrane (s): well inside its capillary-wave limit,
+/// node spacing over √(2σ/(ρh)), which is 12 ns for a 0.65 µm wall at
+/// R0 (the thinnest pole the SPH gives).
+const MEMBRANE_STEP_S: f64 = 5e-9;
 
 /// Fragments sampled at most (their radii keep the shell's volume).
 const MAX_FRAGMENTS: usize = 20_000;
@@ -477,7 +488,7 @@ impl LateTimeModel {
             collapse_s: f64::INFINITY,
             lobes: None,
             lobes_l3: None,
-            wall_modes: None,
+            membrane: None,
             jet_onsets: [None, None],
             jets: Vec::new(),
             params,
@@ -489,7 +500,7 @@ impl LateTimeModel {
             0.0
         };
         (m.lobes, m.lobes_l3) = m.integrate_lobes();
-        m.wall_modes = m.integrate_wall_modes();
+        m.membrane = m.integrate_membrane();
         let (first, last) = m.find_breakups();
         m.breakup = last.map(|t| (t, Vec::new()));
         m.half_breakup = first.map(|(t, half)| (t, half, Vec::new()));
@@ -745,18 +756,20 @@ impl LateTimeModel {
         )
     }
 
-    /// How far the uneven wall's ℓ = 1 and ℓ = 2 modes move the front
-    /// pole, the rear pole and the equator at t, r = R + δ₁P₁ + δ₂P₂:
-    /// [−δ₁ + δ₂, δ₁ + δ₂, −δ₂/2] (m), and their rates (m/s); zero for a
-    /// uniform or frozen wall.
+    /// How far the uneven wall's membrane ([`super::membrane`]) has moved
+    /// the front pole, the rear pole and the equator from the uniform
+    /// shell R(t) at t (m), and their rates (m/s); zero for a uniform or
+    /// frozen wall.
     fn wall_mode_offsets(&self, t: f64) -> ([f64; 3], [f64; 3]) {
-        let Some([m1, m2]) = &self.wall_modes else {
+        let Some(m) = &self.membrane else {
             return ([0.0; 3], [0.0; 3]);
         };
-        let ([d1, v1, _], [d2, v2, _]) = (m1.at(t), m2.at(t));
+        let p = m.at(t);
+        let (r, v) = (self.transverse.radius(t), self.transverse.velocity(t));
+        let [ur, uf, ub] = p.rates_m_s;
         (
-            [-d1 + d2, d1 + d2, -0.5 * d2],
-            [-v1 + v2, v1 + v2, -0.5 * v2],
+            [p.front_pole_m - r, p.rear_pole_m - r, p.equator_m - r],
+            [uf - v, ur - v, ub - v],
         )
     }
 
@@ -794,64 +807,86 @@ impl LateTimeModel {
     }
 
     /// q(t) of `half`, its pole's wall over the mean wall at t: the given
-    /// q for a uniform or frozen wall; else the pole's mass over its
-    /// stretch (module doc, "Uneven walls evolve"),
-    /// (1 ∓ D₁ − D₂)/(1 + (±δ₁ + δ₂)/R)² (upper signs the rear pole),
-    /// clamped to [[`MIN_RATIO`], [`MAX_RATIO`]].
+    /// q for a uniform or frozen wall; else the membrane's cap wall there
+    /// (module doc, "Uneven walls evolve"), clamped to [[`MIN_RATIO`],
+    /// [`MAX_RATIO`]].
     ///
     /// [`MIN_RATIO`]: super::shell_wall::MIN_RATIO
     /// [`MAX_RATIO`]: super::shell_wall::MAX_RATIO
     pub fn thinnest_wall_ratio(&self, t: f64, half: Half) -> f64 {
         use super::shell_wall::{MAX_RATIO, MIN_RATIO};
-        let Some((mass, lag)) = self.pole_wall_state(t, half) else {
-            let q = &self.params.thinnest_walls;
-            return match half {
-                Half::Rear => q.rear,
-                Half::Front => q.front,
-            };
-        };
-        let stretch = (1.0 + lag).max(1e-3);
-        (mass / (stretch * stretch)).clamp(MIN_RATIO, MAX_RATIO)
+        match self.pole_wall_state(t, half) {
+            Some((ratio, _)) => ratio.clamp(MIN_RATIO, MAX_RATIO),
+            None => {
+                let q = &self.params.thinnest_walls;
+                match half {
+                    Half::Rear => q.rear,
+                    Half::Front => q.front,
+                }
+            }
+        }
     }
 
-    /// The pole of `half` at t under the wall's mass modes: its mass per
-    /// solid angle over the mean, 1 ∓ D₁ − D₂, and its displacement
-    /// over the transverse radius, (±δ₁ + δ₂)/R (negative: the pole lags
-    /// behind the mean shell); None for a uniform or frozen wall.
+    /// The pole of `half` at t on the uneven wall's membrane: its cap's
+    /// wall over the mean wall, and its displacement from the uniform
+    /// shell over R (negative: the pole lags); None for a uniform or
+    /// frozen wall.
     pub fn pole_wall_state(&self, t: f64, half: Half) -> Option<(f64, f64)> {
-        let [m1, m2] = self.wall_modes.as_ref()?;
-        let sign = match half {
-            Half::Rear => 1.0,
-            Half::Front => -1.0,
-        };
-        let ([d1, _, big_d1], [d2, _, big_d2]) = (m1.at(t), m2.at(t));
+        let m = self.membrane.as_ref()?;
+        let p = m.at(t);
         let r = self.transverse.radius(t).max(1e-12);
-        Some((1.0 - sign * big_d1 - big_d2, (sign * d1 + d2) / r))
+        Some(match half {
+            Half::Rear => (p.wall_ratios[0], p.rear_pole_m / r - 1.0),
+            Half::Front => (p.wall_ratios[1], p.front_pole_m / r - 1.0),
+        })
     }
 
-    /// The wall's ℓ = 1 and ℓ = 2 mass modes ([`HalfWalls::pole_modes`])
-    /// integrated as [`ShellMode`]s on the transverse oscillator from δ =
-    /// δ̇ = Ḋ = 0 (the SPH's shell leaves at one speed); None for a
+    /// The uneven wall's membrane ([`super::membrane`]): the wall w(cos
+    /// θ) = 1 − D₁P₁ − D₂P₂ through both poles' q
+    /// ([`HalfWalls::pole_modes`]), starting on the sphere R0 at the
+    /// transverse speed, [`MEMBRANE_SEGMENTS`] steps of θ, steps of
+    /// [`MEMBRANE_STEP_S`] sampled every 50 ns, up
+    /// to the collapse or until the mean wall is under a tenth of the
+    /// rupture thickness (every wall has broken by then); None for a
     /// uniform or frozen wall or without an expanding shell.
-    fn integrate_wall_modes(&self) -> Option<[ShellMode; 2]> {
+    fn integrate_membrane(&self) -> Option<Membrane> {
         let p = &self.params;
         let [d1, d2] = p.thinnest_walls.pole_modes();
-        if !p.walls_evolve || self.transverse.v0_m_s <= 0.0 || (d1 == 0.0 && d2 == 0.0) {
+        let v0 = self.transverse.v0_m_s;
+        if !p.walls_evolve || v0 <= 0.0 || (d1 == 0.0 && d2 == 0.0) {
             return None;
         }
-        let base = |t: f64| (self.transverse.radius(t), self.transverse.velocity(t));
-        let end = self.collapse_s.min(100e-6);
-        let mode = |degree: u32, big_d: f64| {
-            ShellMode::integrate(
-                degree,
-                self.transverse.omega,
-                base,
-                [0.0, 0.0, big_d, 0.0],
-                end,
-                1e-9,
-            )
+        let wall = |c: f64| (1.0 - d1 * c - d2 * 0.5 * (3.0 * c * c - 1.0)).max(1e-3);
+        let setup = MembraneSetup {
+            radius_m: p.radius_m,
+            density_kg_m3: p.density_kg_m3,
+            surface_tension_n_m: p.surface_tension_n_m,
+            speed_m_s: v0,
         };
-        Some([mode(1, d1), mode(2, d2)])
+        let end = self
+            .collapse_s
+            .min(self.time_mean_wall_below(0.1 * p.rupture_thickness_m));
+        Some(Membrane::integrate(
+            setup,
+            wall,
+            MEMBRANE_SEGMENTS,
+            MEMBRANE_STEP_S,
+            end.min(100e-6),
+            50e-9,
+        ))
+    }
+
+    /// When the round shell's mean wall R0³/(3R²) first falls below `h`
+    /// (s; infinite if it never does).
+    fn time_mean_wall_below(&self, h: f64) -> f64 {
+        let o = &self.transverse;
+        let r_thin = (o.r0_m.powi(3) / (3.0 * h)).sqrt();
+        if o.max_radius() <= r_thin {
+            return f64::INFINITY;
+        }
+        // R = R_max sin(ωt + φ), φ = atan2(R0, v0/ω).
+        let phi = o.r0_m.atan2(o.v0_m_s / o.omega);
+        ((r_thin / o.max_radius()).asin() - phi).max(0.0) / o.omega
     }
 
     /// Taylor–Culick hole speed √(2σ/(ρh)) in a wall of thickness h (m/s).
@@ -1769,20 +1804,19 @@ mod tests {
         );
     }
 
-    /// Uneven walls evolve (module doc): at first each pole lags by the
-    /// extra deceleration of its missing mass, δ ≈ −ω²(1 − q)(R0t²/2 +
-    /// v0t³/6) (the modes' δ̈(0) = −ω²R·D summed over ℓ = 1, 2 at that
-    /// pole), which thickens its wall, q(t) = q/(1 + δ/R)², while its mass
-    /// has not yet moved (D − D0 ∝ t⁴). The drawn shell lags at the thin
+    /// Uneven walls evolve (module doc) on the nonlinear membrane
+    /// ([`super::membrane`]). At first each pole lags by the extra
+    /// deceleration of its missing mass: the same tension on q of the
+    /// mean mass per solid angle, δ ≈ −ω²(1/q − 1)(R0t²/2 + v0t³/6) (2 %
+    /// at 0.3 µs), and its wall thickens. The drawn shell lags at the thin
     /// rear pole by that δ and widens at the equator (a 12 m/s shell at 2
-    /// µs, rear 0.5 and front 0.9). Past the maximum the tension
-    /// drains the thin poles into the equator: a round shell below the
-    /// frozen wall's threshold (10.5 m/s at q = 1/2, 11.03 m/s frozen)
-    /// breaks there on its way back, once its pole is thinner than at the
-    /// maximum and than the frozen q, and the frozen wall never does; its
-    /// ring starts at the drawn equator.
+    /// µs, rear 0.5 and front 0.9). So until the maximum a round shell's
+    /// thin pole (q = 1/2) lies between q and the mean, and its break-up
+    /// threshold between the frozen 11.03 m/s and the uniform 16.82 m/s;
+    /// on the way back its pole thins below q. Its ring starts at the
+    /// drawn equator.
     #[test]
-    fn uneven_walls_lag_at_first_and_drain_after_the_maximum() {
+    fn uneven_walls_lag_and_thicken_on_the_way_out_and_thin_on_the_way_back() {
         let r0 = 24.5e-6;
         let (v0, t) = (17.0, 0.3e-6);
         let walls = HalfWalls {
@@ -1793,17 +1827,16 @@ mod tests {
         let w = m.params.omega();
         let r = m.transverse.radius(t);
         for (half, q) in [(Half::Rear, 0.4), (Half::Front, 0.9)] {
-            let (mass, lag) = m.pole_wall_state(t, half).expect("an uneven wall");
-            let expect = -w * w * (1.0 - q) * (r0 * t * t / 2.0 + v0 * t.powi(3) / 6.0) / r;
+            let (ratio, lag) = m.pole_wall_state(t, half).expect("an uneven wall");
+            let expect = -w * w * (1.0 / q - 1.0) * (r0 * t * t / 2.0 + v0 * t.powi(3) / 6.0) / r;
             assert!(
                 (lag / expect - 1.0).abs() < 0.02,
                 "{half:?}: lag {lag} against {expect}"
             );
-            assert!((mass - q).abs() < 1e-4 * q, "{half:?}: mass {mass}");
-            let ratio = m.thinnest_wall_ratio(t, half);
+            let start = m.thinnest_wall_ratio(0.0, half);
             assert!(
-                (ratio - mass / (1.0 + lag).powi(2)).abs() < 1e-12,
-                "{ratio}"
+                (start - q).abs() < 0.02 && ratio > start,
+                "{half:?}: {start} {ratio}"
             );
         }
         // The drawn shell lags at the thin rear pole by the same δ and
@@ -1834,36 +1867,45 @@ mod tests {
             "{rear} {rear0}"
         );
         assert!(lag < -0.03 && across > across0, "{lag} {across} {across0}");
-        let round = |p: LateTimeParams| LateTimeModel::new(p.with_thinnest_wall(0.5));
-        let slow = LateTimeParams::tin(r0, 10.5, 10.5);
-        let (evolving, frozen) = (round(slow.clone()), round(slow.with_frozen_walls()));
-        assert!(frozen.breakup_time().is_none());
-        let t_max = evolving.transverse.time_of_max();
-        let tb = evolving.breakup_time().expect("the drained poles break");
-        assert!(tb > t_max && tb < evolving.collapse_time(), "{tb} s");
-        assert!(evolving.thinnest_wall_ratio(0.5 * t_max, Half::Rear) > 0.5);
-        let q_tb = evolving.thinnest_wall_ratio(tb, Half::Rear);
+        // A round shell at q = 1/2, above the frozen threshold (11.03 m/s)
+        // and below the uniform one (16.82 m/s).
+        let round = |v: f64| {
+            LateTimeModel::new(
+                LateTimeParams::tin(r0, v, v)
+                    .with_thinnest_wall(0.5)
+                    .with_ring(0.3),
+            )
+        };
+        let slow = round(11.05);
+        let t_max = slow.transverse_time_of_max();
+        for k in 1..=20 {
+            let q = slow.thinnest_wall_ratio(k as f64 / 20.0 * t_max, Half::Rear);
+            assert!(q > 0.5 && q < 1.0, "{q} at {k}/20 of t_max");
+        }
+        let late = slow.thinnest_wall_ratio(0.95 * slow.collapse_time(), Half::Rear);
+        assert!(late < 0.5, "{late} on the way back");
         assert!(
-            q_tb < 0.5 && q_tb < evolving.thinnest_wall_ratio(t_max, Half::Rear),
-            "q {q_tb} at the break-up"
+            slow.breakup_time().is_none(),
+            "the lagging pole holds at 11.05 m/s"
         );
+        let fast = round(16.8);
+        let tb = fast
+            .breakup_time()
+            .expect("still thinner than a uniform wall");
         // Its ring starts at the drawn (widened) equator, with its rate.
-        let ringed = round(LateTimeParams::tin(r0, 10.5, 10.5).with_ring(0.3));
-        let ring = ringed.ring().expect("a ring at the break-up");
-        let LateTimeBody::Shell { transverse_m, .. } = ringed.body_at(tb - 1e-9) else {
+        let ring = fast.ring().expect("a ring at the break-up");
+        let LateTimeBody::Shell { transverse_m, .. } = fast.body_at(tb - 1e-9) else {
             panic!("a shell just before the break-up")
         };
-        let (_, [_, _, ub]) = ringed.wall_mode_offsets(tb);
-        assert!(ringed.breakup_time() == Some(tb) && ub > 0.0);
+        let (_, [_, _, ub]) = fast.wall_mode_offsets(tb);
         assert!(
             (ring.radius_m - transverse_m).abs() < 1e-3 * r0,
             "{} {transverse_m}",
             ring.radius_m
         );
-        assert!(ring.speed_m_s > ringed.transverse.velocity(tb));
+        assert!(ub > 0.0 && ring.speed_m_s > fast.transverse.velocity(tb));
         eprintln!(
-            "10.5 m/s, q = 1/2: breaks at {tb} s (max at {t_max} s), pole {:?}",
-            evolving.pole_wall_state(tb, Half::Rear)
+            "q = 1/2: 11.05 m/s holds (q {late} at 0.95 of the collapse), 16.8 m/s breaks at {tb} s"
         );
     }
 

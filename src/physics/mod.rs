@@ -18,6 +18,7 @@ pub mod lattice;
 pub mod lobe_jets;
 pub mod lobe_modes;
 pub mod materials;
+pub mod membrane;
 pub mod neighbors;
 pub mod particles;
 pub mod rates;

@@ -51,7 +51,8 @@ impl HalfWalls {
     };
 
     /// The wall's axially symmetric ℓ = 1 and ℓ = 2 mass modes through
-    /// the poles, [D₁, D₂]: the mass per solid angle over its mean,
+    /// the poles, [D₁, D₂], the wall the late-time membrane starts from
+    /// ([`super::membrane`]): the mass per solid angle over its mean,
     /// μ/μ̄ = 1 − D₁P₁(cos θ) − D₂P₂(cos θ) (θ from the rear pole, the
     /// convention of [`super::shell_lobes`]), is `rear` at the rear pole,
     /// `front` at the front pole and 1 on average:
