@@ -526,12 +526,12 @@ impl LateTimeModel {
     }
 
     /// The equatorial ring, formed at the break-up from the shell's
-    /// thick band at the shell's equator, moved by the wall's modes (none
+    /// thick band at the shell's equator, moved by the uneven wall's membrane (none
     /// without break-up or without a band).
     fn form_ring(&self) -> Option<EquatorialRing> {
         let p = &self.params;
         let tb = self.breakup_time()?;
-        let ([_, _, db], [_, _, ub]) = self.wall_mode_offsets(tb);
+        let ([_, _, db], [_, _, ub]) = self.membrane_offsets(tb);
         (p.ring_mass_fraction > 0.0).then(|| EquatorialRing {
             centre_m: p.centre_velocity_m_s * tb,
             centre_velocity_m_s: p.centre_velocity_m_s,
@@ -684,11 +684,11 @@ impl LateTimeModel {
 
     /// The body's radius across the laser axis and its rate at t
     /// ([`Self::body_radius`]): the transverse oscillator's exact b̄ and
-    /// its rate, with the equator's offset by the wall's modes (m, m/s).
+    /// its rate, with the equator's offset by the uneven wall's membrane (m, m/s).
     fn body_radius_across(&self, t: f64) -> (f64, f64) {
         self.body_radius(
             |t| {
-                let ([_, _, db], [_, _, ub]) = self.wall_mode_offsets(t);
+                let ([_, _, db], [_, _, ub]) = self.membrane_offsets(t);
                 (
                     self.transverse.radius(t) + db,
                     self.transverse.velocity(t) + ub,
@@ -740,10 +740,10 @@ impl LateTimeModel {
     }
 
     /// The semi-axes (front, rear, transverse) at t (m), each moved by
-    /// the uneven wall's modes ([`Self::wall_mode_offsets`]); a rear half
+    /// the uneven wall's membrane ([`Self::membrane_offsets`]); a rear half
     /// without its own shell keeps R0 (≥ the oscillator's value there).
     fn axes(&self, t: f64) -> (f64, f64, f64) {
-        let ([df, dr, db], _) = self.wall_mode_offsets(t);
+        let ([df, dr, db], _) = self.membrane_offsets(t);
         let rear = if self.rear.v0_m_s > 0.0 {
             self.rear.radius(t) + dr
         } else {
@@ -760,7 +760,7 @@ impl LateTimeModel {
     /// the front pole, the rear pole and the equator from the uniform
     /// shell R(t) at t (m), and their rates (m/s); zero for a uniform or
     /// frozen wall.
-    fn wall_mode_offsets(&self, t: f64) -> ([f64; 3], [f64; 3]) {
+    fn membrane_offsets(&self, t: f64) -> ([f64; 3], [f64; 3]) {
         let Some(m) = &self.membrane else {
             return ([0.0; 3], [0.0; 3]);
         };
@@ -980,7 +980,7 @@ impl LateTimeModel {
         let radius = (volume / n as f64 / (4.0 / 3.0 * std::f64::consts::PI)).cbrt();
         let (f, r, b) = self.axes(t);
         let kappa = self.rear_shape(t);
-        let (_, [uf, ur, ub]) = self.wall_mode_offsets(t);
+        let (_, [uf, ur, ub]) = self.membrane_offsets(t);
         let (vf, vr, vb) = (
             self.front.velocity(t) + uf,
             if self.rear.v0_m_s > 0.0 {
@@ -1897,7 +1897,7 @@ mod tests {
         let LateTimeBody::Shell { transverse_m, .. } = fast.body_at(tb - 1e-9) else {
             panic!("a shell just before the break-up")
         };
-        let (_, [_, _, ub]) = fast.wall_mode_offsets(tb);
+        let (_, [_, _, ub]) = fast.membrane_offsets(tb);
         assert!(
             (ring.radius_m - transverse_m).abs() < 1e-3 * r0,
             "{} {transverse_m}",

@@ -207,8 +207,9 @@ impl Nodes {
         nodes
     }
 
-    /// Surface area Σ π (r_j + r_{j+1}) L_j (m²) of the first `segments`
-    /// from node `from` in direction `dir` (±1), or of all with `None`.
+    /// Surface area Σ π (r_j + r_{j+1}) L_j (m²): of all segments with
+    /// `None`, else of the `k` segments next to the rear pole (`false`)
+    /// or the front pole (`true`).
     fn area(&self, span: Option<(usize, bool)>) -> f64 {
         let n = self.x.len() - 1;
         let seg = |j: usize| {
