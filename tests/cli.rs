@@ -604,6 +604,11 @@ fn late_time_renders_the_jets_of_given_shells() {
             "--rear-thinnest-wall-ratio",
         ),
         ("--diameter-m", "0", "[1e-6, 1e-3] m"),
+        (
+            "--hole-gate-m",
+            "2e-5",
+            "--hole-gate-m must be in [7.5e-8, 1e-5] m",
+        ),
     ] {
         let o = bin()
             .args(["late-time", "--front-transverse-m-s", "18", opt, value])
@@ -625,6 +630,8 @@ fn late_time_renders_the_jets_of_given_shells() {
 /// breaks alone, and with both halves' the whole shell breaks. With the
 /// walls evolving (the default) the thin rear pole lags and its wall
 /// thickens past the gate: nothing breaks, and late_time.json says which.
+/// A hole gate of 2.5 µm (`--hole-gate-m`, threshold 9.46 m/s) breaks the
+/// uniform shell, both halves at once before it collapses.
 #[test]
 fn late_time_breaks_each_half_at_its_thinnest_wall() {
     let dir = tmp("late_time_thin_wall");
@@ -639,7 +646,18 @@ fn late_time_breaks_each_half_at_its_thinnest_wall() {
     };
     let uniform = run(&[], "uniform");
     assert_eq!(uniform["thinnest_walls"]["rear"], 1.0);
+    assert_eq!(uniform["hole_gate_m"], 1e-6);
     assert!(uniform["breakup_time_s"].is_null() && uniform["half_breakup"].is_null());
+    let gated = run(&["--hole-gate-m", "2.5e-6"], "gated");
+    assert_eq!(gated["hole_gate_m"], 2.5e-6);
+    let tb = gated["breakup_time_s"]
+        .as_f64()
+        .expect("breaks under a 2.5 µm gate");
+    assert!(gated["half_breakup"].is_null());
+    assert!(
+        tb > 1e-6 && tb < gated["collapse_time_s"].as_f64().unwrap(),
+        "{tb}"
+    );
     let rear = run(
         &["--rear-thinnest-wall-ratio", "0.5", "--frozen-walls"],
         "rear",

@@ -246,6 +246,11 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 /// µs (0.35; a uniform wall, never); with the walls evolving (README
 /// "Uneven walls evolve") its lagging pole's thinnest wall is thicker.
 /// The 1.1e13 shell collapses whole (README "Jets on the ring").
+///
+/// The hole gate (README "The hole gate"): with the default 1 µm the
+/// evolving 1.5e13 shell breaks nowhere and leaves no ring, the seed's
+/// disagreement; a 2.5 µm gate gives the seed's three rear views in its
+/// order, no ring at 1.1e13 and a ring at 1.5e13 and 1.8e13.
 #[test]
 fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone_at_1_1e13() {
     let fine = |i: f64| fine_shot(i, StrengthScale::Experimental);
@@ -311,7 +316,17 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         h_evolving > 1.1 * h_frozen,
         "1.5e13: {h_evolving} {h_frozen} m"
     );
+    let gated = |m: &LateTimeModel| LateTimeModel::new(m.params.clone().with_hole_gate(2.5e-6));
+    assert!(evolving.breakup_time().is_none() && evolving.ring().is_none());
+    assert!(
+        gated(&evolving).ring().is_some(),
+        "1.5e13, 2.5 µm gate: a ring"
+    );
     let ringed = late_time_model(&fine(1.8e13));
+    assert!(
+        gated(&ringed).ring().is_some(),
+        "1.8e13, 2.5 µm gate: a ring"
+    );
     let (_, half) = ringed.half_breakup().expect("1.8e13: a half breaks first");
     assert_eq!(half, Half::Rear, "1.8e13");
     assert!(
@@ -339,5 +354,10 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
     assert!(
         m.half_breakup().is_none() && m.breakup_time().is_none() && m.ring().is_none(),
         "1.1e13: no break-up, no ring"
+    );
+    let m = gated(&m);
+    assert!(
+        m.breakup_time().is_none() && m.ring().is_none(),
+        "1.1e13, 2.5 µm gate: no ring"
     );
 }

@@ -40,6 +40,10 @@ pub struct LateTimeArgs {
     /// fidelity comparison.
     #[arg(long)]
     pub frozen_walls: bool,
+    /// The hole gate (m, 75e-9 to 1e-5): holes open in a wall thinner
+    /// than this once they outrun the expansion (README "The hole gate").
+    #[arg(long, default_value_t = droplet_rig::physics::late_time::DEFAULT_HOLE_GATE_M)]
+    pub hole_gate_m: f64,
     /// Contrast (v_E − v_perp)/(v_E + v_perp) of the front rim's speed
     /// along and across the E field ([−1, 1]; 0 unless linearly polarised).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -98,6 +102,17 @@ impl LateTimeArgs {
             e_field_angle_rad: self.e_field_angle_deg.to_radians(),
             ..Default::default()
         };
+        use droplet_rig::physics::late_time::{LateTimeParams, MAX_HOLE_GATE_M};
+        let (lo, hi) = (
+            LateTimeParams::tin(0.5 * self.diameter_m, 0.0, 0.0).rupture_thickness_m,
+            MAX_HOLE_GATE_M,
+        );
+        if !(self.hole_gate_m >= lo && self.hole_gate_m <= hi) {
+            bail!(
+                "--hole-gate-m must be in [{lo:e}, {hi:e}] m (got {})",
+                self.hole_gate_m
+            );
+        }
         // The remaining fields are in m/s or unitless: name the option.
         check_shells(&sv).map_err(|e| {
             let field = e.split(' ').next().unwrap_or_default().replace('_', "-");
@@ -111,9 +126,12 @@ impl LateTimeArgs {
 pub fn run(a: LateTimeArgs) -> Result<()> {
     let sv = a.shells()?;
     let mut model = late_time_from_shells(&sv, a.diameter_m);
-    if a.frozen_walls {
-        model =
-            droplet_rig::physics::late_time::LateTimeModel::new(model.params.with_frozen_walls());
+    if a.frozen_walls || a.hole_gate_m != model.params.hole_gate_m {
+        let mut params = model.params.with_hole_gate(a.hole_gate_m);
+        if a.frozen_walls {
+            params = params.with_frozen_walls();
+        }
+        model = droplet_rig::physics::late_time::LateTimeModel::new(params);
     }
     std::fs::create_dir_all(&a.out)?;
     let json = super::shot::write_model_shadowgraphs(

@@ -204,6 +204,7 @@ pub(crate) fn write_model_shadowgraphs(
             "ring_mass_fraction": model.params.ring_mass_fraction,
             "thinnest_walls": model.params.thinnest_walls,
             "walls_evolve": model.params.walls_evolve,
+            "hole_gate_m": model.params.hole_gate_m,
             "half_breakup": model.half_breakup().map(|(t, half)| serde_json::json!({
                 "time_s": t,
                 "half": half,

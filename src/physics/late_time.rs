@@ -19,7 +19,8 @@
 //!   at the poles), h_min = q·h with its q from the SPH cavity
 //!   ([`super::shell_wall`]; 1 for a uniform wall): once the Taylor–Culick
 //!   speed v_TC = √(2σ/(ρh_min)) there exceeds the expansion speed while
-//!   h_min < 1 µm, or h_min falls below
+//!   h_min is under the hole gate ([`LateTimeParams::hole_gate_m`], 1 µm
+//!   by default, a choice), or h_min falls below
 //!   [`LateTimeParams::rupture_thickness_m`]. A half that breaks first
 //!   (seed §3 at 4e13 W/cm²: "the rear shell fragments faster than the
 //!   front shell") leaves its fragments (its half of the samples below)
@@ -140,6 +141,13 @@ use super::shell_lobes::ShellMode;
 use super::shell_wall::HalfWalls;
 use glam::DVec3;
 
+/// The default hole gate ([`LateTimeParams::hole_gate_m`], m).
+pub const DEFAULT_HOLE_GATE_M: f64 = 1e-6;
+
+/// The thickest hole gate taken (m): the mean wall of a 49 µm droplet
+/// that has not expanded is R0/3 = 8.2 µm.
+pub const MAX_HOLE_GATE_M: f64 = 1e-5;
+
 /// Parameters of the late-time model (SI).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct LateTimeParams {
@@ -157,6 +165,13 @@ pub struct LateTimeParams {
     pub rear_shell_min_m_s: f64,
     /// Sheets thinner than this rupture (m), §7: 50–100 nm.
     pub rupture_thickness_m: f64,
+    /// The hole gate (m): holes open in a wall thinner than this once their
+    /// Taylor–Culick speed exceeds the expansion speed (module doc,
+    /// "Break-up"). A choice, 1 µm by default: PHYSICS.md §7 gives only
+    /// "v_TC comparable to the expansion speed", which every shell meets
+    /// at its maximum; the gate keeps a thick slow shell whole. It sets
+    /// the break-up threshold (README "The hole gate").
+    pub hole_gate_m: f64,
     /// Centre-of-mass velocity along x (recoil of the ablation, m/s).
     pub centre_velocity_m_s: f64,
     /// Half-angle θ_s of the spalled rear cap (rad, from the rear pole);
@@ -198,6 +213,7 @@ impl LateTimeParams {
             rear_velocity_m_s,
             rear_shell_min_m_s: 5.0,
             rupture_thickness_m: 75e-9,
+            hole_gate_m: DEFAULT_HOLE_GATE_M,
             centre_velocity_m_s: 0.0,
             rear_cap_half_angle_rad: None,
             ring_mass_fraction: 0.0,
@@ -293,6 +309,22 @@ impl LateTimeParams {
     pub fn with_frozen_walls(self) -> Self {
         LateTimeParams {
             walls_evolve: false,
+            ..self
+        }
+    }
+
+    /// The same with the hole gate `thickness_m` ([`Self::hole_gate_m`];
+    /// clamped to [[`Self::rupture_thickness_m`], [`MAX_HOLE_GATE_M`]];
+    /// not finite: [`DEFAULT_HOLE_GATE_M`]).
+    pub fn with_hole_gate(self, thickness_m: f64) -> Self {
+        LateTimeParams {
+            hole_gate_m: if thickness_m.is_finite() {
+                thickness_m
+                    .max(self.rupture_thickness_m)
+                    .min(MAX_HOLE_GATE_M)
+            } else {
+                DEFAULT_HOLE_GATE_M
+            },
             ..self
         }
     }
@@ -903,7 +935,9 @@ impl LateTimeModel {
         while t < end {
             let v_exp = self.transverse.velocity(t).max(0.0);
             let h = self.thinnest_wall(t, half);
-            if h < self.params.rupture_thickness_m || (self.taylor_culick(h) > v_exp && h < 1e-6) {
+            if h < self.params.rupture_thickness_m
+                || (self.taylor_culick(h) > v_exp && h < self.params.hole_gate_m)
+            {
                 return Some(t);
             }
             t += 1e-9;
@@ -1802,6 +1836,44 @@ mod tests {
                 .rear,
             2.0
         );
+    }
+
+    /// The hole gate h_g sets the round shell's threshold: its thinnest
+    /// wall qR0³/(3R_max²) falls under h_g if and only if v0 >
+    /// ω√(qR0³/(3h_g) − R0²): 32.17 m/s at 0.3 µm, 16.82 m/s at the default
+    /// 1 µm, 9.46 m/s at 2.5 µm for a uniform wall. The model breaks 0.02
+    /// m/s above each and not 0.02 m/s below; out-of-range gates are
+    /// clamped.
+    #[test]
+    fn the_hole_gate_sets_the_break_up_threshold() {
+        let r0 = 24.5e-6;
+        let w = LateTimeParams::tin(r0, 1.0, 1.0).omega();
+        let v_crit = |h: f64| w * (r0.powi(3) / (3.0 * h) - r0 * r0).sqrt();
+        let round =
+            |v: f64, h: f64| LateTimeModel::new(LateTimeParams::tin(r0, v, v).with_hole_gate(h));
+        for (h, want) in [(0.3e-6, 32.17), (1e-6, 16.82), (2.5e-6, 9.46)] {
+            let v = v_crit(h);
+            assert!((v - want).abs() < 0.01, "gate {h}: {v}");
+            assert!(round(v - 0.02, h).breakup_time().is_none(), "gate {h}");
+            let tb = round(v + 0.02, h).breakup_time().expect("breaks");
+            // Near its maximum, where the expansion has almost stopped.
+            let o = round(v + 0.02, h);
+            assert!(
+                tb < o.collapse_time() && o.transverse.velocity(tb) < 0.1 * v,
+                "gate {h}: {tb}"
+            );
+        }
+        assert_eq!(
+            LateTimeParams::tin(r0, 1.0, 1.0).hole_gate_m,
+            DEFAULT_HOLE_GATE_M
+        );
+        let p = LateTimeParams::tin(r0, 1.0, 1.0);
+        assert_eq!(
+            p.clone().with_hole_gate(1e-9).hole_gate_m,
+            p.rupture_thickness_m
+        );
+        assert_eq!(p.clone().with_hole_gate(1.0).hole_gate_m, MAX_HOLE_GATE_M);
+        assert_eq!(p.with_hole_gate(f64::NAN).hole_gate_m, DEFAULT_HOLE_GATE_M);
     }
 
     /// Uneven walls evolve (module doc) on the nonlinear membrane
