@@ -425,13 +425,34 @@ fn shot_refuses_bad_camera_and_viewer_options() {
         .unwrap();
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("delay_s"));
+    let o = bin()
+        .args(["contact-sheet", "--hole-gate-m", "0", "--out"])
+        .arg(dir.join("sheet.png"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("--hole-gate-m must be in"),
+        "{err}"
+    );
+    assert!(!dir.join("sheet.png").exists());
 }
 
-/// A rear-view contact sheet of one linearly polarised shot: one frame of
-/// the requested size (plus the label margins), and the elliptical
-/// section's silhouette, whole inside the frame, is narrower along E (+y,
-/// the rear view's columns) than across it: the front rim expands slower
-/// in E's plane (README "Polarisation").
+/// `contact-sheet` of 64-px frames with `args` into `out`; it must
+/// succeed; its stderr (each row's velocities and late-time events).
+fn contact_sheet_stderr(args: &[&str], out: &std::path::Path) -> String {
+    let o = bin()
+        .arg("contact-sheet")
+        .args(args)
+        .args(["--frame-px", "64", "--out"])
+        .arg(out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert!(o.status.success(), "{err}");
+    err
+}
+
 /// `contact-sheet --strength-scale experimental` runs its shots with the
 /// 49 µm droplet's strength: the 7.3e13 W/cm² row's front moves faster
 /// than with the default (106 against 79 m/s at preview fidelity).
@@ -439,24 +460,17 @@ fn shot_refuses_bad_camera_and_viewer_options() {
 fn contact_sheet_takes_the_strength_scale() {
     let dir = tmp("contact_strength");
     let front = |scale: &str| {
-        let o = bin()
-            .args([
-                "contact-sheet",
+        let err = contact_sheet_stderr(
+            &[
                 "--intensities-w-cm2",
                 "7.3e13",
                 "--delays-s",
                 "1e-7",
-                "--frame-px",
-                "64",
                 "--strength-scale",
                 scale,
-                "--out",
-            ])
-            .arg(dir.join(format!("{scale}.png")))
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&o.stderr).to_string();
-        assert!(o.status.success(), "{err}");
+            ],
+            &dir.join(format!("{scale}.png")),
+        );
         let v = err
             .split("front ")
             .nth(1)
@@ -468,6 +482,43 @@ fn contact_sheet_takes_the_strength_scale() {
     assert!(exp > 1.2 * sim, "front {exp} against {sim} m/s");
 }
 
+/// `contact-sheet --hole-gate-m` reaches each row's late-time model: the
+/// 2e13 W/cm² preview shot with the 49 µm droplet's strength (front 13
+/// m/s) ends as a drop under the default 1 µm gate and breaks up under a
+/// 2.5 µm one (the round shell's threshold 9.46 m/s; README "The hole
+/// gate"), as the row's stderr line says.
+#[test]
+fn contact_sheet_takes_the_hole_gate() {
+    let dir = tmp("contact_gate");
+    let events = |gate: &str| {
+        let err = contact_sheet_stderr(
+            &[
+                "--intensities-w-cm2",
+                "2e13",
+                "--strength-scale",
+                "experimental",
+                "--delays-s",
+                "1e-6",
+                "--hole-gate-m",
+                gate,
+            ],
+            &dir.join(format!("{gate}.png")),
+        );
+        err.lines()
+            .find_map(|l| l.split("late time: ").nth(1).map(str::to_string))
+            .unwrap_or_else(|| panic!("no late-time line in {err}"))
+    };
+    let default = events("1e-6");
+    assert!(default.starts_with("ends as a drop"), "{default}");
+    let gated = events("2.5e-6");
+    assert!(gated.contains("breaks up at"), "{gated}");
+}
+
+/// A rear-view contact sheet of one linearly polarised shot: one frame of
+/// the requested size (plus the label margins), and the elliptical
+/// section's silhouette, whole inside the frame, is narrower along E (+y,
+/// the rear view's columns) than across it: the front rim expands slower
+/// in E's plane (README "Polarisation").
 #[test]
 fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
     let dir = tmp("contact_rear");

@@ -4,6 +4,7 @@
 //! late-time model); each column one delay.
 
 use anyhow::{Context, Result};
+use droplet_rig::physics::late_time::LateTimeModel;
 use droplet_rig::render::{ShadowgraphCamera, render};
 use droplet_rig::rig::camera::View;
 use droplet_rig::shot::{Fidelity, LaserInput, Polarization, ShotSpec, StrengthScale, run_shot};
@@ -45,6 +46,10 @@ pub struct ContactSheetArgs {
     /// Strain rates of the tensile strength (as `shot --strength-scale`).
     #[arg(long, value_enum, default_value = "simulated")]
     pub strength_scale: StrengthScale,
+    /// The late-time model's hole gate (m, as `late-time --hole-gate-m`;
+    /// README "The hole gate").
+    #[arg(long, default_value_t = droplet_rig::physics::late_time::DEFAULT_HOLE_GATE_M)]
+    pub hole_gate_m: f64,
     /// Output PNG.
     #[arg(long, default_value = "recordings/contact_sheet.png")]
     pub out: std::path::PathBuf,
@@ -65,6 +70,7 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
             View::Rear => ShadowgraphCamera::rear(d),
         }
     };
+    super::late_time::check_hole_gate(a.hole_gate_m)?;
     for &d in &a.delays_s {
         cam(d)
             .validate()
@@ -96,6 +102,12 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
             r.front_transverse_m_s, r.rear_longitudinal_m_s
         );
         let model = droplet_rig::ros::convert::late_time_model(&r);
+        let model = if a.hole_gate_m == model.params.hole_gate_m {
+            model
+        } else {
+            LateTimeModel::new(model.params.with_hole_gate(a.hole_gate_m))
+        };
+        eprintln!("{i:.2e} W/cm^2: late time: {}", late_time_events(&model));
         for (col, &d) in a.delays_s.iter().enumerate() {
             let f = render(&cam(d), &model)?;
             let (x0, y0) = (
@@ -115,6 +127,23 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
     write_rgb(&buf, w, h, &a.out)?;
     println!("{}", a.out.display());
     Ok(())
+}
+
+/// What the late-time model of a row does, in words: the first half's
+/// break-up, the whole shell's, or its collapse (µs).
+fn late_time_events(m: &LateTimeModel) -> String {
+    let mut words = Vec::new();
+    if let Some((t, half)) = m.half_breakup() {
+        words.push(format!("{half:?} half breaks at {:.2} us", t * 1e6));
+    }
+    match m.breakup_time() {
+        Some(t) => words.push(format!("breaks up at {:.2} us", t * 1e6)),
+        None => words.push(format!(
+            "ends as a drop at {:.2} us",
+            m.collapse_time() * 1e6
+        )),
+    }
+    words.join(", ")
 }
 
 /// Row and column labels drawn over the grid.

@@ -102,17 +102,7 @@ impl LateTimeArgs {
             e_field_angle_rad: self.e_field_angle_deg.to_radians(),
             ..Default::default()
         };
-        use droplet_rig::physics::late_time::{LateTimeParams, MAX_HOLE_GATE_M};
-        let (lo, hi) = (
-            LateTimeParams::tin(0.5 * self.diameter_m, 0.0, 0.0).rupture_thickness_m,
-            MAX_HOLE_GATE_M,
-        );
-        if !(self.hole_gate_m >= lo && self.hole_gate_m <= hi) {
-            bail!(
-                "--hole-gate-m must be in [{lo:e}, {hi:e}] m (got {})",
-                self.hole_gate_m
-            );
-        }
+        check_hole_gate(self.hole_gate_m)?;
         // The remaining fields are in m/s or unitless: name the option.
         check_shells(&sv).map_err(|e| {
             let field = e.split(' ').next().unwrap_or_default().replace('_', "-");
@@ -120,6 +110,19 @@ impl LateTimeArgs {
         })?;
         Ok(sv)
     }
+}
+
+/// Refuse a `--hole-gate-m` outside [the rupture thickness,
+/// [`MAX_HOLE_GATE_M`]], naming the option and the range.
+///
+/// [`MAX_HOLE_GATE_M`]: droplet_rig::physics::late_time::MAX_HOLE_GATE_M
+pub(crate) fn check_hole_gate(gate_m: f64) -> Result<()> {
+    use droplet_rig::physics::late_time::{LateTimeParams, MAX_HOLE_GATE_M};
+    let lo = LateTimeParams::tin(24.5e-6, 0.0, 0.0).rupture_thickness_m;
+    if !(gate_m >= lo && gate_m <= MAX_HOLE_GATE_M) {
+        bail!("--hole-gate-m must be in [{lo:e}, {MAX_HOLE_GATE_M:e}] m (got {gate_m})");
+    }
+    Ok(())
 }
 
 /// Render the model at each delay, write late_time.json and print it.
