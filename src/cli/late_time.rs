@@ -117,9 +117,8 @@ impl LateTimeArgs {
 ///
 /// [`MAX_HOLE_GATE_M`]: droplet_rig::physics::late_time::MAX_HOLE_GATE_M
 pub(crate) fn check_hole_gate(gate_m: f64) -> Result<()> {
-    use droplet_rig::physics::late_time::{LateTimeParams, MAX_HOLE_GATE_M};
-    let lo = LateTimeParams::tin(24.5e-6, 0.0, 0.0).rupture_thickness_m;
-    if !(gate_m >= lo && gate_m <= MAX_HOLE_GATE_M) {
+    use droplet_rig::physics::late_time::{DEFAULT_RUPTURE_THICKNESS_M as lo, MAX_HOLE_GATE_M};
+    if !(lo..=MAX_HOLE_GATE_M).contains(&gate_m) {
         bail!("--hole-gate-m must be in [{lo:e}, {MAX_HOLE_GATE_M:e}] m (got {gate_m})");
     }
     Ok(())

@@ -141,6 +141,10 @@ use super::shell_lobes::ShellMode;
 use super::shell_wall::HalfWalls;
 use glam::DVec3;
 
+/// The default rupture thickness ([`LateTimeParams::rupture_thickness_m`],
+/// m; PHYSICS.md §7: 50–100 nm).
+pub const DEFAULT_RUPTURE_THICKNESS_M: f64 = 75e-9;
+
 /// The default hole gate ([`LateTimeParams::hole_gate_m`], m).
 pub const DEFAULT_HOLE_GATE_M: f64 = 1e-6;
 
@@ -212,7 +216,7 @@ impl LateTimeParams {
             front_velocity_m_s,
             rear_velocity_m_s,
             rear_shell_min_m_s: 5.0,
-            rupture_thickness_m: 75e-9,
+            rupture_thickness_m: DEFAULT_RUPTURE_THICKNESS_M,
             hole_gate_m: DEFAULT_HOLE_GATE_M,
             centre_velocity_m_s: 0.0,
             rear_cap_half_angle_rad: None,
