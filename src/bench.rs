@@ -5,17 +5,17 @@
 //! the Riemann solver and limiter do real work. Timings use a caller-given
 //! clock so this module stays free of process state.
 
-use crate::physics::eos::EquationOfState;
-use crate::physics::eos::{Material, MieGruneisen};
-use crate::physics::kernel::{Dimension, Kernel, KernelKind};
-use crate::physics::lattice::{Shape, fill};
-use crate::physics::neighbors::{ListKind, build_neighbour_list};
-use crate::physics::particles::Particles;
-use crate::physics::rates::{
+use crate::materials::eos::EquationOfState;
+use crate::materials::eos::{Material, MieGruneisen};
+use crate::sph::kernel::{Dimension, Kernel, KernelKind};
+use crate::sph::lattice::{Shape, fill};
+use crate::sph::neighbors::{ListKind, build_neighbour_list};
+use crate::sph::particles::Particles;
+use crate::sph::rates::{
     GradientCorrection, PairFields, PairLoop, PairParticle, Reconstruction, gradients,
 };
-use crate::physics::riemann::Impedance;
-use crate::physics::{Simulation, SolverConfig};
+use crate::sph::riemann::Impedance;
+use crate::sph::{Numerics, Simulation, SolverConfig};
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
@@ -172,8 +172,11 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
         })
     };
     let step_first_order_s = time_steps(SolverConfig {
-        reconstruction: Reconstruction::FirstOrder,
-        gradient_correction: GradientCorrection::None,
+        numerics: Numerics {
+            reconstruction: Reconstruction::FirstOrder,
+            gradient_correction: GradientCorrection::None,
+            ..config.numerics.clone()
+        },
         ..config.clone()
     });
     let step_s = time_steps(config);
@@ -216,7 +219,7 @@ pub struct RecordingBench {
 
 /// Record `n` messages made by `make(k)` on `topic` into `path` and time
 /// it (serialisation, chunking, zstd, indexes).
-pub fn measure_recording<M: crate::ros::msgs::RosType + serde::Serialize>(
+pub fn measure_recording<M: crate::interface::msgs::RosType + serde::Serialize>(
     what: &str,
     path: &std::path::Path,
     topic: &str,

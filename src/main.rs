@@ -29,8 +29,8 @@ struct RigFlags {
     #[arg(long, value_parser = ["enhanced", "cyclone"])]
     service_mapping: Option<String>,
     /// Shot resolution (default: the file's, else preview).
-    #[arg(long, value_enum)]
-    fidelity: Option<droplet_rig::shot::Fidelity>,
+    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::Fidelity>())]
+    fidelity: Option<droplet_rig::droplet::shot::Fidelity>,
     /// Each shot runs to t* = c0 t / R (default: the file's, else 3).
     #[arg(long)]
     end_t_star: Option<f64>,
@@ -61,7 +61,7 @@ enum Command {
     /// Run a solver scene described in YAML and write summary.json and
     /// particle CSVs (x,y,z,vx,vy,vz,rho,p,e,m; SI units) into --out.
     Sim {
-        /// Scene file (see README, "Scene files").
+        /// Scene file (see docs/scene_schema.md).
         scene: PathBuf,
         /// Output directory (created if missing).
         #[arg(long, default_value = "recordings/sim")]
@@ -150,8 +150,8 @@ enum Command {
     /// fig9.csv and PNG plots into --out.
     Validate {
         /// Resolution of every run.
-        #[arg(long, value_enum, default_value = "standard")]
-        fidelity: droplet_rig::shot::Fidelity,
+        #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::Fidelity>(), default_value = "standard")]
+        fidelity: droplet_rig::droplet::shot::Fidelity,
         /// Fig. 9 intensities (W/cm^2).
         #[arg(
             long,
@@ -165,8 +165,8 @@ enum Command {
         replicas: u32,
         /// At which droplet's strain rates the Fig. 9 shots read the
         /// tensile strength (`shot --strength-scale`).
-        #[arg(long, value_enum, default_value = "simulated")]
-        strength_scale: droplet_rig::shot::StrengthScale,
+        #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::StrengthScale>(), default_value = "simulated")]
+        strength_scale: droplet_rig::droplet::shot::StrengthScale,
         /// Output directory.
         #[arg(long, default_value = "recordings/validation")]
         out: PathBuf,
@@ -214,6 +214,7 @@ fn main() {
 }
 
 fn run() -> Result<()> {
+    cli::logging::init();
     let cli = Cli::parse();
     if let Some(n) = cli.threads {
         rayon::ThreadPoolBuilder::new()

@@ -1,6 +1,6 @@
 //! Writers for `sim` results: particle CSVs and `summary.json`.
 
-use crate::physics::{ConservedTotals, Simulation};
+use crate::sph::{ConservedTotals, Simulation};
 use anyhow::{Context, Result};
 use serde::Serialize;
 use std::io::Write;

@@ -1,7 +1,7 @@
 //! PNG plots of shot and validation results (plotters, bitmap backend, an
 //! embedded font so no system fonts are needed).
 
-use crate::physics::diagnostics::{AxialProfile, SliceMap};
+use crate::droplet::diagnostics::{AxialProfile, SliceMap};
 use crate::validate::VelocityPoint;
 use anyhow::{Result, anyhow};
 use plotters::coord::types::RangedCoordf64;
@@ -220,7 +220,7 @@ pub fn fig9(points: &[VelocityPoint], path: &Path) -> Result<()> {
 /// |z| < 1.5 particle radii at the end, coloured by the viewer's fixed
 /// pressure scale (`viz::colour`); the pressure through the axis; the
 /// axial pressure profiles; the shell velocities against t*.
-pub fn viewer_panel(r: &crate::shot::ShotResult, path: &Path) -> Result<()> {
+pub fn viewer_panel(r: &crate::droplet::shot::ShotResult, path: &Path) -> Result<()> {
     use crate::viz::colour::pressure_rgb;
     font()?;
     let root = BitMapBackend::new(path, (1400, 900)).into_drawing_area();
@@ -354,13 +354,13 @@ pub fn viewer_panel(r: &crate::shot::ShotResult, path: &Path) -> Result<()> {
         (
             "front transverse",
             BLUE,
-            (|h: &crate::physics::diagnostics::ShellVelocities| h.front_transverse_m_s)
+            (|h: &crate::droplet::diagnostics::ShellVelocities| h.front_transverse_m_s)
                 as fn(&_) -> f64,
         ),
         (
             "rear longitudinal",
             RED,
-            |h: &crate::physics::diagnostics::ShellVelocities| h.rear_longitudinal_m_s,
+            |h: &crate::droplet::diagnostics::ShellVelocities| h.rear_longitudinal_m_s,
         ),
     ] {
         c.draw_series(LineSeries::new(
@@ -383,7 +383,7 @@ pub fn viewer_panel(r: &crate::shot::ShotResult, path: &Path) -> Result<()> {
 /// depth at the end of a two-temperature run (like the seed's Fig. 7), down
 /// to `max_depth_m`.
 pub fn two_temp_profiles(
-    r: &crate::physics::two_temp::TwoTempResult,
+    r: &crate::laser::two_temp::TwoTempResult,
     max_depth_m: f64,
     path: &Path,
 ) -> Result<()> {

@@ -2,8 +2,10 @@
 //! (seed, "Simulation results", "Similarity", Fig. 9). Pure computation;
 //! the CLI prints and writes the results.
 
-use crate::physics::diagnostics::AxialProfile;
-use crate::shot::{Fidelity, LaserInput, ShotError, ShotResult, ShotSpec, StrengthScale, run_shot};
+use crate::droplet::diagnostics::AxialProfile;
+use crate::droplet::shot::{
+    Fidelity, LaserInput, ShotError, ShotResult, ShotSpec, StrengthScale, run_shot,
+};
 use serde::Serialize;
 
 /// One compared quantity.
@@ -124,7 +126,7 @@ fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> Sho
 /// velocities (the D = 4 µm rear surface and the Fig. 9 points) are the
 /// means over `replicas` replicas (≥ 1), with their standard deviations:
 /// the rear velocity's standard deviation between replicas is 18, 12 and
-/// 4.5 % of its mean at R/dx = 12, 20 and 32 (README "Validation").
+/// 4.5 % of its mean at R/dx = 12, 20 and 32 (docs/validation.md).
 /// `strength_scale` applies to the Fig. 9 points, the experiment's 49 µm
 /// droplets; the D = 2 and 4 µm cases are the seed's own simulations and
 /// keep the simulated droplet's strength.

@@ -382,7 +382,7 @@ fn shot_refuses_bad_camera_and_viewer_options() {
     for (args, want) in [
         (
             vec!["--camera-delays-s=-1e-9"],
-            "`delay_s` must be in [0e0, 1e-4] s",
+            "`delay_s`: must be in [0e0, 1e-4] s",
         ),
         (
             vec!["--camera-delays-s", "1e-6", "--camera-bit-depth", "12"],
@@ -485,7 +485,7 @@ fn contact_sheet_takes_the_strength_scale() {
 /// `contact-sheet --hole-gate-m` reaches each row's late-time model: the
 /// 2e13 W/cm² preview shot with the 49 µm droplet's strength (front 13
 /// m/s) ends as a drop under the default 1 µm gate and breaks up under a
-/// 2.5 µm one (the round shell's threshold 9.46 m/s; README "The hole
+/// 2.5 µm one (the round shell's threshold 9.46 m/s; docs/late_time.md, "The hole
 /// gate"), as the row's stderr line says.
 #[test]
 fn contact_sheet_takes_the_hole_gate() {
@@ -518,7 +518,7 @@ fn contact_sheet_takes_the_hole_gate() {
 /// the requested size (plus the label margins), and the elliptical
 /// section's silhouette, whole inside the frame, is narrower along E (+y,
 /// the rear view's columns) than across it: the front rim expands slower
-/// in E's plane (README "Polarisation").
+/// in E's plane (docs/shot.md, "Polarisation").
 #[test]
 fn contact_sheet_draws_the_rear_view_of_a_polarised_shot() {
     let dir = tmp("contact_rear");

@@ -1,11 +1,11 @@
 //! Droplet scene: symmetry reduction and similarity scaling.
 
-use droplet_rig::physics::Simulation;
-use droplet_rig::physics::diagnostics::{AxialProfile, axial_profile};
-use droplet_rig::physics::droplet::{DropletSpec, Heating, Symmetry};
-use droplet_rig::physics::eos::{GruneisenModel, MieGruneisen};
-use droplet_rig::physics::fracture::TensileStrength;
-use droplet_rig::physics::heating::AngularAbsorption;
+use droplet_rig::droplet::diagnostics::{AxialProfile, axial_profile};
+use droplet_rig::droplet::setup::{DropletSpec, Heating, Symmetry};
+use droplet_rig::laser::heating::AngularAbsorption;
+use droplet_rig::materials::eos::{GruneisenModel, MieGruneisen};
+use droplet_rig::sph::Simulation;
+use droplet_rig::sph::fracture::TensileStrength;
 
 fn eos() -> MieGruneisen {
     MieGruneisen {
@@ -92,7 +92,7 @@ fn scaled_droplets_give_coinciding_reduced_profiles() {
 /// skin) moves slower than 400 m/s.
 #[test]
 fn the_heated_skin_flies_off_and_the_front_rim_is_read_under_it() {
-    use droplet_rig::shot::{Fidelity, ShotObserver, ShotSnapshot, ShotSpec, run_shot};
+    use droplet_rig::droplet::shot::{Fidelity, ShotObserver, ShotSnapshot, ShotSpec, run_shot};
     struct End {
         t_end: f64,
         rim_max_m_s: f64,
@@ -143,12 +143,12 @@ fn the_heated_skin_flies_off_and_the_front_rim_is_read_under_it() {
 /// Replicas (`ShotSpec::replica`: the CFL number × (1 + k·1e-4)) sample
 /// the spread of the fracture's outcome: over four preview shots at
 /// 7.3e13 W/cm² the front velocity agrees within 5 % while the rear
-/// velocity spreads by more than 10 % of its mean (README "Validation":
+/// velocity spreads by more than 10 % of its mean (docs/validation.md:
 /// 22–37 m/s over eight). The same replica gives the same shot, and an
 /// index past 1000 is refused by name.
 #[test]
 fn replicas_sample_the_spread_of_the_rear_velocity() {
-    use droplet_rig::shot::{Fidelity, MAX_REPLICA, ShotError, ShotSpec, run_shot};
+    use droplet_rig::droplet::shot::{Fidelity, MAX_REPLICA, ShotError, ShotSpec, run_shot};
     let run = |replica: u32| {
         run_shot(
             &ShotSpec {
@@ -181,7 +181,7 @@ fn replicas_sample_the_spread_of_the_rear_velocity() {
     assert_eq!(again.rear_longitudinal_m_s, rear[2]);
     assert_eq!(again.front_transverse_m_s, front[2]);
     match run(MAX_REPLICA + 1) {
-        Err(ShotError::Input { field, .. }) => assert_eq!(field, "replica"),
+        Err(ShotError::Input(e)) => assert_eq!(e.field, "replica"),
         other => panic!("{other:?}"),
     }
 }
@@ -191,12 +191,12 @@ fn replicas_sample_the_spread_of_the_rear_velocity() {
 /// than the simulated 2 µm droplet's (0.88 instead of 2.32 GPa at
 /// 2.45e9 1/s): the weaker tin cavitates and spalls with less of the
 /// pulse's energy spent, so the front rim is faster (106 against 79 m/s
-/// here, README "Validation") and the rear too (108 against 37 m/s; the
+/// here, docs/validation.md) and the rear too (108 against 37 m/s; the
 /// rear spreads by 18 % between replicas at this resolution, so it is
 /// asked to be faster by a margin well beyond that).
 #[test]
 fn strength_at_the_experimental_droplets_rates_speeds_both_shells() {
-    use droplet_rig::shot::{Fidelity, ShotSpec, StrengthScale, run_shot};
+    use droplet_rig::droplet::shot::{Fidelity, ShotSpec, StrengthScale, run_shot};
     let run = |strength_scale| {
         run_shot(
             &ShotSpec {

@@ -1,11 +1,11 @@
-//! Pair fracture at the rate-dependent tensile strength (PHYSICS.md §4.5b).
+//! Pair fracture at the rate-dependent tensile strength (docs/physics.md §4.5b).
 
-use droplet_rig::physics::eos::{EquationOfState, Material, MieGruneisen, TensionBranch};
-use droplet_rig::physics::fracture::TensileStrength;
-use droplet_rig::physics::kernel::Dimension;
-use droplet_rig::physics::lattice::{Shape, fill};
-use droplet_rig::physics::particles::Particles;
-use droplet_rig::physics::{Simulation, SolverConfig};
+use droplet_rig::materials::eos::{EquationOfState, Material, MieGruneisen, TensionBranch};
+use droplet_rig::sph::fracture::TensileStrength;
+use droplet_rig::sph::kernel::Dimension;
+use droplet_rig::sph::lattice::{Shape, fill};
+use droplet_rig::sph::particles::Particles;
+use droplet_rig::sph::{Simulation, SolverConfig};
 use glam::DVec3;
 
 /// A tin slab at ρ0, P = 0, with v = ε̇ x, linear tension branch (so that
@@ -43,11 +43,11 @@ fn stretched_slab(rate: f64, t_f: f64) -> Simulation {
 
 /// A 1D simulation of `p` in `eos` with fracture on and no time-step floor.
 fn fracturing_1d(eos: MieGruneisen, p: Particles) -> Simulation {
-    let config = SolverConfig {
+    let mut config = SolverConfig {
         fracture: Some(TensileStrength::default()),
-        dt_floor_s: 0.0,
         ..SolverConfig::new(Dimension::One, vec![Material::MieGruneisen(eos)])
     };
+    config.numerics.dt_floor_s = 0.0;
     Simulation::new(config, p).unwrap()
 }
 

@@ -3,9 +3,11 @@
 //! is gone below the spall threshold, and the late-time model built from
 //! each shot carries it.
 
-use droplet_rig::physics::late_time::{Half, LateTimeBody, LateTimeModel};
-use droplet_rig::ros::convert::late_time_model;
-use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, StrengthScale, run_shot};
+use droplet_rig::droplet::shot::{
+    Fidelity, LaserInput, ShotResult, ShotSpec, StrengthScale, run_shot,
+};
+use droplet_rig::late_time::late_time_model;
+use droplet_rig::late_time::{Half, LateTimeBody, LateTimeModel};
 
 /// A preview shot at intensity `i` (W/cm²) to t* = 4, past the shock's
 /// reflection at the rear (t* ≈ 2) and the spall.
@@ -46,7 +48,7 @@ fn fine_shot(i: f64, strength_scale: StrengthScale) -> ShotResult {
 
 /// At R/dx = 12: the cap is about 30° at 7.3e13 W/cm², about 5° at 4e13,
 /// and there is no spall at 3e13 (the seed's rear shell survives down to
-/// 1.5e13; README "Shadowgraphs" states the difference).
+/// 1.5e13; docs/late_time.md states the difference).
 #[test]
 fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
     let high = shot(7.3e13);
@@ -75,7 +77,7 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
     assert!(rear <= r0 * (1.0 + 1e-12), "rear {rear} m");
     assert_eq!(m.rear_shape(2e-6), 1.0);
     // The spalled shots' models carry their caps (the shape itself depends
-    // on the shells' velocities, tested in physics::late_time): the cap
+    // on the shells' velocities, tested in late_time): the cap
     // that drives the rear shell, else (a rear slower than the front, as
     // in these preview shots) the cracked cap.
     for r in [&high, &mid] {
@@ -100,10 +102,10 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
 /// silhouette is narrower along E.
 #[test]
 fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
+    use droplet_rig::droplet::shot::Polarization;
+    use droplet_rig::interface::convert::shells_msg;
     use droplet_rig::render::analysis::extents;
     use droplet_rig::render::{ShadowgraphCamera, render};
-    use droplet_rig::ros::convert::shells_msg;
-    use droplet_rig::shot::Polarization;
     let run = |p: Polarization| {
         run_shot(
             &ShotSpec {
@@ -177,12 +179,11 @@ fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
 /// spalls and runs ahead of the front, as the seed measures at every
 /// intensity, and its late-time rear half has left the elongated
 /// ellipsoid (κ < 0.65 at 2 µs with the 20° cap that drives the rear;
-/// 0.72 with the 30° cracked cap; README "Shadowgraphs" gives
+/// 0.72 with the 30° cracked cap; docs/notebook.md gives
 /// the figures and how they moved when the hot skin stopped holding
 /// tension past the spinodal); at 1.5e13 nothing spalls and the model
 /// has no rear shell. The seed's rear shell shrinks at 1.5e13 and is gone
-/// at 1.1e13; at R/dx = 12–20 it is gone already at 3e13 (README
-/// "Shadowgraphs").
+/// at 1.1e13; at R/dx = 12–20 it is gone already at 3e13 (docs/notebook.md).
 #[test]
 fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
     let fine = |i: f64| fine_shot(i, StrengthScale::Simulated);
@@ -225,7 +226,7 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 }
 
 /// The seed's rear-shell trend with the strength read at the 49 µm
-/// droplet's strain rates (`StrengthScale::Experimental`, R/dx = 32, README
+/// droplet's strain rates (`StrengthScale::Experimental`, R/dx = 32, docs/validation.md,
 /// "Strength at the 49 µm droplet's strain rates"): at 1.5e13 W/cm² the
 /// rear still spalls but its shell has shrunk behind the front (rear
 /// semi-axis 1.48 R0 against 1.70 R0 across at 2 µs); at 1.1e13 the rear
@@ -243,11 +244,11 @@ fn at_r_over_dx_32_the_rear_shell_survives_3e13_and_is_gone_at_1_5e13() {
 /// 0.36 of the mean wall) breaks first, then its front (0.86), and the
 /// equatorial band is left as a ring, where a uniform wall would collapse
 /// whole. At 1.5e13 the rear half breaks first with frozen walls, after 2
-/// µs (0.35; a uniform wall, never); with the walls evolving (README
+/// µs (0.35; a uniform wall, never); with the walls evolving (docs/late_time.md,
 /// "Uneven walls evolve") its lagging pole's thinnest wall is thicker.
-/// The 1.1e13 shell collapses whole (README "Jets on the ring").
+/// The 1.1e13 shell collapses whole (docs/late_time.md, "Jets on the ring").
 ///
-/// The hole gate (README "The hole gate"): with the default 1 µm the
+/// The hole gate (docs/late_time.md, "The hole gate"): with the default 1 µm the
 /// evolving 1.5e13 shell breaks nowhere and leaves no ring, the seed's
 /// disagreement; a 2.5 µm gate gives the seed's three rear views in its
 /// order, no ring at 1.1e13 and a ring at 1.5e13 and 1.8e13.

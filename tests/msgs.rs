@@ -3,7 +3,7 @@
 
 mod common;
 
-use droplet_rig::ros::msgs::*;
+use droplet_rig::interface::msgs::*;
 use serde_reflection::{ContainerFormat, Format, Registry, Tracer, TracerConfig};
 
 /// (type, name) pairs of a ROS 2 interface definition, comments and

@@ -355,8 +355,8 @@ fn replay_timing(src: &Path, out: &Path, rate: f64) -> ReplayTiming {
 /// A recording of `/rig/laser/trigger` with the given gaps (ms), written
 /// through the library's recorder.
 fn write_trigger_recording(path: &Path, gaps_ms: &[u64]) {
+    use droplet_rig::interface::msgs::FireTrigger;
     use droplet_rig::record::{Provenance, Recorder, TopicFilter};
-    use droplet_rig::ros::msgs::FireTrigger;
     let mut r = Recorder::create(path, &Provenance::default(), TopicFilter::All).unwrap();
     let mut t = 1_700_000_000_000_000_000u64;
     for (k, g) in gaps_ms.iter().enumerate() {

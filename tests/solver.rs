@@ -1,20 +1,21 @@
 //! Solver-level tests: conservation, boundaries, dimension-generic code
 //! path, and failure diagnostics. Each builds its own small state.
 
-use droplet_rig::physics::boundary::{Axis, Boundary};
-use droplet_rig::physics::eos::{IdealGas, Material, MieGruneisen};
-use droplet_rig::physics::kernel::Dimension;
-use droplet_rig::physics::lattice::{Shape, fill};
-use droplet_rig::physics::particles::Particles;
-use droplet_rig::physics::{Simulation, SolverConfig, SolverError};
+use droplet_rig::materials::eos::{IdealGas, Material, MieGruneisen};
+use droplet_rig::sph::boundary::{Axis, Boundary};
+use droplet_rig::sph::kernel::Dimension;
+use droplet_rig::sph::lattice::{Shape, fill};
+use droplet_rig::sph::particles::Particles;
+use droplet_rig::sph::{Simulation, SolverConfig, SolverError};
 use glam::DVec3;
 
 fn config(dim: Dimension, boundaries: Vec<Boundary>, material: Material) -> SolverConfig {
-    SolverConfig {
+    let mut c = SolverConfig {
         boundaries,
-        dt_floor_s: 0.0,
         ..SolverConfig::new(dim, vec![material])
-    }
+    };
+    c.numerics.dt_floor_s = 0.0;
+    c
 }
 
 /// A pseudo-random but deterministic smooth field on [0, 1].
@@ -96,7 +97,7 @@ fn energy_drift_shrinks_at_second_order() {
             vec![],
             Material::IdealGas(IdealGas { gamma: 1.4 }),
         );
-        cfg.cfl = cfl;
+        cfg.numerics.cfl = cfl;
         let mut sim = Simulation::new(cfg, p).unwrap();
         let e0 = sim.totals().energy;
         sim.advance_to(0.02).unwrap();
@@ -158,7 +159,7 @@ fn periodic_box_keeps_a_uniform_advected_state() {
 fn mirror_plane_matches_the_full_symmetric_problem() {
     let eos = MieGruneisen::tin();
     let e0 = {
-        use droplet_rig::physics::eos::EquationOfState;
+        use droplet_rig::materials::eos::EquationOfState;
         eos.specific_energy(eos.rho0, 1e9)
     };
     let dx = 1e-7;
@@ -274,7 +275,7 @@ fn time_step_collapse_stops_the_run() {
         vec![],
         Material::IdealGas(IdealGas { gamma: 1.4 }),
     );
-    cfg.dt_floor_s = 1.0; // far above any stable step
+    cfg.numerics.dt_floor_s = 1.0; // far above any stable step
     let mut sim = Simulation::new(cfg, p).unwrap();
     let err = sim.step(f64::INFINITY).unwrap_err();
     assert!(
@@ -317,7 +318,7 @@ fn leaving_the_domain_stops_the_run() {
 /// the Noh verification scenes use `density: summation`.
 #[test]
 fn planar_noh_post_shock_state_with_summation_density() {
-    use droplet_rig::physics::solver::DensityModel;
+    use droplet_rig::sph::solver::DensityModel;
     let gas = Material::IdealGas(IdealGas { gamma: 5.0 / 3.0 });
     let dx = 0.01;
     let run = |density: DensityModel| {
@@ -335,8 +336,8 @@ fn planar_noh_post_shock_state_with_summation_density() {
             p.push(x, DVec3::new(v, 0.0, 0.0), 1.0, 1.5e-12, dx, 1.2 * dx, 0);
         }
         let mut cfg = config(Dimension::One, vec![], gas.clone());
-        cfg.impedance = droplet_rig::physics::riemann::Impedance::Shock;
-        cfg.density = density;
+        cfg.numerics.impedance = droplet_rig::sph::riemann::Impedance::Shock;
+        cfg.numerics.density = density;
         let mut sim = Simulation::new(cfg, p).unwrap();
         sim.advance_to(0.6).unwrap();
         let sel: Vec<usize> = (0..sim.particles.len())

@@ -1,7 +1,7 @@
 //! `droplet-rig two-temp` (the 2T skin-layer model) and the shot's
 //! `--heating-depth computed|fresh`.
 
-use droplet_rig::physics::two_temp::table::DepthTable;
+use droplet_rig::laser::two_temp::table::DepthTable;
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -205,8 +205,8 @@ fn two_temp_has_help() {
 /// A launch config's `heating_depth:` takes a number or a word.
 #[test]
 fn two_temp_launch_config_heating_depth() {
+    use droplet_rig::droplet::shot::HeatingDepth;
     use droplet_rig::ros::launch_config::LaunchConfig;
-    use droplet_rig::shot::HeatingDepth;
     let c = LaunchConfig::from_yaml("launch:\n  heating_depth: computed\n").unwrap();
     assert_eq!(c.launch.heating_depth.setting, HeatingDepth::Computed);
     let opts = droplet_rig::ros::rig::RigOptions::from_launch(&c);

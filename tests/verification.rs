@@ -1,6 +1,6 @@
 //! The verification suite at reduced size: every row must meet its
-//! tolerance. Exact answers come from `physics::exact` (tested against
-//! PHYSICS.md's independently computed tables in its unit tests).
+//! tolerance. Exact answers come from `sph::exact` (tested against
+//! docs/physics.md §4's independently computed tables in its unit tests).
 
 use droplet_rig::verify::{Size, run_case};
 
@@ -38,9 +38,9 @@ fn noh_post_shock_density_in_2d_and_3d() {
 /// shock radius, pre-shock compression and post-shock specific energy.
 #[test]
 fn noh_2d_shock_radius_preshock_density_and_energy() {
-    use droplet_rig::physics::Simulation;
-    use droplet_rig::physics::exact::noh::{noh_shock_radius, noh_solution};
     use droplet_rig::scene::Scene;
+    use droplet_rig::sph::Simulation;
+    use droplet_rig::sph::exact::noh::{noh_shock_radius, noh_solution};
     let mut scene = Scene::from_yaml(include_str!("verification/noh_2d/scene.yaml")).unwrap();
     scene.regions[0].spacing_m *= 2.0;
     let (cfg, p) = scene.build().unwrap();

@@ -5,13 +5,12 @@ use droplet_rig::bench::{BenchResult, measure};
 use std::path::Path;
 use std::time::Instant;
 
-/// Measure each size on one thread and on all threads; print a table.
+/// Measure each size on one thread and on all threads (the global
+/// `--threads N`, else every core); print a table.
 pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
     let epoch = Instant::now();
     let clock = move || epoch.elapsed().as_secs_f64();
-    let all = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
+    let all = rayon::current_num_threads();
     let mut thread_counts = vec![1];
     if all > 1 {
         thread_counts.push(all);
@@ -68,7 +67,7 @@ pub fn run(sizes: &[usize], repeats: usize, json: Option<&Path>) -> Result<()> {
 /// messages of one preview shot against the shot's own time.
 pub fn run_recording(json: Option<&Path>) -> Result<()> {
     use droplet_rig::bench::measure_recording;
-    use droplet_rig::ros::msgs::{Image, ShellVelocities};
+    use droplet_rig::interface::msgs::{Image, ShellVelocities};
     let epoch = Instant::now();
     let clock = move || epoch.elapsed().as_secs_f64();
     let dir = std::env::temp_dir().join(format!("droplet-rig-bench-{}", std::process::id()));
@@ -173,7 +172,7 @@ pub fn run_recording(json: Option<&Path>) -> Result<()> {
 /// fragments of a rear that broke first, best of `repeats`; with the time to build each
 /// late-time model (its break-up search).
 pub fn run_shadowgraph(repeats: usize) -> Result<()> {
-    use droplet_rig::physics::late_time::{LateTimeModel, LateTimeParams};
+    use droplet_rig::late_time::{LateTimeModel, LateTimeParams};
     use droplet_rig::render::{ShadowgraphCamera, render};
     let cases = [
         (
@@ -224,7 +223,7 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
             "rear broken first, 3 us",
             LateTimeParams::tin(24.5e-6, 60.0, 120.0)
                 .with_ring(0.3)
-                .with_thinnest_walls(droplet_rig::physics::shell_wall::HalfWalls {
+                .with_thinnest_walls(droplet_rig::late_time::shell_wall::HalfWalls {
                     rear: 0.3,
                     front: 1.0,
                 }),
@@ -252,7 +251,7 @@ pub fn run_shadowgraph(repeats: usize) -> Result<()> {
             best = best.min(t0.elapsed().as_secs_f64());
         }
         let frags = match model.body_at(delay) {
-            droplet_rig::physics::late_time::LateTimeBody::Fragments(f) => f.len(),
+            droplet_rig::late_time::LateTimeBody::Fragments(f) => f.len(),
             _ => 0,
         } + model.detached_at(delay).len();
         println!(

@@ -4,10 +4,12 @@
 //! late-time model); each column one delay.
 
 use anyhow::{Context, Result};
-use droplet_rig::physics::late_time::LateTimeModel;
+use droplet_rig::droplet::shot::{
+    Fidelity, LaserInput, Polarization, ShotSpec, StrengthScale, run_shot,
+};
+use droplet_rig::late_time::LateTimeModel;
 use droplet_rig::render::{ShadowgraphCamera, render};
 use droplet_rig::rig::camera::View;
-use droplet_rig::shot::{Fidelity, LaserInput, Polarization, ShotSpec, StrengthScale, run_shot};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -29,7 +31,7 @@ pub struct ContactSheetArgs {
     )]
     pub delays_s: Vec<f64>,
     /// Resolution of each shot.
-    #[arg(long, value_enum, default_value = "preview")]
+    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::Fidelity>(), default_value = "preview")]
     pub fidelity: Fidelity,
     /// Frame size (pixels, square) and object pixel (m).
     #[arg(long, default_value_t = 384)]
@@ -44,11 +46,11 @@ pub struct ContactSheetArgs {
     #[arg(long, default_value = "ignored")]
     pub polarization: Polarization,
     /// Strain rates of the tensile strength (as `shot --strength-scale`).
-    #[arg(long, value_enum, default_value = "simulated")]
+    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::StrengthScale>(), default_value = "simulated")]
     pub strength_scale: StrengthScale,
     /// The late-time model's hole gate (m, as `late-time --hole-gate-m`;
-    /// README "The hole gate").
-    #[arg(long, default_value_t = droplet_rig::physics::late_time::DEFAULT_HOLE_GATE_M)]
+    /// docs/late_time.md, "The hole gate").
+    #[arg(long, default_value_t = droplet_rig::late_time::DEFAULT_HOLE_GATE_M)]
     pub hole_gate_m: f64,
     /// Output PNG.
     #[arg(long, default_value = "recordings/contact_sheet.png")]
@@ -101,7 +103,7 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
             "{i:.2e} W/cm^2: front {:.1} m/s, rear {:.1} m/s",
             r.front_transverse_m_s, r.rear_longitudinal_m_s
         );
-        let model = droplet_rig::ros::convert::late_time_model(&r);
+        let model = droplet_rig::late_time::late_time_model(&r);
         let model = if a.hole_gate_m == model.params.hole_gate_m {
             model
         } else {

@@ -3,8 +3,7 @@
 //! `ShellVelocities` message to the cameras node).
 
 use anyhow::{Result, bail};
-use droplet_rig::ros::convert::{check_shells, late_time_from_shells};
-use droplet_rig::ros::msgs::ShellVelocities;
+use droplet_rig::late_time::{LateTimeModel, ShellState};
 
 /// Command-line options of `late-time`.
 #[derive(clap::Args)]
@@ -36,13 +35,13 @@ pub struct LateTimeArgs {
     #[arg(long, default_value_t = 1.0)]
     pub front_thinnest_wall_ratio: f64,
     /// Hold each half's thinnest wall ratio as given instead of evolving
-    /// the uneven wall's mass modes (README "Uneven walls evolve"): the
+    /// the uneven wall's mass modes (docs/late_time.md, "Uneven walls evolve"): the
     /// fidelity comparison.
     #[arg(long)]
     pub frozen_walls: bool,
     /// The hole gate (m, 75e-9 to 1e-5): holes open in a wall thinner
-    /// than this once they outrun the expansion (README "The hole gate").
-    #[arg(long, default_value_t = droplet_rig::physics::late_time::DEFAULT_HOLE_GATE_M)]
+    /// than this once they outrun the expansion (docs/late_time.md, "The hole gate").
+    #[arg(long, default_value_t = droplet_rig::late_time::DEFAULT_HOLE_GATE_M)]
     pub hole_gate_m: f64,
     /// Contrast (v_E − v_perp)/(v_E + v_perp) of the front rim's speed
     /// along and across the E field ([−1, 1]; 0 unless linearly polarised).
@@ -50,7 +49,7 @@ pub struct LateTimeArgs {
     pub front_azimuthal_contrast: f64,
     /// The same for the rear rim, just behind the equator ([−1, 1]);
     /// omitted: the front's (the ℓ = 2 lobes alone). Opposite signs make
-    /// the ℓ = 3 lobes and their four jets (README "Polarisation").
+    /// the ℓ = 3 lobes and their four jets (docs/shot.md, "Polarisation").
     #[arg(long, allow_hyphen_values = true)]
     pub rear_azimuthal_contrast: Option<f64>,
     /// E-field angle from +y towards +z (deg, [0, 180)).
@@ -68,9 +67,9 @@ pub struct LateTimeArgs {
 }
 
 impl LateTimeArgs {
-    /// The `ShellVelocities` these options stand for, range-checked (the
+    /// The shell state (as a `ShellVelocities` message carries it) these options stand for, range-checked (the
     /// error names the option and its range).
-    fn shells(&self) -> Result<ShellVelocities> {
+    fn shells(&self) -> Result<ShellState> {
         if !(self.diameter_m >= 1e-6 && self.diameter_m <= 1e-3) {
             bail!(
                 "--diameter-m must be in [1e-6, 1e-3] m (got {})",
@@ -87,7 +86,7 @@ impl LateTimeArgs {
                 self.e_field_angle_deg
             );
         }
-        let sv = ShellVelocities {
+        let sv = ShellState {
             front_transverse_m_s: self.front_transverse_m_s,
             rear_longitudinal_m_s: self.rear_longitudinal_m_s,
             spall: self.rear_cap_half_angle_deg.is_some(),
@@ -104,9 +103,9 @@ impl LateTimeArgs {
         };
         check_hole_gate(self.hole_gate_m)?;
         // The remaining fields are in m/s or unitless: name the option.
-        check_shells(&sv).map_err(|e| {
-            let field = e.split(' ').next().unwrap_or_default().replace('_', "-");
-            anyhow::anyhow!("--{field}: {e}")
+        sv.check().map_err(|e| {
+            let option = e.field.replace('_', "-");
+            anyhow::anyhow!("--{option}: {e}")
         })?;
         Ok(sv)
     }
@@ -115,9 +114,9 @@ impl LateTimeArgs {
 /// Refuse a `--hole-gate-m` outside [the rupture thickness,
 /// [`MAX_HOLE_GATE_M`]], naming the option and the range.
 ///
-/// [`MAX_HOLE_GATE_M`]: droplet_rig::physics::late_time::MAX_HOLE_GATE_M
+/// [`MAX_HOLE_GATE_M`]: droplet_rig::late_time::MAX_HOLE_GATE_M
 pub(crate) fn check_hole_gate(gate_m: f64) -> Result<()> {
-    use droplet_rig::physics::late_time::{DEFAULT_RUPTURE_THICKNESS_M as lo, MAX_HOLE_GATE_M};
+    use droplet_rig::late_time::{DEFAULT_RUPTURE_THICKNESS_M as lo, MAX_HOLE_GATE_M};
     if !(lo..=MAX_HOLE_GATE_M).contains(&gate_m) {
         bail!("--hole-gate-m must be in [{lo:e}, {MAX_HOLE_GATE_M:e}] m (got {gate_m})");
     }
@@ -127,13 +126,13 @@ pub(crate) fn check_hole_gate(gate_m: f64) -> Result<()> {
 /// Render the model at each delay, write late_time.json and print it.
 pub fn run(a: LateTimeArgs) -> Result<()> {
     let sv = a.shells()?;
-    let mut model = late_time_from_shells(&sv, a.diameter_m);
+    let mut model = LateTimeModel::new(sv.params(a.diameter_m));
     if a.frozen_walls || a.hole_gate_m != model.params.hole_gate_m {
         let mut params = model.params.with_hole_gate(a.hole_gate_m);
         if a.frozen_walls {
             params = params.with_frozen_walls();
         }
-        model = droplet_rig::physics::late_time::LateTimeModel::new(params);
+        model = LateTimeModel::new(params);
     }
     std::fs::create_dir_all(&a.out)?;
     let json = super::shot::write_model_shadowgraphs(

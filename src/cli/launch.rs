@@ -2,10 +2,10 @@
 //! `droplet-rig node NAME --params FILE`: one instrument as its own process.
 
 use anyhow::{Context, Result};
+use droplet_rig::droplet::shot::Fidelity;
 use droplet_rig::ros::launch_config::LaunchConfig;
 use droplet_rig::ros::nodes::{NodeKind, run_node};
 use droplet_rig::ros::rig::{RigOptions, run as run_rig};
-use droplet_rig::shot::Fidelity;
 use ros2_client::dds::ServiceMapping;
 use std::path::Path;
 use std::sync::Arc;

@@ -1,9 +1,9 @@
 //! `droplet-rig shot`: one virtual shot without ROS.
 
 use anyhow::{Context, Result};
-use droplet_rig::physics::droplet::Symmetry;
-use droplet_rig::physics::late_time::{Half, LateTimeModel};
-use droplet_rig::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, run_shot};
+use droplet_rig::droplet::setup::Symmetry;
+use droplet_rig::droplet::shot::{Fidelity, LaserInput, ShotResult, ShotSpec, run_shot};
+use droplet_rig::late_time::{Half, LateTimeModel};
 use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
@@ -25,7 +25,7 @@ pub struct ShotArgs {
     pub sim_radius_m: f64,
     /// Resolution: preview (R/dx = 12), standard (20), fine (32), extra
     /// (48, for convergence studies).
-    #[arg(long, value_enum, default_value = "standard")]
+    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::Fidelity>(), default_value = "standard")]
     pub fidelity: Fidelity,
     /// Run until t* = c0 t / R.
     #[arg(long, default_value_t = 5.0)]
@@ -39,18 +39,18 @@ pub struct ShotArgs {
     /// Heating depth dR: a depth in m, `computed` (the cached 2T table at
     /// the absorbed fluence A*I_L*tau_L) or `fresh` (a new 2T run).
     #[arg(long, default_value = "7e-8")]
-    pub heating_depth: droplet_rig::shot::HeatingDepthRequest,
+    pub heating_depth: droplet_rig::droplet::shot::HeatingDepthRequest,
     /// Polarisation of the pulse: `ignored` (the seed's cos(theta)
     /// deposition), `circular`, `linear` (E along +y) or `linear:<deg>`
     /// (E at deg from +y towards +z; 0 or 90 in the quarter droplet).
     /// Fresnel absorptance of liquid tin; the total absorbed energy is kept.
     #[arg(long, default_value = "ignored")]
-    pub polarization: droplet_rig::shot::Polarization,
+    pub polarization: droplet_rig::droplet::shot::Polarization,
     /// At which droplet's strain rates the tensile strength is read:
     /// `simulated` (the scaled droplet's own, as the seed's runs) or
     /// `experimental` (rates × R_sim/R_exp, the droplet the shot stands for).
-    #[arg(long, value_enum, default_value = "simulated")]
-    pub strength_scale: droplet_rig::shot::StrengthScale,
+    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::StrengthScale>(), default_value = "simulated")]
+    pub strength_scale: droplet_rig::droplet::shot::StrengthScale,
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
@@ -120,7 +120,7 @@ fn replica_spread(
     };
     Ok(Some(serde_json::json!({
         "count": n,
-        "cfl_step_per_replica": droplet_rig::shot::REPLICA_CFL_STEP,
+        "cfl_step_per_replica": droplet_rig::droplet::shot::REPLICA_CFL_STEP,
         "front_transverse_m_s": stats(0),
         "rear_longitudinal_m_s": stats(1),
         "spall_cap_half_angle_deg": stats(2),
@@ -143,18 +143,6 @@ pub(crate) fn shadowgraph_cameras(
             .map_err(|e| anyhow::anyhow!("--camera-delays-s / --camera-bit-depth: {e}"))?;
     }
     Ok(cams)
-}
-
-/// Render the late-time droplet at each delay; PNGs under OUT/camera/<view>/
-/// and their metadata.
-fn write_shadowgraphs(
-    r: &ShotResult,
-    delays: &[f64],
-    bit_depth: u8,
-    out: &Path,
-) -> Result<serde_json::Value> {
-    let model = droplet_rig::ros::convert::late_time_model(r);
-    write_model_shadowgraphs(&model, delays, bit_depth, out)
 }
 
 /// Render `model` at each delay with the side and rear cameras: PNGs under
@@ -346,6 +334,9 @@ pub fn run(a: ShotArgs) -> Result<()> {
     let result = result?;
     let wall_s = wall.elapsed().as_secs_f64();
     let cameras = droplet_rig::rig::camera::CameraTimings::default().cameras();
+    // One late-time model of the shot, drawn by the recording's cameras,
+    // the Rerun sink and `--camera-delays-s`.
+    let model = droplet_rig::late_time::late_time_model(&result);
     if let Some(sink) = sink.as_mut() {
         sink.begin_shot(
             0,
@@ -353,14 +344,15 @@ pub fn run(a: ShotArgs) -> Result<()> {
             result.intensity_w_cm2,
             result.spec.droplet_diameter_m,
         );
-        sink.end_shot(&result, &cameras);
+        sink.end_shot(&result, &model, &cameras);
         sink.finish()?;
     }
-    write_recording(&result, &spec, &recording, &cameras)?;
+    write_recording(&result, &model, &spec, &recording, &cameras)?;
     let rrd_written = (!a.rerun.no_rerun).then_some(rrd.as_path());
     write_outputs(&result, wall_s, &a.out, &recording, rrd_written)?;
     if !a.camera_delays_s.is_empty() {
-        let cams = write_shadowgraphs(&result, &a.camera_delays_s, a.camera_bit_depth, &a.out)?;
+        let cams =
+            write_model_shadowgraphs(&model, &a.camera_delays_s, a.camera_bit_depth, &a.out)?;
         let path = a.out.join("shot.json");
         let mut j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
         j["camera_images"] = cams["images"].clone();
@@ -418,6 +410,7 @@ fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
 /// The shot as a ROS 2 MCAP recording at `path`.
 fn write_recording(
     r: &ShotResult,
+    model: &LateTimeModel,
     spec: &ShotSpec,
     path: &Path,
     cameras: &[droplet_rig::rig::camera::CameraSettings],
@@ -431,7 +424,7 @@ fn write_recording(
         seed: 0,
     };
     let mut rec = Recorder::create(path, &provenance, TopicFilter::All)?;
-    droplet_rig::record::shot::record_shot(&mut rec, "/rig", r, writer::now_ns(), cameras)?;
+    droplet_rig::record::shot::record_shot(&mut rec, "/rig", r, model, writer::now_ns(), cameras)?;
     rec.finish()?;
     Ok(())
 }

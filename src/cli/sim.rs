@@ -2,8 +2,8 @@
 
 use anyhow::{Context, Result, bail};
 use droplet_rig::output::{Snapshot, Summary, drifts, snapshot_name, write_particles_csv};
-use droplet_rig::physics::Simulation;
 use droplet_rig::scene::Scene;
+use droplet_rig::sph::Simulation;
 use std::path::Path;
 use std::time::Instant;
 

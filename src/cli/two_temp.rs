@@ -2,7 +2,7 @@
 //! the absorbed fluence), its profiles, and the cached δR table.
 
 use anyhow::{Context, Result, bail};
-use droplet_rig::physics::two_temp::{TwoTempParams, TwoTempResult, run, table};
+use droplet_rig::laser::two_temp::{TwoTempParams, TwoTempResult, run, table};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -29,7 +29,7 @@ pub struct TwoTempArgs {
     #[arg(long, default_value_t = 800e-15)]
     pub pulse_duration_s: f64,
     /// Optical skin depth delta of the laser source (m).
-    #[arg(long, default_value_t = droplet_rig::physics::two_temp::SKIN_DEPTH_800NM_M)]
+    #[arg(long, default_value_t = droplet_rig::laser::two_temp::SKIN_DEPTH_800NM_M)]
     pub skin_depth_m: f64,
     /// End time after the pulse peak (s).
     #[arg(long, default_value_t = 10e-12)]

@@ -1,7 +1,7 @@
 //! `droplet-rig validate`: the shot physics against the seed's numbers.
 
 use anyhow::{Context, Result};
-use droplet_rig::shot::{Fidelity, StrengthScale};
+use droplet_rig::droplet::shot::{Fidelity, StrengthScale};
 use droplet_rig::validate::validate;
 use std::io::Write;
 use std::path::Path;
@@ -40,9 +40,7 @@ pub fn run(
     }
     println!(
         "\nFig. 9 ({replicas} replicas, strength at the {} droplet's strain rates): intensity (W/cm^2), front transverse ± std (m/s), rear longitudinal ± std (m/s), converged",
-        clap::ValueEnum::to_possible_value(&strength_scale)
-            .expect("every strength scale has a name")
-            .get_name()
+        droplet_rig::choice::Choice::name(strength_scale)
     );
     let mut f = std::io::BufWriter::new(std::fs::File::create(out.join("fig9.csv"))?);
     writeln!(

@@ -4,7 +4,6 @@
 //! rig, replay) lives in `ros::bag`.
 
 pub mod reader;
-pub mod schemas;
 pub mod shot;
 pub mod writer;
 

@@ -237,7 +237,7 @@ fn provenance_of(m: &BTreeMap<String, String>) -> Provenance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ros::msgs::{Clock, FireTrigger, Time};
+    use crate::interface::msgs::{Clock, FireTrigger, Time};
 
     fn sample(path: &Path, n: u64) -> RecordingSummary {
         let mut r = Recorder::create(

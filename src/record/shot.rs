@@ -4,21 +4,23 @@
 //! `t0_ns`, then the real droplet's time: t = t* · t_end / t*_end).
 
 use super::{RecordError, Recorder};
+use crate::droplet::shot::ShotResult;
+use crate::interface::convert::*;
+use crate::interface::msgs::header;
+use crate::interface::msgs::{ShellVelocities, TargetStatus};
+use crate::late_time::LateTimeModel;
 use crate::rig::camera::CameraSettings;
 use crate::rig::laser::{LaserSettings, PulseEvent, peak_fluence_j_m2};
-use crate::ros::convert::*;
-use crate::ros::msgs::{ShellVelocities, TargetStatus};
-use crate::ros::wire::header;
-use crate::shot::ShotResult;
 
 /// Record shot `r` under namespace `ns`, the pulse at `t0_ns` (ns since the
 /// epoch), with the shadowgraphs of `cameras`: the late-time droplet
-/// ([`late_time_model`]) rendered at each camera's delay and stamped at
+/// ([`late_time_model`](crate::late_time::late_time_model)) rendered at each camera's delay and stamped at
 /// the pulse plus the delay, as the rig's camera node publishes them.
 pub fn record_shot(
     rec: &mut Recorder,
     ns: &str,
     r: &ShotResult,
+    model: &LateTimeModel,
     t0_ns: u64,
     cameras: &[CameraSettings],
 ) -> Result<(), RecordError> {
@@ -71,10 +73,9 @@ pub fn record_shot(
         &particles_msg(t_end, &r.final_state),
         at(t_end),
     )?;
-    let model = late_time_model(r);
     for cam in cameras {
         let t = cam.delay_s;
-        let (image, info) = shadowgraph_frame(&shadowgraph_camera(cam), 0.0, &model)
+        let (image, info) = shadowgraph_frame(&shadowgraph_camera(cam), 0.0, model)
             .map_err(|e| RecordError::Input(format!("camera {}: {e}", cam.name)))?;
         rec.record(
             &format!("{ns}/camera/{}/image_raw", cam.name),

@@ -8,8 +8,8 @@
 //! ≤ 1 s of them when [`Recorder::tick`] is called.
 
 use super::RecordError;
-use super::schemas::{schema_text, short_name};
-use crate::ros::msgs::RosType;
+use crate::interface::msgs::RosType;
+use crate::interface::schemas::{schema_text, short_name};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fs::File;
 use std::io::BufWriter;
@@ -129,12 +129,7 @@ pub fn timestamped_path(dir: &Path, prefix: &str) -> PathBuf {
 /// The CDR bytes of a message as ROS 2 sends them: the 4-byte
 /// encapsulation header (CDR, little endian) and the payload.
 pub fn cdr_bytes<M: serde::Serialize>(msg: &M) -> Result<Vec<u8>, RecordError> {
-    let mut out = vec![0x00, 0x01, 0x00, 0x00];
-    out.extend(
-        cdr_encoding::to_vec::<M, byteorder::LittleEndian>(msg)
-            .map_err(|e| RecordError::Encode(e.to_string()))?,
-    );
-    Ok(out)
+    crate::interface::cdr::encode_cdr(msg).map_err(RecordError::Encode)
 }
 
 impl Recorder {

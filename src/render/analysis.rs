@@ -1,4 +1,4 @@
-//! Image analysis as the experiment does it (PHYSICS.md §8, "measure
+//! Image analysis as the experiment does it (docs/physics.md §8, "measure
 //! silhouettes as the experiment does (50 % of I0)"): the dark region's
 //! extents in a frame, and expansion velocities from a delay series by a
 //! least-squares line through the half-extents.

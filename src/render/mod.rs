@@ -1,5 +1,5 @@
 //! Synthetic shadowgraphs: the camera model (`shadowgraph`) over the
-//! late-time droplet (`physics::late_time`), and image analysis
+//! late-time droplet (`late_time`), and image analysis
 //! (`analysis`) as the experiment measures silhouettes.
 
 pub mod analysis;
@@ -12,7 +12,7 @@ pub use shadowgraph::{Frame, ShadowgraphCamera, render};
 mod tests {
     use super::analysis::{extents, fit_velocity, rear_semi_axis_from_side};
     use super::*;
-    use crate::physics::late_time::{LateTimeModel, LateTimeParams};
+    use crate::late_time::{LateTimeModel, LateTimeParams};
 
     /// The loop the real rig closes: the shell velocities a shot gives
     /// (here 80 m/s front, 150 m/s rear) drive the late-time model; a delay
@@ -71,7 +71,7 @@ mod tests {
         let base = LateTimeParams::tin(24.5e-6, v, 150.0);
         let round = |v0: f64| LateTimeModel::new(LateTimeParams::tin(24.5e-6, v0, 150.0));
         let radius = |m: &LateTimeModel, t: f64| match m.body_at(t) {
-            crate::physics::late_time::LateTimeBody::Shell { transverse_m, .. } => transverse_m,
+            crate::late_time::LateTimeBody::Shell { transverse_m, .. } => transverse_m,
             other => panic!("not a shell at {t}: {other:?}"),
         };
         let (along, across) = (round(v * (1.0 + eps)), round(v * (1.0 - eps)));
@@ -147,8 +147,8 @@ mod tests {
     /// beyond that, where the rear's fragments fly, are the fragments.
     #[test]
     fn the_side_camera_sees_the_fragments_of_a_rear_that_broke_first() {
-        use crate::physics::late_time::LateTimeBody;
-        use crate::physics::shell_wall::HalfWalls;
+        use crate::late_time::LateTimeBody;
+        use crate::late_time::shell_wall::HalfWalls;
         let r0 = 24.5e-6;
         let walls = HalfWalls {
             rear: 0.3,
@@ -201,7 +201,7 @@ mod tests {
 
     /// Jets in the rear view (image columns along +y, rows along +z): a
     /// polarised shell that throws jets along ±E (18 m/s, ε = 0.7, E along
-    /// z; [`crate::physics::lobe_jets`]) has collapsed to a drop by 10 µs;
+    /// z; [`crate::late_time::lobe_jets`]) has collapsed to a drop by 10 µs;
     /// its silhouette is the drop's 2R0 wide and, with the jets, as tall as
     /// the model's outermost jet pieces reach (within the blur and 3 px).
     #[test]

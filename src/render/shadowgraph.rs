@@ -1,4 +1,4 @@
-//! Back-lit shadowgraphs of the late-time droplet (PHYSICS.md §8):
+//! Back-lit shadowgraphs of the late-time droplet (docs/physics.md §8):
 //! transmitted intensity I = I0 exp(−t_m/ℓ) from the projected metal
 //! thickness t_m along the view (Beer–Lambert; tin's absorption length
 //! ℓ ≈ 10 nm, so > 30–50 nm of metal is black), averaged over sub-frames
@@ -7,8 +7,8 @@
 //! the focal plane spread by their defocus (blur diameter 2 Δz NA), then turned into
 //! electrons with shot and read noise, gain and 8- or 16-bit output.
 
-use crate::physics::late_time::{Fragment, LateTimeBody, LateTimeModel};
-use crate::rig::RangeError;
+use crate::field_error::FieldError;
+use crate::late_time::{Fragment, LateTimeBody, LateTimeModel};
 use crate::rig::camera::View;
 use glam::DVec3;
 use rand::SeedableRng;
@@ -96,7 +96,7 @@ impl ShadowgraphCamera {
     }
 
     /// Check every range.
-    pub fn validate(&self) -> Result<(), RangeError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         use crate::rig::in_range;
         in_range("delay_s", self.delay_s, 0.0, 100e-6, "s")?;
         in_range("exposure_s", self.exposure_s, 1e-12, 1e-3, "s")?;
@@ -138,13 +138,10 @@ impl ShadowgraphCamera {
         in_range("read_noise_e", self.read_noise_e, 0.0, 1e4, "e-")?;
         in_range("bit_depth", self.bit_depth as f64, 8.0, 16.0, "")?;
         if self.bit_depth != 8 && self.bit_depth != 16 {
-            return Err(RangeError {
-                field: "bit_depth",
-                value: self.bit_depth as f64,
-                min: 8.0,
-                max: 16.0,
-                unit: "(8 or 16)",
-            });
+            return Err(FieldError::new(
+                "bit_depth",
+                format!("must be 8 or 16 (got {})", self.bit_depth),
+            ));
         }
         Ok(())
     }
@@ -292,7 +289,7 @@ fn ray_axis_distance(q: DVec3, look: DVec3) -> f64 {
 /// Where the ray `q + s L` crosses one half of the shell, with the
 /// surface normal there: the quadric y² + z² = b²(1 + βX + γX²), X =
 /// side·x ∈ [0, a], β = (κ − 1)/a, γ = −κ/a² (κ = 1 the half-ellipsoid,
-/// −1 the cone; `physics::late_time`, "Rear shape"), side −1 the front half.
+/// −1 the cone; `late_time`, "Rear shape"), side −1 the front half.
 fn half_shell_hits(
     q: DVec3,
     look: DVec3,
@@ -588,7 +585,7 @@ fn blur(img: &mut [f32], w: usize, h: usize, sigma_px: f64) {
 }
 
 /// Render the shadowgraph of `model` seen by `cam` at its delay.
-pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, RangeError> {
+pub fn render(cam: &ShadowgraphCamera, model: &LateTimeModel) -> Result<Frame, FieldError> {
     cam.validate()?;
     let plane = Plane::new(cam);
     let n = plane.w * plane.h;
@@ -676,7 +673,7 @@ fn digitise_row(cam: &ShadowgraphCamera, row: u64, trans: &[f32], out: &mut [u8]
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::late_time::LateTimeParams;
+    use crate::late_time::LateTimeParams;
 
     /// Rays across the rear half at mid-length x = a/2, along z at height
     /// y: they cross the wall iff y < b·√((1 − ½)(1 + κ/2)), 0.5 b for the

@@ -2,7 +2,7 @@
 //! plate by θ turns the polarisation by 2θ, so the transmitted fraction is
 //! T = cos²(2θ) (Malus's law).
 
-use super::{RangeError, in_range};
+use super::{FieldError, in_range};
 
 /// Half-wave plate + polariser.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,7 +18,7 @@ impl Attenuator {
     }
 
     /// The plate angle that transmits `t` ∈ [0, 1]: θ = ½ arccos(√t).
-    pub fn for_transmission(t: f64) -> Result<Self, RangeError> {
+    pub fn for_transmission(t: f64) -> Result<Self, FieldError> {
         let t = in_range("transmission", t, 0.0, 1.0, "")?;
         Ok(Attenuator {
             plate_angle_rad: 0.5 * t.sqrt().acos(),
@@ -26,7 +26,7 @@ impl Attenuator {
     }
 
     /// Set the plate angle, θ ∈ [0, π/4] rad.
-    pub fn with_angle(angle_rad: f64) -> Result<Self, RangeError> {
+    pub fn with_angle(angle_rad: f64) -> Result<Self, FieldError> {
         Ok(Attenuator {
             plate_angle_rad: in_range(
                 "plate_angle_rad",

@@ -1,6 +1,6 @@
 //! Shadowgraph cameras (plain silhouettes until the shadowgraph issue).
 //!
-//! Geometry (DESIGN.md, seed "Experimental setup"): droplet centre at the
+//! Geometry (seed, "Experimental setup"): droplet centre at the
 //! origin, laser along +x (horizontal), fall along −z. The side camera looks
 //! horizontally at 30° to the laser's horizontal projection; the rear camera
 //! looks back along the laser from behind the droplet. Back-lit: a pixel is
@@ -10,7 +10,7 @@
 //! the simulated state at its last time (the scaled SPH window), not yet the
 //! requested delay.
 
-use super::{RangeError, in_range};
+use super::{FieldError, in_range};
 use glam::DVec3;
 
 /// Which camera.
@@ -82,7 +82,7 @@ impl CameraSettings {
         }
     }
     /// Check the ranges.
-    pub fn validate(&self) -> Result<(), RangeError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         in_range("delay_s", self.delay_s, 0.0, 100e-6, "s")?;
         in_range("exposure_s", self.exposure_s, 1e-12, 1e-3, "s")?;
         in_range("pixel_m", self.pixel_m, 1e-8, 1e-4, "m")?;
@@ -139,7 +139,7 @@ impl Default for CameraTimings {
 
 impl CameraTimings {
     /// Check the ranges (those of [`CameraSettings::validate`]).
-    pub fn validate(&self) -> Result<(), RangeError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         in_range("side_delay_s", self.side_delay_s, 0.0, 100e-6, "s")?;
         in_range("side_exposure_s", self.side_exposure_s, 1e-12, 1e-3, "s")?;
         in_range("rear_delay_s", self.rear_delay_s, 0.0, 100e-6, "s")?;

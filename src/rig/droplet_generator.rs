@@ -1,10 +1,10 @@
 //! Droplet generator: a Plateau–Rayleigh jet broken up at a fixed frequency,
-//! synchronised with the laser (seed, "Experimental setup"; DESIGN.md).
+//! synchronised with the laser (seed, "Experimental setup").
 //! Droplet k reaches the focus at t_k = phase + k/f; its diameter is drawn
 //! from N(49.0, 1.6) µm, its velocity is about 10 m/s, and its centre lands
 //! off the focus by a Gaussian jitter in the plane perpendicular to the beam.
 
-use super::{RangeError, in_range, normal};
+use super::{FieldError, in_range, normal};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -46,7 +46,7 @@ impl Default for DropletGeneratorSettings {
 
 impl DropletGeneratorSettings {
     /// Check every range.
-    pub fn validate(&self) -> Result<(), RangeError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         in_range("frequency_hz", self.frequency_hz, 1.0, 1e6, "Hz")?;
         in_range("phase_s", self.phase_s, 0.0, 1.0 / self.frequency_hz, "s")?;
         in_range("diameter_mean_m", self.diameter_mean_m, 1e-6, 1e-3, "m")?;
@@ -107,7 +107,7 @@ pub struct DropletGenerator {
 
 impl DropletGenerator {
     /// A generator with validated settings and a seed.
-    pub fn new(settings: DropletGeneratorSettings, seed: u64) -> Result<Self, RangeError> {
+    pub fn new(settings: DropletGeneratorSettings, seed: u64) -> Result<Self, FieldError> {
         settings.validate()?;
         Ok(DropletGenerator {
             settings,
@@ -122,7 +122,7 @@ impl DropletGenerator {
     }
 
     /// Replace the settings (validated); the stream keeps its position.
-    pub fn set_settings(&mut self, settings: DropletGeneratorSettings) -> Result<(), RangeError> {
+    pub fn set_settings(&mut self, settings: DropletGeneratorSettings) -> Result<(), FieldError> {
         settings.validate()?;
         self.settings = settings;
         Ok(())

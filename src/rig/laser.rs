@@ -9,9 +9,9 @@
 
 use super::attenuator::Attenuator;
 use super::droplet_generator::DropletEvent;
-use super::{RangeError, in_range, normal};
-use crate::physics::laser::intensity_w_m2;
-use crate::shot::Polarization;
+use super::{FieldError, in_range, normal};
+use crate::droplet::shot::Polarization;
+use crate::laser::pulse::intensity_w_m2;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -55,7 +55,7 @@ impl Default for LaserSettings {
 
 impl LaserSettings {
     /// Check every range.
-    pub fn validate(&self) -> Result<(), RangeError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         in_range(
             "head_energy_j",
             self.head_energy_j,
@@ -122,7 +122,7 @@ pub struct Laser {
 
 impl Laser {
     /// A laser with validated settings, attenuator fully open, disarmed.
-    pub fn new(settings: LaserSettings, seed: u64) -> Result<Self, RangeError> {
+    pub fn new(settings: LaserSettings, seed: u64) -> Result<Self, FieldError> {
         settings.validate()?;
         Ok(Laser {
             settings,
@@ -141,7 +141,7 @@ impl Laser {
     }
 
     /// Replace the settings (validated); the attenuator keeps its angle.
-    pub fn set_settings(&mut self, settings: LaserSettings) -> Result<(), RangeError> {
+    pub fn set_settings(&mut self, settings: LaserSettings) -> Result<(), FieldError> {
         settings.validate()?;
         self.settings = settings;
         Ok(())
@@ -158,7 +158,7 @@ impl Laser {
     }
 
     /// Set the energy on target (0.08–1.66 mJ) by turning the attenuator.
-    pub fn set_energy(&mut self, energy_j: f64) -> Result<(), RangeError> {
+    pub fn set_energy(&mut self, energy_j: f64) -> Result<(), FieldError> {
         let e = in_range(
             "energy_j",
             energy_j,
@@ -172,7 +172,7 @@ impl Laser {
 
     /// Trigger: set the energy and arm; the laser fires on the next
     /// droplet. Returns the shot number.
-    pub fn arm(&mut self, energy_j: f64) -> Result<u64, RangeError> {
+    pub fn arm(&mut self, energy_j: f64) -> Result<u64, FieldError> {
         self.set_energy(energy_j)?;
         let id = self.next_shot;
         self.next_shot += 1;

@@ -2,7 +2,7 @@
 //! 100-sample measurements per setting, and keeps per-setting statistics
 //! (Welford's running mean and variance).
 
-use super::{RangeError, in_range};
+use super::{FieldError, in_range};
 use crate::rig::laser::ENERGY_RANGE_J;
 
 /// A scan.
@@ -33,15 +33,15 @@ pub struct ScanShot {
 impl ScanPlan {
     /// Check the ranges: energies within the laser's, delays 0–100 µs,
     /// 1–10000 repetitions.
-    pub fn validate(&self) -> Result<(), RangeError> {
+    pub fn validate(&self) -> Result<(), FieldError> {
         if self.energies_j.is_empty() || self.delays_s.is_empty() {
-            return Err(RangeError {
-                field: "energies_j/delays_s",
-                value: 0.0,
-                min: 1.0,
-                max: 1e4,
-                unit: "entries",
-            });
+            return Err(FieldError::out_of_range(
+                "energies_j/delays_s",
+                0.0,
+                1.0,
+                1e4,
+                "entries",
+            ));
         }
         for e in &self.energies_j {
             in_range("energies_j", *e, ENERGY_RANGE_J.0, ENERGY_RANGE_J.1, "J")?;
@@ -101,7 +101,7 @@ pub struct Sequencer {
 
 impl Sequencer {
     /// A sequencer for `plan`.
-    pub fn new(plan: ScanPlan) -> Result<Self, RangeError> {
+    pub fn new(plan: ScanPlan) -> Result<Self, FieldError> {
         plan.validate()?;
         let stats = plan
             .settings()

@@ -5,8 +5,8 @@
 
 use super::droplet_generator::DropletEvent;
 use super::laser::PulseEvent;
-use crate::physics::laser::W_CM2;
-use crate::shot::{Fidelity, LaserInput, ShotSpec};
+use crate::droplet::shot::{Fidelity, LaserInput, ShotSpec};
+use crate::laser::pulse::W_CM2;
 
 /// The shot specification for a pulse on a droplet.
 pub fn shot_spec(pulse: &PulseEvent, droplet: &DropletEvent, fidelity: Fidelity) -> ShotSpec {
@@ -25,7 +25,7 @@ pub fn shot_spec(pulse: &PulseEvent, droplet: &DropletEvent, fidelity: Fidelity)
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shot::Polarization;
+    use crate::droplet::shot::Polarization;
 
     #[test]
     fn the_offset_and_droplet_enter_the_shot() {

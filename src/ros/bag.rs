@@ -4,8 +4,9 @@
 //! mirrors of `msgs` (CDR in, CDR out: the mirrors are field-exact, so the
 //! bytes are those the rig sent).
 
-use super::msgs::*;
 use super::wire::{message_type_name, qos, spin};
+use crate::interface::cdr::decode_cdr;
+use crate::interface::msgs::*;
 use crate::record::writer::{cdr_bytes, now_ns};
 use crate::record::{RecordedMessage, Recorder, RecordingSummary};
 use anyhow::Result;
@@ -14,19 +15,6 @@ use ros2_client::{Name, NodeName, NodeOptions};
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
-
-/// Decode CDR bytes (with their encapsulation header) into `M`.
-pub fn decode_cdr<M: serde::de::DeserializeOwned>(data: &[u8]) -> Result<M, String> {
-    if data.len() < 4 {
-        return Err(format!("{} bytes: shorter than the CDR header", data.len()));
-    }
-    let r = match data[1] {
-        0x01 => cdr_encoding::from_bytes::<M, byteorder::LittleEndian>(&data[4..]),
-        0x00 => cdr_encoding::from_bytes::<M, byteorder::BigEndian>(&data[4..]),
-        k => return Err(format!("unknown CDR encapsulation kind {k:#04x}")),
-    };
-    r.map(|(m, _)| m).map_err(|e| e.to_string())
-}
 
 macro_rules! known_types {
     ($($t:ident),* $(,)?) => {
@@ -311,9 +299,10 @@ pub fn replay(
                 pubs.insert(m.topic.clone(), p);
             }
             None => {
-                eprintln!(
-                    "droplet-rig replay: {} has type {}, not a rig message type: skipped",
-                    m.topic, m.type_name
+                log::warn!(
+                    "replay: {} has type {}, not a rig message type: skipped",
+                    m.topic,
+                    m.type_name
                 );
                 report.skipped.insert(m.topic.clone(), 0);
             }
@@ -419,7 +408,7 @@ fn play_once(
         let decoded = match pubs.get(&m.topic).map(|p| (p, p.decode(&m.data))) {
             Some((p, Ok(d))) => (p, d),
             Some((_, Err(e))) => {
-                eprintln!("droplet-rig replay: {}: message skipped: {e}", m.topic);
+                log::warn!("replay: {}: message skipped: {e}", m.topic);
                 *report.skipped.entry(m.topic.clone()).or_default() += 1;
                 continue;
             }
@@ -438,7 +427,7 @@ fn play_once(
         match p.publish(d) {
             Ok(()) => report.published += 1,
             Err(e) => {
-                eprintln!("droplet-rig replay: {}: message skipped: {e}", m.topic);
+                log::warn!("replay: {}: message skipped: {e}", m.topic);
                 *report.skipped.entry(m.topic.clone()).or_default() += 1;
             }
         }

@@ -27,11 +27,11 @@
 //!   ros__parameters: {energies_j: [...], delays_s: [...], repetitions: 100}
 //! ```
 
+use crate::droplet::shot::Fidelity;
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::DropletGeneratorSettings;
 use crate::rig::laser::LaserSettings;
 use crate::rig::sequencer::ScanPlan;
-use crate::shot::Fidelity;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -74,9 +74,9 @@ pub struct LaunchSettings {
     /// Shot length, t*.
     pub end_t_star: f64,
     /// Heating depth of each shot: a number (m), `computed` or `computed_fresh`.
-    pub heating_depth: crate::shot::HeatingDepthRequest,
+    pub heating_depth: crate::droplet::shot::HeatingDepthRequest,
     /// At which droplet's strain rates each shot reads the tensile strength.
-    pub strength_scale: crate::shot::StrengthScale,
+    pub strength_scale: crate::droplet::shot::StrengthScale,
     /// Trigger queue length.
     pub queue_capacity: usize,
     /// Random seed of the instruments.
@@ -248,7 +248,7 @@ mod tests {
         .unwrap();
         let plan = scan.sequencer.unwrap();
         // 1.1e13 .. 1.5e13 W/cm^2 through I = 4E/(tau pi D^2).
-        let i = |e: f64| crate::physics::laser::intensity_w_m2(e, 800e-15, 60e-6) / 1e4;
+        let i = |e: f64| crate::laser::pulse::intensity_w_m2(e, 800e-15, 60e-6) / 1e4;
         assert!(
             (i(plan.energies_j[0]) - 1.1e13).abs() < 0.02e13
                 && (i(*plan.energies_j.last().unwrap()) - 1.5e13).abs() < 0.02e13
@@ -265,7 +265,7 @@ mod tests {
         .unwrap();
         assert_eq!(
             c.laser.polarization,
-            crate::shot::Polarization::Linear {
+            crate::droplet::shot::Polarization::Linear {
                 e_field_angle_deg: 90.0
             }
         );
@@ -274,7 +274,7 @@ mod tests {
                 .unwrap()
                 .laser
                 .polarization,
-            crate::shot::Polarization::Ignored
+            crate::droplet::shot::Polarization::Ignored
         );
         let e =
             LaunchConfig::from_yaml("/rig/laser:\n  ros__parameters: {polarization: elliptic}\n")
@@ -289,15 +289,15 @@ mod tests {
     /// shot default, and a wrong word is refused naming the allowed ones.
     #[test]
     fn the_launch_block_sets_the_strength_scale() {
+        use crate::droplet::shot::StrengthScale;
         use crate::ros::rig::RigOptions;
-        use crate::shot::StrengthScale;
         let c = LaunchConfig::from_yaml("launch:\n  strength_scale: experimental\n").unwrap();
         let shot = RigOptions::from_launch(&c).target_shot();
         assert_eq!(shot.strength_scale, StrengthScale::Experimental);
         let c = LaunchConfig::from_yaml("launch:\n  fidelity: fine\n").unwrap();
         assert_eq!(
             RigOptions::from_launch(&c).target_shot().strength_scale,
-            crate::shot::ShotSpec::default().strength_scale
+            crate::droplet::shot::ShotSpec::default().strength_scale
         );
         let e = LaunchConfig::from_yaml("launch: {strength_scale: real}\n").unwrap_err();
         assert!(

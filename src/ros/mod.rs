@@ -7,9 +7,7 @@
 /// Recording from and replaying onto the wire (`record`, `replay`).
 pub mod bag;
 /// Instrument events to and from ROS 2 messages.
-pub mod convert;
 pub mod launch_config;
-pub mod msgs;
 /// Each instrument as its own ROS 2 process (`droplet-rig node`).
 pub mod nodes;
 pub mod parameters;

@@ -14,8 +14,6 @@
 //! `/clock`. Topic names, types and QoS are those of the one-process rig
 //! (`rig.rs`), so a peer cannot tell the two apart.
 
-use super::convert::*;
-use super::msgs::*;
 use super::parameters::live_parameters;
 use super::replies::FireService;
 use super::rig::{
@@ -23,6 +21,8 @@ use super::rig::{
     publish_shot, run_target, target_status,
 };
 use super::wire::{Tapped, Wiring, context, fire_client, publisher, spin, subscription};
+use crate::interface::convert::*;
+use crate::interface::msgs::*;
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletEvent, DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings, PulseEvent};
@@ -152,7 +152,7 @@ fn drain<M: ros2_client::Message + 'static>(sub: &Subscription<M>, what: &str) -
         match sub.take() {
             Ok(Some((m, _))) => out.push(m),
             Ok(None) => return out,
-            Err(e) => eprintln!("droplet-rig: a malformed {what} message was skipped: {e:?}"),
+            Err(e) => log::warn!("a malformed {what} message was skipped: {e:?}"),
         }
     }
 }
@@ -396,8 +396,8 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         }
         for sv in drain(&shells, "ShellVelocities") {
             if let Err(e) = check_shells(&sv) {
-                eprintln!(
-                    "droplet-rig: cameras: ShellVelocities of shot {} skipped: {e}",
+                log::warn!(
+                    "cameras: ShellVelocities of shot {} skipped: {e}",
                     sv.shot_id
                 );
                 continue;
@@ -407,7 +407,7 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
                 .copied()
                 .unwrap_or((sv.header.stamp.as_secs_f64(), u64::MAX));
             let diameter = diameters.get(&droplet).copied().unwrap_or(49e-6);
-            let model = late_time_from_shells(&sv, diameter);
+            let model = crate::late_time::LateTimeModel::new(shell_state(&sv).params(diameter));
             let timings = state.lock().expect("cameras").clone();
             publish_images(&publishers, &timings, t_pulse, &model);
         }

@@ -17,8 +17,8 @@ pub fn live_parameters<T, S>(
     initial: &S,
     state: &Arc<Mutex<T>>,
     get: fn(&T) -> &S,
-    set: fn(&mut T, S) -> Result<(), crate::rig::RangeError>,
-    validate: fn(&S) -> Result<(), crate::rig::RangeError>,
+    set: fn(&mut T, S) -> Result<(), crate::field_error::FieldError>,
+    validate: fn(&S) -> Result<(), crate::field_error::FieldError>,
 ) -> NodeOptions
 where
     T: Send + 'static,
@@ -175,7 +175,7 @@ mod tests {
         let ok = set(ParameterValue::String("linear:90".into())).unwrap();
         assert_eq!(
             ok.polarization,
-            crate::shot::Polarization::Linear {
+            crate::droplet::shot::Polarization::Linear {
                 e_field_angle_deg: 90.0
             }
         );

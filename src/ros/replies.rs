@@ -16,8 +16,8 @@
 //! shortly after discovery records it), or, failing that, after
 //! [`WAIT_LIMIT`] (a client without a reply reader gets nothing either way).
 
-use super::msgs::{FireRequest, FireResponse};
 use super::wire::{Remaps, fire_server, full_name};
+use crate::interface::msgs::{FireRequest, FireResponse};
 use anyhow::Result;
 use ros2_client::dds::rustdds::DomainParticipant;
 use ros2_client::dds::{Context, Node, Server, ServiceMapping};
@@ -136,7 +136,7 @@ impl FireService {
                 }
                 Ok(None) => break,
                 Err(e) => {
-                    eprintln!("droplet-rig: a Fire request could not be read: {e:?} (skipped)");
+                    log::warn!("a Fire request could not be read: {e:?} (skipped)");
                     break;
                 }
             }
@@ -177,16 +177,14 @@ impl FireService {
                 Verdict::Hold => kept.push_back(h),
                 v => {
                     if v == Verdict::GiveUp {
-                        eprintln!(
-                            "droplet-rig: Fire reply {} sent without a matched reply reader after {:?}",
-                            h.id.sequence_number, WAIT_LIMIT
+                        log::warn!(
+                            "Fire reply {} sent without a matched reply reader after {:?}",
+                            h.id.sequence_number,
+                            WAIT_LIMIT
                         );
                     }
                     if let Err(e) = self.server.send_response(h.id, h.reply) {
-                        eprintln!(
-                            "droplet-rig: Fire reply {} not sent: {e:?}",
-                            h.id.sequence_number
-                        );
+                        log::warn!("Fire reply {} not sent: {e:?}", h.id.sequence_number);
                     }
                 }
             }

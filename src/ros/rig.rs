@@ -17,19 +17,19 @@
 //! Shots run one at a time on a worker thread; triggers wait in a bounded
 //! queue, and a trigger that finds it full is refused with the reason.
 
-use super::convert::*;
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
-use super::msgs::*;
 use super::parameters::live_parameters;
 use super::replies::FireService;
 pub use super::wire::Remaps;
 use super::wire::{Tapped, Wiring, context, header, publisher, spin, subscription};
+use crate::droplet::shot::{Fidelity, ShotResult, run_shot};
+use crate::interface::convert::*;
+use crate::interface::msgs::*;
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings};
 use crate::rig::sequencer::{ScanPlan, Sequencer};
 use crate::rig::target::shot_spec;
-use crate::shot::{Fidelity, ShotResult, run_shot};
 use anyhow::Result;
 use ros2_client::dds::ServiceMapping;
 use ros2_client::{NodeName, NodeOptions};
@@ -53,9 +53,9 @@ pub struct RigOptions {
     /// End of each shot, t* = c0 t / R.
     pub end_t_star: f64,
     /// Heating depth of each shot.
-    pub heating_depth: crate::shot::HeatingDepthRequest,
+    pub heating_depth: crate::droplet::shot::HeatingDepthRequest,
     /// At which droplet's strain rates each shot reads the tensile strength.
-    pub strength_scale: crate::shot::StrengthScale,
+    pub strength_scale: crate::droplet::shot::StrengthScale,
     /// Seed of the instruments' random streams.
     pub seed: u64,
     /// Triggers that may wait for the target.
@@ -94,8 +94,8 @@ pub struct RigOptions {
 pub(crate) struct TargetShot {
     pub fidelity: Fidelity,
     pub end_t_star: f64,
-    pub heating_depth: crate::shot::HeatingDepthRequest,
-    pub strength_scale: crate::shot::StrengthScale,
+    pub heating_depth: crate::droplet::shot::HeatingDepthRequest,
+    pub strength_scale: crate::droplet::shot::StrengthScale,
 }
 
 impl RigOptions {
@@ -233,7 +233,7 @@ pub(crate) fn run_target(
         0.0,
         String::new(),
     ));
-    let spec = crate::shot::ShotSpec {
+    let spec = crate::droplet::shot::ShotSpec {
         end_t_star: shot.end_t_star,
         strength_scale: shot.strength_scale,
         ..shot
@@ -255,17 +255,13 @@ pub(crate) fn run_target(
                 pulse.intensity_on_droplet_w_m2 * 1e-4,
                 droplet.diameter_m,
             );
-            let r = run_shot(
+            run_shot(
                 &spec,
                 &mut crate::viz::WithProgress {
                     sink,
                     progress: &mut progress,
                 },
-            );
-            if let Ok(r) = &r {
-                sink.end_shot(r, &crate::rig::camera::CameraTimings::default().cameras());
-            }
-            r
+            )
         }
         None => run_shot(&spec, &mut progress),
     };
@@ -318,7 +314,7 @@ pub(crate) fn publish_images(
     cameras: &CameraPublishers,
     timings: &CameraTimings,
     t_pulse_s: f64,
-    model: &crate::physics::late_time::LateTimeModel,
+    model: &crate::late_time::LateTimeModel,
 ) {
     for (cam, (image, info)) in timings.cameras().iter().zip(cameras) {
         match shadowgraph_frame(&shadowgraph_camera(cam), t_pulse_s, model) {
@@ -326,7 +322,7 @@ pub(crate) fn publish_images(
                 image.publish(img);
                 info.publish(ci);
             }
-            Err(e) => eprintln!("droplet-rig: camera {}: {e}", cam.name),
+            Err(e) => log::warn!("camera {}: {e}", cam.name),
         }
     }
 }
@@ -368,12 +364,16 @@ fn process(
         &out.status,
         sink.as_mut(),
     )?;
-    if let Some(s) = sink.as_ref()
-        && let Err(e) = s.finish()
-    {
-        eprintln!("droplet-rig: rerun: {e}");
-    }
+    // One late-time model per shot, drawn by the ROS cameras and the Rerun
+    // sink at the same (live or scanned) delays.
+    let model = crate::late_time::late_time_model(&r);
     let timings = bench.lock().expect("bench lock").cameras.clone();
+    if let Some(s) = sink.as_mut() {
+        s.end_shot(&r, &model, &timings.cameras());
+        if let Err(e) = s.finish() {
+            log::warn!("rerun: {e}");
+        }
+    }
     publish_shot(
         pulse.shot_id,
         t,
@@ -383,10 +383,13 @@ fn process(
         &out.particles,
         &out.status,
     );
-    publish_images(&out.cameras, &timings, t, &late_time_model(&r));
-    eprintln!(
-        "droplet-rig: shot {} done: {:.3e} W/cm^2 on the droplet, front {:.1} m/s, rear {:.1} m/s",
-        pulse.shot_id, r.intensity_w_cm2, r.front_transverse_m_s, r.rear_longitudinal_m_s
+    publish_images(&out.cameras, &timings, t, &model);
+    log::info!(
+        "shot {} done: {:.3e} W/cm^2 on the droplet, front {:.1} m/s, rear {:.1} m/s",
+        pulse.shot_id,
+        r.intensity_w_cm2,
+        r.front_transverse_m_s,
+        r.rear_longitudinal_m_s
     );
     Some((r.front_transverse_m_s, r.rear_longitudinal_m_s))
 }
@@ -515,7 +518,7 @@ fn wiring(opts: &RigOptions) -> Result<Wiring> {
             &provenance,
             crate::record::TopicFilter::from_list(&opts.record_topics),
         )?;
-        eprintln!("droplet-rig: recording to {}", path.display());
+        log::info!("recording to {}", path.display());
         Some(Arc::new(Mutex::new(rec)))
     };
     Ok(Wiring {
@@ -536,7 +539,7 @@ fn rerun_sink(opts: &RigOptions, wiring: &Wiring) -> Result<Option<crate::viz::R
             .map_err(|_| anyhow::anyhow!("recorder lock poisoned"))?
             .path()
             .with_extension("rrd");
-        eprintln!("droplet-rig: Rerun recording to {}", path.display());
+        log::info!("Rerun recording to {}", path.display());
         targets.push(crate::viz::Target::File(path));
     }
     if targets.is_empty() {
@@ -555,8 +558,8 @@ fn finish_recording(wiring: &Wiring) -> Result<()> {
             .lock()
             .map_err(|_| anyhow::anyhow!("recorder lock poisoned"))?;
         let s = r.finish()?;
-        eprintln!(
-            "droplet-rig: recorded {} messages ({} bytes of CDR) to {}",
+        log::info!(
+            "recorded {} messages ({} bytes of CDR) to {}",
             s.messages,
             s.payload_bytes,
             s.path.display()

@@ -1,7 +1,7 @@
 //! What every node shares on the wire: the DDS participant (loopback only by
 //! default), QoS, ROS names with remaps, headers, and the node spinner.
 
-use super::msgs::{FireRequest, FireResponse, Header, RosType, Time};
+use crate::interface::msgs::{FireRequest, FireResponse, RosType};
 use crate::record::SharedRecorder;
 use crate::record::writer::now_ns;
 use anyhow::{Context as _, Result};
@@ -41,13 +41,7 @@ pub fn service_qos() -> ros2_client::QosProfile {
     qos().history(History::KeepLast { depth: 1024 })
 }
 
-/// A header stamped `t_s` (simulated seconds) in `frame`.
-pub fn header(t_s: f64, frame: &str) -> Header {
-    Header {
-        stamp: Time::from_secs_f64(t_s),
-        frame_id: frame.into(),
-    }
-}
+pub use crate::interface::msgs::header;
 
 /// Topic remaps and the in-process recorder: how a node's endpoints are
 /// named and whether what they carry is recorded.
@@ -67,7 +61,7 @@ impl Wiring {
             && let Ok(mut r) = rec.lock()
             && let Err(e) = r.record(topic, msg, now_ns())
         {
-            eprintln!("droplet-rig: recording {topic}: {e}");
+            log::warn!("recording {topic}: {e}");
         }
     }
     /// Close the recorder's open chunk if it is older than its flush interval.
@@ -76,7 +70,7 @@ impl Wiring {
             && let Ok(mut r) = rec.lock()
             && let Err(e) = r.tick()
         {
-            eprintln!("droplet-rig: recording: {e}");
+            log::warn!("recording: {e}");
         }
     }
 }

@@ -6,31 +6,24 @@ pub mod schema;
 pub use schema::Scene;
 use schema::*;
 
-use crate::physics::boundary::Boundary;
-use crate::physics::eos::{EquationOfState, IdealGas, Material, MieGruneisen};
-use crate::physics::heating::{AngularAbsorption, SkinHeating};
-use crate::physics::kernel::Dimension;
-use crate::physics::lattice::{self, Shape};
-use crate::physics::particles::Particles;
-use crate::physics::solver::SolverConfig;
+use crate::field_error::FieldError;
+use crate::laser::heating::{AngularAbsorption, SkinHeating};
+use crate::materials::eos::{EquationOfState, IdealGas, Material, MieGruneisen};
+use crate::sph::boundary::Boundary;
+use crate::sph::kernel::Dimension;
+use crate::sph::lattice::{self, Shape};
+use crate::sph::particles::Particles;
+use crate::sph::solver::SolverConfig;
 use glam::DVec3;
 use std::collections::BTreeMap;
 
-/// A scene error: which field, and what is wrong with it.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("scene field `{field}`: {message}")]
-pub struct SceneError {
-    /// Dotted path of the offending field, e.g. `regions[1].spacing_m`.
-    pub field: String,
-    /// What is allowed, and what was given.
-    pub message: String,
-}
+/// A scene error: the dotted path of the offending field (e.g.
+/// `regions[1].spacing_m`), what is allowed and what was given; said of
+/// the `scene field`.
+pub type SceneError = FieldError;
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> SceneError {
-    SceneError {
-        field: field.into(),
-        message: message.into(),
-    }
+    FieldError::new(field, message).in_context("scene field")
 }
 
 impl Scene {
@@ -267,25 +260,14 @@ impl Scene {
             }
             particles.extend(&region);
         }
-        let n = &self.numerics;
         let config = SolverConfig {
             dimension: self.dimension,
-            kernel: n.kernel,
-            smoothing_length_factor: n.smoothing_length_factor,
-            reconstruction: n.reconstruction,
-            impedance: n.impedance,
-            gradient_correction: n.gradient_correction,
-            density: n.density,
-            neighbour_skin: n.neighbour_skin,
-            strong_compression_fallback: n.strong_compression_fallback,
+            numerics: self.numerics.clone(),
             fracture: self.fracture.as_ref().map(|f| f.tensile_strength.clone()),
-            cfl: n.cfl,
             boundaries: self.boundaries.iter().map(build_boundary).collect(),
             domain: self
                 .domain
                 .map(|d| (DVec3::from(d.min), DVec3::from(d.max))),
-            dt_floor_s: n.dt_floor_s,
-            smoothing_length_cap: n.smoothing_length_cap,
             materials,
         };
         Ok((config, particles))

@@ -1,13 +1,10 @@
 //! The YAML scene schema (serde). Field names carry their SI unit.
-//! See README "Scene files" for the documented schema and examples.
+//! See docs/scene_schema.md for the documented schema and examples.
 
-use crate::physics::boundary::Axis;
-use crate::physics::eos::{GruneisenModel, TensionBranch};
-use crate::physics::fracture::TensileStrength;
-use crate::physics::kernel::{Dimension, KernelKind};
-use crate::physics::rates::{GradientCorrection, Reconstruction};
-use crate::physics::riemann::Impedance;
-use crate::physics::solver::{DensityModel, SolverConfig};
+use crate::materials::eos::{GruneisenModel, TensionBranch};
+use crate::sph::boundary::Axis;
+use crate::sph::fracture::TensileStrength;
+use crate::sph::kernel::Dimension;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -45,53 +42,8 @@ pub struct Scene {
     pub output_times_s: Vec<f64>,
 }
 
-/// Solver numerics.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Numerics {
-    /// Kernel family.
-    pub kernel: KernelKind,
-    /// h = factor · spacing (0.8–3.0).
-    pub smoothing_length_factor: f64,
-    /// first_order or muscl.
-    pub reconstruction: Reconstruction,
-    /// acoustic or shock.
-    pub impedance: Impedance,
-    /// none or pair_line.
-    pub gradient_correction: GradientCorrection,
-    /// continuity or summation.
-    pub density: DensityModel,
-    /// Verlet skin of the neighbour list in units of h_max ([0, 1]).
-    pub neighbour_skin: f64,
-    /// MUSCL falls back to first order in strong compression (PySPH I02 switch).
-    pub strong_compression_fallback: bool,
-    /// Courant number (0 < C ≤ 1).
-    pub cfl: f64,
-    /// Minimum time step before the run is stopped (s).
-    pub dt_floor_s: f64,
-    /// Cap on h growth relative to its initial value (≥ 1).
-    pub smoothing_length_cap: f64,
-}
-
-impl Default for Numerics {
-    /// The solver's own defaults (`SolverConfig::new`).
-    fn default() -> Self {
-        let c = SolverConfig::new(Dimension::One, Vec::new());
-        Numerics {
-            kernel: c.kernel,
-            smoothing_length_factor: c.smoothing_length_factor,
-            reconstruction: c.reconstruction,
-            impedance: c.impedance,
-            gradient_correction: c.gradient_correction,
-            density: c.density,
-            neighbour_skin: c.neighbour_skin,
-            strong_compression_fallback: c.strong_compression_fallback,
-            cfl: c.cfl,
-            dt_floor_s: c.dt_floor_s,
-            smoothing_length_cap: c.smoothing_length_cap,
-        }
-    }
-}
+/// Solver numerics: the solver's own type, all fields optional in a scene.
+pub use crate::sph::solver::Numerics;
 
 /// Pair fracture at the rate-dependent tensile strength.
 #[derive(Clone, Debug, Default, Deserialize, Serialize)]

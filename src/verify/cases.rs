@@ -1,15 +1,15 @@
 //! The verification cases. Each builds its scene from the shipped YAML,
-//! runs the solver and scores the result against `physics::exact`.
+//! runs the solver and scores the result against `sph::exact`.
 
 use super::{Row, Size, Tolerance, observed_order};
+use crate::materials::eos::MieGruneisen;
 use crate::output::drifts;
-use crate::physics::eos::MieGruneisen;
-use crate::physics::exact::hugoniot::shock_state;
-use crate::physics::exact::ideal_gas_riemann::{IdealGasRiemann, Primitive};
-use crate::physics::exact::noh::{noh_shock_radius, noh_solution};
-use crate::physics::exact::rarefaction::two_rarefaction as exact_two_rarefaction;
-use crate::physics::{Simulation, SolverConfig};
 use crate::scene::Scene;
+use crate::sph::exact::hugoniot::shock_state;
+use crate::sph::exact::ideal_gas_riemann::{IdealGasRiemann, Primitive};
+use crate::sph::exact::noh::{noh_shock_radius, noh_solution};
+use crate::sph::exact::rarefaction::two_rarefaction as exact_two_rarefaction;
+use crate::sph::{Simulation, SolverConfig};
 use anyhow::{Context, Result};
 
 const SOD: &str = include_str!("../../tests/verification/sod/scene.yaml");
@@ -33,9 +33,9 @@ fn simulation(s: &Scene) -> Result<Simulation> {
     Ok(Simulation::new(config, particles)?)
 }
 
-/// Sod shock tube (PHYSICS.md §4.1): L1 density error against Toro's exact
+/// Sod shock tube (docs/physics.md §4.1): L1 density error against Toro's exact
 /// solver at three resolutions and the observed order. Tolerance: order ≥ 0.6,
-/// the lower end of what shock-capturing SPH shows for ρ (PHYSICS.md §4).
+/// the lower end of what shock-capturing SPH shows for ρ (docs/physics.md §4).
 pub fn sod(size: Size) -> Result<Vec<Row>> {
     let scales: &[f64] = match size {
         Size::Quick => &[2.0, 1.0, 0.5],
@@ -101,7 +101,7 @@ fn shock_position(x: &[f64], p: &[f64], half: f64) -> Option<f64> {
         })
 }
 
-/// Tin planar impact at ±500 m/s (PHYSICS.md §4.2): plateau P and ρ and the
+/// Tin planar impact at ±500 m/s (docs/physics.md §4.2): plateau P and ρ and the
 /// shock speed in the material frame, each within 1 % of the Hugoniot;
 /// momentum conserved to round-off; energy drift bounded.
 pub fn tin_impact(size: Size) -> Result<Vec<Row>> {
@@ -180,7 +180,7 @@ pub fn tin_impact(size: Size) -> Result<Vec<Row>> {
     ])
 }
 
-/// Noh implosion (PHYSICS.md §4.3), γ = 5/3, t = 0.6: mean post-shock
+/// Noh implosion (docs/physics.md §4.3), γ = 5/3, t = 0.6: mean post-shock
 /// density over 0.25 r_s < r < 0.75 r_s (away from the origin's wall
 /// heating) within 5 % of 16 (2D) or 10 % of 64 (3D); L1(ρ) on r < 0.5 with
 /// and without r < 3h reported.
@@ -248,7 +248,7 @@ pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
     ])
 }
 
-/// Two rarefactions meeting in a tin slab at P0 = 1 GPa (PHYSICS.md §4.5a),
+/// Two rarefactions meeting in a tin slab at P0 = 1 GPa (docs/physics.md §4.5a),
 /// fracture off: mean pressure over |x| < 0.1 L at t = 0.75 L/c0 within 5 %
 /// of the exact isentropic centre tension.
 pub fn two_rarefaction(size: Size) -> Result<Vec<Row>> {
@@ -273,12 +273,12 @@ pub fn two_rarefaction(size: Size) -> Result<Vec<Row>> {
     )])
 }
 
-/// Uniformly stretched tin slab with fracture (PHYSICS.md §4.5b): the first
+/// Uniformly stretched tin slab with fracture (docs/physics.md §4.5b): the first
 /// pair breaks at t_f = σ(ε̇)/(ρ0 c0² ε̇) within 10 %, at 1e8, 1e9 and 1e10
 /// 1/s. The shipped scene is the 1e9 case; the others rescale it.
 pub fn fracture_stretch(_size: Size) -> Result<Vec<Row>> {
-    use crate::physics::fracture::TensileStrength;
     use crate::scene::schema::{ShapeSpec, VelocityField};
+    use crate::sph::fracture::TensileStrength;
     let tin = MieGruneisen::tin();
     let sigma = TensileStrength::default();
     let mut rows = Vec::new();
@@ -293,7 +293,7 @@ pub fn fracture_stretch(_size: Size) -> Result<Vec<Row>> {
             max_m: [10.0 * reach, 0.0, 0.0],
         };
         r.velocity = VelocityField::Stretch {
-            axis: crate::physics::boundary::Axis::X,
+            axis: crate::sph::boundary::Axis::X,
             rate_s: rate,
             centre_m: 0.0,
         };

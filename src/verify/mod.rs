@@ -3,8 +3,8 @@
 //! Each case is a folder `tests/verification/<case>/` holding the scene
 //! (compiled in here with `include_str!`), `expected.yaml` (the reference
 //! values and their sources) and a `NOTE.md`. Exact answers come from
-//! `physics::exact`, never from the code under test. Scoring follows
-//! PHYSICS.md §4: L1 = (1/N) Σ|q_i − q_exact(x_i)| / max|q_exact|.
+//! `sph::exact`, never from the code under test. Scoring follows
+//! docs/physics.md §4: L1 = (1/N) Σ|q_i − q_exact(x_i)| / max|q_exact|.
 
 mod cases;
 
@@ -69,7 +69,7 @@ impl Row {
 pub enum Size {
     /// Reduced resolution, as run by the test suite.
     Quick,
-    /// The resolution reported in the README.
+    /// The resolution reported in docs/verification.md.
     Full,
 }
 

@@ -4,10 +4,10 @@
 //! the `shot` timeline (the messages' shot numbers).
 
 use super::sink::RerunSink;
+use crate::interface::cdr::decode_cdr;
+use crate::interface::convert::particles_from_msg;
+use crate::interface::msgs::*;
 use crate::record::RecordedMessage;
-use crate::ros::bag::decode_cdr;
-use crate::ros::convert::particles_from_msg;
-use crate::ros::msgs::*;
 use std::collections::BTreeMap;
 
 /// What a conversion logged and skipped.

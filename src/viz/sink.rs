@@ -21,11 +21,12 @@
 //! `wall_time`.
 
 use super::colour::{DENSITY_RANGE_KG_M3, SPEED_RANGE_M_S, pressure_rgb, sequential_rgb};
-use crate::physics::diagnostics::{self, AxialProfile, SliceMap};
-use crate::physics::droplet::Symmetry;
+use crate::droplet::diagnostics::{self, AxialProfile, SliceMap};
+use crate::droplet::setup::Symmetry;
+use crate::droplet::shot::{ShotObserver, ShotResult, ShotSnapshot};
+use crate::late_time::LateTimeModel;
 use crate::record::writer::now_ns;
 use crate::rig::camera::CameraSettings;
-use crate::shot::{ShotObserver, ShotResult, ShotSnapshot};
 use rerun::{RecordingStream, TimeCell};
 
 /// What colours the particles.
@@ -178,7 +179,7 @@ impl RerunSink {
         self.set_times(0.0, Some(0.0));
         let log = |path: &str, a: &dyn rerun::AsComponents| {
             if let Err(e) = self.rec.log(path, a) {
-                eprintln!("droplet-rig: rerun {path}: {e}");
+                log::warn!("rerun {path}: {e}");
             }
         };
         log(
@@ -198,21 +199,21 @@ impl RerunSink {
 
     fn log(&self, path: &str, a: &dyn rerun::AsComponents) {
         if let Err(e) = self.rec.log(path, a) {
-            eprintln!("droplet-rig: rerun {path}: {e}");
+            log::warn!("rerun {path}: {e}");
         }
     }
 
     /// The end of a shot: its final shell velocities, energy drift and
     /// status at the end of the simulated window, and each camera's
     /// shadowgraph of the late-time droplet at the pulse plus its delay.
-    pub fn end_shot(&mut self, r: &ShotResult, cameras: &[CameraSettings]) {
+    pub fn end_shot(&mut self, r: &ShotResult, model: &LateTimeModel, cameras: &[CameraSettings]) {
         self.set_times(r.t_end_experiment_s, Some(r.spec.end_t_star));
         self.log_shells(r.front_transverse_m_s, r.rear_longitudinal_m_s);
         self.log(
             "energy/drift_rel",
             &rerun::Scalars::single(r.energy_drift_rel),
         );
-        self.log_shadowgraphs(r, cameras);
+        self.log_shadowgraphs(model, cameras);
         self.set_times(r.t_end_experiment_s, Some(r.spec.end_t_star));
         self.log(
             "rig/events",
@@ -245,14 +246,13 @@ impl RerunSink {
 
     /// Each camera's shadowgraph (`render::render` of the late-time model)
     /// on `sim_time` = the camera's delay; 16-bit frames are logged as L16.
-    fn log_shadowgraphs(&mut self, r: &ShotResult, cameras: &[CameraSettings]) {
-        let model = crate::ros::convert::late_time_model(r);
+    fn log_shadowgraphs(&mut self, model: &LateTimeModel, cameras: &[CameraSettings]) {
         for cam in cameras {
-            let sg = crate::ros::convert::shadowgraph_camera(cam);
-            let frame = match crate::render::render(&sg, &model) {
+            let sg = crate::interface::convert::shadowgraph_camera(cam);
+            let frame = match crate::render::render(&sg, model) {
                 Ok(f) => f,
                 Err(e) => {
-                    eprintln!("droplet-rig: rerun camera {}: {e}", cam.name);
+                    log::warn!("rerun camera {}: {e}", cam.name);
                     continue;
                 }
             };
@@ -439,7 +439,7 @@ pub fn log_profiles(
         ("profiles/density_g_cm3", density_kg_m3, 1e-3),
     ] {
         if let Err(e) = rec.log(path, &rerun::LineStrips2D::new([strip(ys, k)])) {
-            eprintln!("droplet-rig: rerun {path}: {e}");
+            log::warn!("rerun {path}: {e}");
         }
     }
 }

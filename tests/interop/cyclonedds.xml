@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Cyclone DDS restricted to loopback, unicast discovery of 127.0.0.1
-     (INTEROP.md): the test peer never sends beyond this host. -->
+     (docs/ros2.md): the test peer never sends beyond this host. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>

@@ -387,7 +387,7 @@ def main():
     result["parameter_service"] = "rr/rig/laser/get_parametersReply"
     result["topics_matched"] = ["rt/rig/laser/trigger", "rt/rig/laser/pulse", "rt/rig/target/shells",
                                 "rq/rig/laser/fireRequest", "rr/rig/laser/fireReply"]
-    time.sleep(0.5)  # linger so the last acks complete (INTEROP.md)
+    time.sleep(0.5)  # linger so the last acks complete (see docs/ros2.md)
     print(json.dumps({"ok": True, **result}))
 
 

@@ -1,5 +1,5 @@
 # A liquid-tin slab at rho0, P = 0, stretched uniformly at 1e9 1/s
-# (v = rate * x), free faces, rate-dependent fracture on (PHYSICS.md 4.5b).
+# (v = rate * x), free faces, rate-dependent fracture on (docs/physics.md §4.5b).
 # Linear tension branch, so that P = -rho0 c0^2 rate t exactly in uniform
 # stretch. `verify` rescales rate, slab and spacing for 1e8 and 1e10 1/s.
 name: fracture_stretch

@@ -1,6 +1,6 @@
 # Linear Us-up Hugoniot of liquid tin (seed Table I: rho0 = 6824, c0 = 2450,
-# s = 1.45) at up = 500 m/s; PHYSICS.md 4.2 [E], closed form.
-source: "Rankine-Hugoniot with Us = c0 + s up; PHYSICS.md 4.2"
+# s = 1.45) at up = 500 m/s; docs/physics.md §4.2 [E], closed form.
+source: "Rankine-Hugoniot with Us = c0 + s up; docs/physics.md §4.2"
 particle_velocity_m_s: 500.0
 shock_velocity_m_s: 3175.0      # material frame
 pressure_pa: 10.833e9

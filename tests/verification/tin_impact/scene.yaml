@@ -1,5 +1,5 @@
 # Symmetric planar impact of two liquid-tin slabs at +-500 m/s
-# (PHYSICS.md 4.2). Each slab is 50 um thick; free outer surfaces.
+# (docs/physics.md §4.2). Each slab is 50 um thick; free outer surfaces.
 name: tin_impact
 description: Tin slabs colliding at +-500 m/s (Mie-Grueneisen, Table I)
 dimension: 1

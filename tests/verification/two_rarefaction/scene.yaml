@@ -1,5 +1,5 @@
 # Two rarefactions meeting in an isochorically heated liquid-tin slab
-# (PHYSICS.md 4.5a): slab of thickness L = 20 um at rest at P0 = 1 GPa,
+# (docs/physics.md §4.5a): slab of thickness L = 20 um at rest at P0 = 1 GPa,
 # free surfaces both sides, fracture off.
 name: two_rarefaction
 description: Tin slab at P0 = 1 GPa released from both faces; centre tension

@@ -1,0 +1,55 @@
+//! Where the library's log lines go: the library reports through the `log`
+//! facade (`log::info!`, `log::warn!`) and the binary prints them on
+//! stderr as `droplet-rig: <message>`, the rig's own lines only (the DDS
+//! and viewer crates log through the same facade and stay quiet).
+//! `DROPLET_RIG_LOG` = `off`, `error`, `warn`, `info` (default) or `debug`
+//! sets the level.
+
+use log::{LevelFilter, Metadata, Record};
+
+struct Stderr;
+
+impl log::Log for Stderr {
+    fn enabled(&self, m: &Metadata) -> bool {
+        m.target().starts_with("droplet_rig") && m.level() <= log::max_level()
+    }
+    fn log(&self, r: &Record) {
+        if self.enabled(r.metadata()) {
+            eprintln!("droplet-rig: {}", r.args());
+        }
+    }
+    fn flush(&self) {}
+}
+
+/// The level `DROPLET_RIG_LOG` names; `info` when unset or unknown.
+fn level(value: Option<&str>) -> LevelFilter {
+    match value.map(str::trim) {
+        Some("off") => LevelFilter::Off,
+        Some("error") => LevelFilter::Error,
+        Some("warn") => LevelFilter::Warn,
+        Some("debug") => LevelFilter::Debug,
+        Some("trace") => LevelFilter::Trace,
+        _ => LevelFilter::Info,
+    }
+}
+
+/// Install the stderr logger (once, at start).
+pub fn init() {
+    static LOGGER: Stderr = Stderr;
+    if log::set_logger(&LOGGER).is_ok() {
+        log::set_max_level(level(std::env::var("DROPLET_RIG_LOG").ok().as_deref()));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_level_is_named_by_the_variable_and_defaults_to_info() {
+        assert_eq!(level(None), LevelFilter::Info);
+        assert_eq!(level(Some("warn")), LevelFilter::Warn);
+        assert_eq!(level(Some("off")), LevelFilter::Off);
+        assert_eq!(level(Some("loud")), LevelFilter::Info);
+    }
+}
