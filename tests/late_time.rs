@@ -28,7 +28,7 @@ fn shot(i: f64) -> ShotResult {
 /// The same late-time model with a uniform wall (both halves' thinnest
 /// wall the mean).
 fn uniform_wall(m: &LateTimeModel) -> LateTimeModel {
-    LateTimeModel::new(m.params.clone().with_thinnest_wall(1.0))
+    LateTimeModel::new(m.params().clone().with_thinnest_wall(1.0))
 }
 
 /// A fine (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5.
@@ -84,7 +84,7 @@ fn the_spalled_rear_cap_narrows_with_intensity_and_vanishes_without_spall() {
         assert!(r.front_transverse_m_s > r.rear_longitudinal_m_s);
         assert_eq!(r.spall.drive_half_angle_rad, None);
         assert_eq!(
-            late_time_model(r).params.rear_cap_half_angle_rad,
+            late_time_model(r).params().rear_cap_half_angle_rad,
             r.spall.cap_half_angle_rad
         );
     }
@@ -290,8 +290,8 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         other => panic!("1.5e13: not a shell at 2 us: {other:?}"),
     }
     let evolving = late_time_model(&shrunk);
-    let rear_first = LateTimeModel::new(evolving.params.clone().with_frozen_walls());
-    let q = rear_first.params.thinnest_walls;
+    let rear_first = LateTimeModel::new(evolving.params().clone().with_frozen_walls());
+    let q = rear_first.params().thinnest_walls;
     eprintln!("1.5e13: thinnest walls {q:?} of the mean");
     assert!(q.rear < 0.45 && q.front > 0.7, "1.5e13: {q:?}");
     let (t_rear, half) = rear_first
@@ -317,7 +317,7 @@ fn with_the_49_um_droplets_strength_the_rear_shell_shrinks_at_1_5e13_and_is_gone
         h_evolving > 1.1 * h_frozen,
         "1.5e13: {h_evolving} {h_frozen} m"
     );
-    let gated = |m: &LateTimeModel| LateTimeModel::new(m.params.clone().with_hole_gate(2.5e-6));
+    let gated = |m: &LateTimeModel| LateTimeModel::new(m.params().clone().with_hole_gate(2.5e-6));
     assert!(evolving.breakup_time().is_none() && evolving.ring().is_none());
     assert!(
         gated(&evolving).ring().is_some(),

@@ -104,10 +104,10 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
             r.front_transverse_m_s, r.rear_longitudinal_m_s
         );
         let model = droplet_rig::late_time::late_time_model(&r);
-        let model = if a.hole_gate_m == model.params.hole_gate_m {
+        let model = if a.hole_gate_m == model.params().hole_gate_m {
             model
         } else {
-            LateTimeModel::new(model.params.with_hole_gate(a.hole_gate_m))
+            LateTimeModel::new(model.params().clone().with_hole_gate(a.hole_gate_m))
         };
         eprintln!("{i:.2e} W/cm^2: late time: {}", late_time_events(&model));
         for (col, &d) in a.delays_s.iter().enumerate() {

@@ -127,8 +127,8 @@ pub(crate) fn check_hole_gate(gate_m: f64) -> Result<()> {
 pub fn run(a: LateTimeArgs) -> Result<()> {
     let sv = a.shells()?;
     let mut model = LateTimeModel::new(sv.params(a.diameter_m));
-    if a.frozen_walls || a.hole_gate_m != model.params.hole_gate_m {
-        let mut params = model.params.with_hole_gate(a.hole_gate_m);
+    if a.frozen_walls || a.hole_gate_m != model.params().hole_gate_m {
+        let mut params = model.params().clone().with_hole_gate(a.hole_gate_m);
         if a.frozen_walls {
             params = params.with_frozen_walls();
         }

@@ -444,7 +444,7 @@ mod tests {
         let dark = img.data.iter().filter(|p| **p < 128).count() as f64 / (512.0 * 512.0);
         // The rear view of a 30 m/s shell at 2 µs: a disc of radius
         // b = R0 cos ωt + (v0/ω) sin ωt ≈ 78.7 µm on the 256 µm field.
-        let w = model.params.omega();
+        let w = model.params().omega();
         let b = 24.5e-6 * (w * 2e-6).cos() + 30.0 / w * (w * 2e-6).sin();
         let expected = std::f64::consts::PI * b * b / (256e-6 * 256e-6);
         assert!((dark - expected).abs() < 0.01, "{dark} vs {expected}");

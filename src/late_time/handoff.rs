@@ -266,8 +266,8 @@ mod tests {
             ..ShellState::default()
         };
         let m = LateTimeModel::new(sv.params(49e-6));
-        assert_eq!(m.params.rear_cap_half_angle_rad, Some(0.5));
-        assert_eq!(m.params.ring_mass_fraction, f);
+        assert_eq!(m.params().rear_cap_half_angle_rad, Some(0.5));
+        assert_eq!(m.params().ring_mass_fraction, f);
         assert!(m.ring().is_some());
         assert_eq!(sv.check(), Ok(()));
         // The wall's thin pole: from the cavity (its rear end carried on to
@@ -307,7 +307,7 @@ mod tests {
             ..sv.clone()
         };
         assert_eq!(thin.params(49e-6).thinnest_walls, deeper);
-        assert_eq!(m.params.thinnest_walls, HalfWalls::UNIFORM);
+        assert_eq!(m.params().thinnest_walls, HalfWalls::UNIFORM);
         let no_spall = ShellState {
             spall: false,
             ..sv.clone()
@@ -325,9 +325,9 @@ mod tests {
         let m = LateTimeModel::new(polarised.params(49e-6));
         assert_eq!(
             (
-                m.params.transverse_contrast,
-                m.params.rear_transverse_contrast,
-                m.params.e_field_angle_rad
+                m.params().transverse_contrast,
+                m.params().rear_transverse_contrast,
+                m.params().e_field_angle_rad
             ),
             (0.3, Some(-0.2), 1.0)
         );

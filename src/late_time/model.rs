@@ -40,29 +40,48 @@ use super::shape::{
 use super::shell_lobes::ShellMode;
 use glam::DVec3;
 
-/// The late-time model: the three oscillators and the break-up.
+/// What the SPH window's shell does without its events: the three
+/// semi-axis oscillators, the collapse, the lobes' modes and the uneven
+/// wall's membrane, all fixed by the parameters. Built first, whole
+/// ([`Shell::new`]); the events (break-ups, ring, jets, fragments) are
+/// found on it and kept beside it in [`LateTimeModel`].
 #[derive(Clone, Debug)]
-pub struct LateTimeModel {
-    /// Parameters.
-    pub params: LateTimeParams,
+struct Shell {
+    params: LateTimeParams,
     transverse: Oscillator,
     front: Oscillator,
     rear: Oscillator,
+    /// When the shell ends as a drop (R back at R0), if it does not break
+    /// up first (s).
+    collapse_s: f64,
+    /// The ℓ = 2 and ℓ = 3 lobe modes (None without their rates).
+    lobes: Option<ShellMode>,
+    lobes_l3: Option<ShellMode>,
+    /// The uneven wall's membrane (None for a uniform or frozen wall).
+    membrane: Option<Membrane>,
+}
+
+/// The jets grown from the lobes, and when each mode left as jets (then
+/// that mode is gone from the shell).
+#[derive(Clone, Debug, Default)]
+struct Jets {
+    /// The ℓ = 2 and the ℓ = 3 modes' onsets (s).
+    onsets: [Option<f64>; 2],
+    list: Vec<LobeJet>,
+}
+
+/// The late-time model: the shell and its events (the break-ups, with
+/// the fragments of what was still shell then, the ring, the jets).
+#[derive(Clone, Debug)]
+pub struct LateTimeModel {
+    shell: Shell,
     /// The (last) break-up: its time and the fragments of what was still
     /// shell then.
     breakup: Option<(f64, Vec<Fragment>)>,
     /// A half that broke before the other: when, which, its fragments.
     half_breakup: Option<(f64, Half, Vec<Fragment>)>,
     ring: Option<EquatorialRing>,
-    collapse_s: f64,
-    lobes: Option<ShellMode>,
-    lobes_l3: Option<ShellMode>,
-    /// The uneven wall's membrane (None for a uniform or frozen wall).
-    membrane: Option<Membrane>,
-    /// When the ℓ = 2 and the ℓ = 3 lobes left as jets (then that mode
-    /// is gone from the shell).
-    jet_onsets: [Option<f64>; 2],
-    jets: Vec<LobeJet>,
+    jets: Jets,
 }
 
 /// Steps of θ of the uneven wall's membrane (its caps converge: a test in
@@ -81,10 +100,11 @@ const MAX_FRAGMENTS: usize = 20_000;
 /// cameras' 10 µs.
 const JET_SPAN_S: f64 = 20e-6;
 
-impl LateTimeModel {
-    /// The model for `params`; finds the break-up time (if any) up to the
-    /// collapse, on a 1 ns grid.
-    pub fn new(params: LateTimeParams) -> Self {
+impl Shell {
+    /// The shell of `params`: its oscillators (no rear shell below
+    /// `rear_shell_min_m_s`), its collapse (at once without an expanding
+    /// shell), its lobe modes and its membrane.
+    fn new(params: LateTimeParams) -> Self {
         let w = params.omega();
         let r0 = params.radius_m;
         let osc = |v0: f64| Oscillator {
@@ -97,59 +117,46 @@ impl LateTimeModel {
         } else {
             0.0
         };
-        let mut m = LateTimeModel {
-            transverse: osc(params.front_velocity_m_s),
-            front: osc(params.front_velocity_m_s),
-            rear: osc(rear_v),
-            breakup: None,
-            half_breakup: None,
-            ring: None,
-            collapse_s: f64::INFINITY,
-            lobes: None,
-            lobes_l3: None,
-            membrane: None,
-            jet_onsets: [None, None],
-            jets: Vec::new(),
-            params,
-        };
+        let transverse = osc(params.front_velocity_m_s);
         // Without an expanding shell (v0 ≤ 0) the droplet stays a drop.
-        m.collapse_s = if m.transverse.v0_m_s > 0.0 {
-            m.transverse.return_time()
+        let collapse_s = if transverse.v0_m_s > 0.0 {
+            transverse.return_time()
         } else {
             0.0
         };
-        (m.lobes, m.lobes_l3) = m.integrate_lobes();
-        m.membrane = m.integrate_membrane();
-        let (first, last) = m.find_breakups();
-        m.breakup = last.map(|t| (t, Vec::new()));
-        m.half_breakup = first.map(|(t, half)| (t, half, Vec::new()));
-        m.ring = m.form_ring();
-        let (l2, l3) = (m.form_jets(), m.form_l3_jets());
-        m.jet_onsets = [
-            l2.first().map(|j| j.formed_s),
-            l3.first().map(|j| j.formed_s),
-        ];
-        m.jets = l2.into_iter().chain(l3).collect();
-        // Sampled after the jets: the lobes' excess left with them, and a
-        // later break-up scatters a round shell.
-        let first_half = m.half_breakup.as_ref().map(|h| h.1);
-        m.half_breakup = m
-            .half_breakup
-            .take()
-            .map(|(t, half, _)| (t, half, m.fragments_of(t, Some(half))));
-        m.breakup = m
-            .breakup
-            .take()
-            .map(|(tb, _)| (tb, m.fragments_of(tb, first_half.map(Half::other))));
-        m
+        let (lobes, lobes_l3) = integrate_lobes(&params, &transverse, collapse_s);
+        let membrane = integrate_membrane(&params, &transverse, collapse_s);
+        Shell {
+            front: osc(params.front_velocity_m_s),
+            rear: osc(rear_v),
+            transverse,
+            collapse_s,
+            lobes,
+            lobes_l3,
+            membrane,
+            params,
+        }
+    }
+
+    /// The jets of both lobe modes, grown once from their onsets before
+    /// the break-up at `breakup_s`.
+    fn form_all_jets(&self, breakup_s: Option<f64>) -> Jets {
+        let (l2, l3) = (self.form_jets(breakup_s), self.form_l3_jets(breakup_s));
+        Jets {
+            onsets: [
+                l2.first().map(|j| j.formed_s),
+                l3.first().map(|j| j.formed_s),
+            ],
+            list: l2.into_iter().chain(l3).collect(),
+        }
     }
 
     /// The equatorial ring, formed at the break-up from the shell's
     /// thick band at the shell's equator, moved by the uneven wall's membrane (none
     /// without break-up or without a band).
-    fn form_ring(&self) -> Option<EquatorialRing> {
+    fn form_ring(&self, breakup_s: Option<f64>) -> Option<EquatorialRing> {
         let p = &self.params;
-        let tb = self.breakup_time()?;
+        let tb = breakup_s?;
         let ([_, _, db], [_, _, ub]) = self.membrane_offsets(tb);
         (p.ring_mass_fraction > 0.0).then(|| EquatorialRing {
             centre_m: p.centre_velocity_m_s * tb,
@@ -167,8 +174,8 @@ impl LateTimeModel {
 
     /// The two jets from the ℓ = 2 lobes' crests at their nonlinear onset
     /// ([`super::lobe_jets`]); none without it.
-    fn form_jets(&self) -> Vec<LobeJet> {
-        let (Some(tn), Some(mode)) = (self.lobe_nonlinear_s(), self.lobes.as_ref()) else {
+    fn form_jets(&self, breakup_s: Option<f64>) -> Vec<LobeJet> {
+        let (Some(tn), Some(mode)) = (self.lobe_nonlinear_s(breakup_s), self.lobes.as_ref()) else {
             return Vec::new();
         };
         let p = &self.params;
@@ -188,7 +195,7 @@ impl LateTimeModel {
             volume,
             tip,
             u,
-            |t| self.body_radius_across(t),
+            |t| self.body_radius_across(t, breakup_s),
             p.density_kg_m3,
             p.surface_tension_n_m,
             tn + JET_SPAN_S,
@@ -208,8 +215,9 @@ impl LateTimeModel {
     /// each of [`jet_volume_l3`], launched at the body's speed along the
     /// crest plus |δ̇₃|. A pair whose crest falls back at once makes no jet;
     /// none at all without the onset.
-    fn form_l3_jets(&self) -> Vec<LobeJet> {
-        let (Some(tn), Some(mode)) = (self.l3_lobe_nonlinear_s(), self.lobes_l3.as_ref()) else {
+    fn form_l3_jets(&self, breakup_s: Option<f64>) -> Vec<LobeJet> {
+        let (Some(tn), Some(mode)) = (self.l3_lobe_nonlinear_s(breakup_s), self.lobes_l3.as_ref())
+        else {
             return Vec::new();
         };
         let p = &self.params;
@@ -223,7 +231,7 @@ impl LateTimeModel {
             DVec3::X * L3_CREST_COS + rear_crest * s,
             -DVec3::X * L3_CREST_COS + front_crest * s,
         ] {
-            let base = |t: f64| self.body_radius_along(dir, t);
+            let base = |t: f64| self.body_radius_along(dir, t, breakup_s);
             let (rb, vb) = base(tn);
             let jet = LobeJet::grow(
                 tn,
@@ -248,8 +256,13 @@ impl LateTimeModel {
     /// radius and rate `shell(t)` along some direction: the shell while it
     /// lasts, R0 once collapsed, moving on at its break-up speed after a
     /// break-up (m, m/s).
-    fn body_radius(&self, shell: impl Fn(f64) -> (f64, f64), t: f64) -> (f64, f64) {
-        match self.breakup_time() {
+    fn body_radius(
+        &self,
+        shell: impl Fn(f64) -> (f64, f64),
+        t: f64,
+        breakup_s: Option<f64>,
+    ) -> (f64, f64) {
+        match breakup_s {
             Some(tb) if t >= tb => {
                 let (r, v) = shell(tb);
                 (r + v * (t - tb), v)
@@ -262,14 +275,14 @@ impl LateTimeModel {
     /// The body's radius along the unit direction `dir` and its rate at t
     /// ([`Self::body_radius`]): the shell's quadric, its rate by a 1 ns
     /// central difference (m, m/s).
-    fn body_radius_along(&self, dir: DVec3, t: f64) -> (f64, f64) {
+    fn body_radius_along(&self, dir: DVec3, t: f64, breakup_s: Option<f64>) -> (f64, f64) {
         let shell = |t: f64| {
             let h = 1e-9;
             let t0 = (t - h).max(0.0);
             let r = |t: f64| self.shell_radius_along(dir, t);
             (r(t), (r(t + h) - r(t0)) / (t + h - t0))
         };
-        self.body_radius(shell, t)
+        self.body_radius(shell, t, breakup_s)
     }
 
     /// Where the ray from the centre along the unit `dir` leaves the
@@ -304,7 +317,7 @@ impl LateTimeModel {
     /// The body's radius across the laser axis and its rate at t
     /// ([`Self::body_radius`]): the transverse oscillator's exact b̄ and
     /// its rate, with the equator's offset by the uneven wall's membrane (m, m/s).
-    fn body_radius_across(&self, t: f64) -> (f64, f64) {
+    fn body_radius_across(&self, t: f64, breakup_s: Option<f64>) -> (f64, f64) {
         self.body_radius(
             |t| {
                 let ([_, _, db], [_, _, ub]) = self.membrane_offsets(t);
@@ -314,48 +327,13 @@ impl LateTimeModel {
                 )
             },
             t,
+            breakup_s,
         )
-    }
-
-    /// The jets grown from the lobes (empty without them).
-    pub fn jets(&self) -> &[LobeJet] {
-        &self.jets
-    }
-
-    /// What has left the body by t, to draw with it: the jets' pieces
-    /// ([`Self::jets_at`]) and the fragments of a half that broke first,
-    /// moving ballistically from its break-up.
-    pub fn detached_at(&self, t: f64) -> Vec<Fragment> {
-        let mut pieces = self.jets_at(t);
-        if let Some((th, _, frags)) = &self.half_breakup
-            && t >= *th
-        {
-            pieces.extend(frags.iter().map(|f| Fragment {
-                position_m: f.position_m + f.velocity_m_s * (t - th),
-                ..*f
-            }));
-        }
-        pieces
-    }
-
-    /// The jets at t as spheres (ligaments, then their drops), to draw
-    /// with the body.
-    pub fn jets_at(&self, t: f64) -> Vec<Fragment> {
-        let v = DVec3::X * self.params.centre_velocity_m_s;
-        self.jets
-            .iter()
-            .flat_map(|j| j.pieces(t, v * t, v))
-            .collect()
     }
 
     /// The droplet's volume (4/3)πR0³ (m³).
     fn volume(&self) -> f64 {
         4.0 / 3.0 * std::f64::consts::PI * self.params.radius_m.powi(3)
-    }
-
-    /// The ring, if the shell formed one.
-    pub fn ring(&self) -> Option<&EquatorialRing> {
-        self.ring.as_ref()
     }
 
     /// The semi-axes (front, rear, transverse) at t (m), each moved by
@@ -460,54 +438,6 @@ impl LateTimeModel {
         })
     }
 
-    /// The uneven wall's membrane ([`super::membrane`]): the wall w(cos
-    /// θ) = 1 − D₁P₁ − D₂P₂ through both poles' q
-    /// ([`HalfWalls::pole_modes`](super::shell_wall::HalfWalls::pole_modes)), starting on the sphere R0 at the
-    /// transverse speed, [`MEMBRANE_SEGMENTS`] steps of θ, steps of
-    /// [`MEMBRANE_STEP_S`] sampled every 50 ns, up
-    /// to the collapse or until the mean wall is under a tenth of the
-    /// rupture thickness (every wall has broken by then); None for a
-    /// uniform or frozen wall or without an expanding shell.
-    fn integrate_membrane(&self) -> Option<Membrane> {
-        let p = &self.params;
-        let [d1, d2] = p.thinnest_walls.pole_modes();
-        let v0 = self.transverse.v0_m_s;
-        if !p.walls_evolve || v0 <= 0.0 || (d1 == 0.0 && d2 == 0.0) {
-            return None;
-        }
-        let wall = |c: f64| (1.0 - d1 * c - d2 * 0.5 * (3.0 * c * c - 1.0)).max(1e-3);
-        let setup = MembraneSetup {
-            radius_m: p.radius_m,
-            density_kg_m3: p.density_kg_m3,
-            surface_tension_n_m: p.surface_tension_n_m,
-            speed_m_s: v0,
-        };
-        let end = self
-            .collapse_s
-            .min(self.time_mean_wall_below(0.1 * p.rupture_thickness_m));
-        Some(Membrane::integrate(
-            setup,
-            wall,
-            MEMBRANE_SEGMENTS,
-            MEMBRANE_STEP_S,
-            end.min(100e-6),
-            50e-9,
-        ))
-    }
-
-    /// When the round shell's mean wall R0³/(3R²) first falls below `h`
-    /// (s; infinite if it never does).
-    fn time_mean_wall_below(&self, h: f64) -> f64 {
-        let o = &self.transverse;
-        let r_thin = (o.r0_m.powi(3) / (3.0 * h)).sqrt();
-        if o.max_radius() <= r_thin {
-            return f64::INFINITY;
-        }
-        // R = R_max sin(ωt + φ), φ = atan2(R0, v0/ω).
-        let phi = o.r0_m.atan2(o.v0_m_s / o.omega);
-        ((r_thin / o.max_radius()).asin() - phi).max(0.0) / o.omega
-    }
-
     /// Taylor–Culick hole speed √(2σ/(ρh)) in a wall of thickness h (m/s).
     fn taylor_culick(&self, h: f64) -> f64 {
         taylor_culick_speed(
@@ -559,16 +489,11 @@ impl LateTimeModel {
         }
     }
 
-    /// The half that broke first, and when, if one did.
-    pub fn half_breakup(&self) -> Option<(f64, Half)> {
-        self.half_breakup.as_ref().map(|(t, h, _)| (*t, *h))
-    }
-
     /// [`Self::fragments_at`] of `half` only (its samples: the rear's at
     /// x ≥ the centre, their radii scaled to hold half the volume), all
     /// with `None`.
-    fn fragments_of(&self, t: f64, half: Option<Half>) -> Vec<Fragment> {
-        let all = self.fragments_at(t);
+    fn fragments_of(&self, t: f64, half: Option<Half>, jets: &Jets) -> Vec<Fragment> {
+        let all = self.fragments_at(t, jets);
         let Some(half) = half else {
             return all;
         };
@@ -591,14 +516,14 @@ impl LateTimeModel {
     /// Fragments from the shell at t: d = 1.9 l_RT, l_RT = √(σ/(ρ|R̈|)),
     /// placed on the shell on a Fibonacci lattice with the shell's local
     /// velocity (each point moves with its semi-axes).
-    fn fragments_at(&self, t: f64) -> Vec<Fragment> {
+    fn fragments_at(&self, t: f64, jets: &Jets) -> Vec<Fragment> {
         let p = &self.params;
         let accel = (self.transverse.omega.powi(2) * self.transverse.radius(t)).max(1e-9);
         let l_rt = (p.surface_tension_n_m / (p.density_kg_m3 * accel)).sqrt();
         let radius = 0.5 * 1.9 * l_rt;
         // What the ring and the jets take does not become cap fragments.
-        let jets: f64 = self.jets.iter().map(|j| j.volume_m3).sum();
-        let volume = self.volume() * (1.0 - p.ring_mass_fraction) - jets;
+        let jet_volume: f64 = jets.list.iter().map(|j| j.volume_m3).sum();
+        let volume = self.volume() * (1.0 - p.ring_mass_fraction) - jet_volume;
         let n_real = volume / (4.0 / 3.0 * std::f64::consts::PI * radius.powi(3));
         let n = (n_real.round() as usize).clamp(1, MAX_FRAGMENTS);
         // Fewer samples than real drops: each sample keeps its share of volume.
@@ -617,8 +542,8 @@ impl LateTimeModel {
         );
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
         let halves = [
-            self.lobe_half(t, Half::Front),
-            self.lobe_half(t, Half::Rear),
+            self.lobe_half(t, Half::Front, jets),
+            self.lobe_half(t, Half::Rear, jets),
         ];
         (0..n)
             .map(|k| {
@@ -646,11 +571,6 @@ impl LateTimeModel {
             .collect()
     }
 
-    /// The break-up time, if the shell breaks up before collapsing.
-    pub fn breakup_time(&self) -> Option<f64> {
-        self.breakup.as_ref().map(|(t, _)| *t)
-    }
-
     /// The time the shell ends as a drop (R back at R0), if it does not
     /// break up first.
     pub fn collapse_time(&self) -> f64 {
@@ -663,9 +583,230 @@ impl LateTimeModel {
         self.transverse.time_of_max()
     }
 
+    /// One half's lobe amplitude δ(t) (m) and its rate (m/s): the half's
+    /// transverse radius is b̄(t) + δ(t) cos 2φ at the equator
+    /// (docs/late_time.md, "Lobes"); from the ℓ = 2 and ℓ = 3 modes ([`half_lobe`]). After a mode's jets have
+    /// formed its crests are the jets: that mode is gone from the shell.
+    fn lobe_half(&self, t: f64, half: Half, jets: &Jets) -> (f64, f64) {
+        let at = |mode: &Option<ShellMode>, onset: Option<f64>| match mode {
+            Some(m) if !onset.is_some_and(|o| t >= o) => {
+                let [d, dd, _] = m.at(t);
+                (d, dd)
+            }
+            _ => (0.0, 0.0),
+        };
+        let (l2, l3) = (
+            at(&self.lobes, jets.onsets[0]),
+            at(&self.lobes_l3, jets.onsets[1]),
+        );
+        (half_lobe(l2.0, l3.0, half), half_lobe(l2.1, l3.1, half))
+    }
+
+    /// The lobes' fractional mass excess −D(t) at their crest (0 without
+    /// lobes): the share of extra mass the tension has drawn along the
+    /// shell into them.
+    pub fn lobe_mass_excess(&self, t: f64) -> f64 {
+        self.lobes.as_ref().map_or(0.0, |m| -m.at(t)[2])
+    }
+
+    /// The first time the lobes hold half again the mean mass per solid
+    /// angle (|D| = 1/2), where the linear lobe model stops applying and
+    /// the seed's "convexities" would begin; None if it does not happen
+    /// before the shell ends.
+    fn lobe_nonlinear_s(&self, breakup_s: Option<f64>) -> Option<f64> {
+        Self::nonlinear_onset(&self.lobes, breakup_s.unwrap_or(self.collapse_s))
+    }
+
+    /// The same for the ℓ = 3 lobes (|D₃| = 1/2, Y₃ being 1 at its
+    /// crests); None without them.
+    fn l3_lobe_nonlinear_s(&self, breakup_s: Option<f64>) -> Option<f64> {
+        Self::nonlinear_onset(&self.lobes_l3, breakup_s.unwrap_or(self.collapse_s))
+    }
+
+    /// The first time `mode` reaches |D| = 1/2, if before `end`.
+    fn nonlinear_onset(mode: &Option<ShellMode>, end: f64) -> Option<f64> {
+        mode.as_ref()
+            .and_then(|m| m.first_divergence_above(0.5))
+            .filter(|t| *t < end)
+    }
+
+    fn half_ellipticity(&self, t: f64, half: Half, jets: &Jets) -> f64 {
+        let b = self.transverse.radius(t);
+        if b <= 0.0 {
+            return 0.0;
+        }
+        (self.lobe_half(t, half, jets).0 / b).clamp(-0.9, 0.9)
+    }
+}
+
+/// The uneven wall's membrane ([`super::membrane`]): the wall w(cos
+/// θ) = 1 − D₁P₁ − D₂P₂ through both poles' q
+/// ([`HalfWalls::pole_modes`](super::shell_wall::HalfWalls::pole_modes)), starting on the sphere R0 at the
+/// transverse speed, [`MEMBRANE_SEGMENTS`] steps of θ, steps of
+/// [`MEMBRANE_STEP_S`] sampled every 50 ns, up
+/// to the collapse or until the mean wall is under a tenth of the
+/// rupture thickness (every wall has broken by then); None for a
+/// uniform or frozen wall or without an expanding shell.
+fn integrate_membrane(
+    p: &LateTimeParams,
+    transverse: &Oscillator,
+    collapse_s: f64,
+) -> Option<Membrane> {
+    let [d1, d2] = p.thinnest_walls.pole_modes();
+    let v0 = transverse.v0_m_s;
+    if !p.walls_evolve || v0 <= 0.0 || (d1 == 0.0 && d2 == 0.0) {
+        return None;
+    }
+    let wall = |c: f64| (1.0 - d1 * c - d2 * 0.5 * (3.0 * c * c - 1.0)).max(1e-3);
+    let setup = MembraneSetup {
+        radius_m: p.radius_m,
+        density_kg_m3: p.density_kg_m3,
+        surface_tension_n_m: p.surface_tension_n_m,
+        speed_m_s: v0,
+    };
+    let end = collapse_s.min(time_mean_wall_below(
+        transverse,
+        0.1 * p.rupture_thickness_m,
+    ));
+    Some(Membrane::integrate(
+        setup,
+        wall,
+        MEMBRANE_SEGMENTS,
+        MEMBRANE_STEP_S,
+        end.min(100e-6),
+        50e-9,
+    ))
+}
+
+/// When the round shell's mean wall R0³/(3R²) first falls below `h`
+/// (s; infinite if it never does).
+fn time_mean_wall_below(o: &Oscillator, h: f64) -> f64 {
+    let r_thin = (o.r0_m.powi(3) / (3.0 * h)).sqrt();
+    if o.max_radius() <= r_thin {
+        return f64::INFINITY;
+    }
+    // R = R_max sin(ωt + φ), φ = atan2(R0, v0/ω).
+    let phi = o.r0_m.atan2(o.v0_m_s / o.omega);
+    ((r_thin / o.max_radius()).asin() - phi).max(0.0) / o.omega
+}
+
+/// The polarisation lobes as the ℓ = 2 and ℓ = 3 membrane modes
+/// ([`ShellMode`]; [`super::lobe_modes`]) on the transverse oscillator,
+/// started at t = 0 with δ = 0, the rates of [`initial_rates`] (δ̇₂ =
+/// ε v̄ when the rear rim's contrast is the front's) and no flow along
+/// the shell; None for a mode without a rate, both without an
+/// expanding shell.
+fn integrate_lobes(
+    p: &LateTimeParams,
+    transverse: &Oscillator,
+    collapse_s: f64,
+) -> (Option<ShellMode>, Option<ShellMode>) {
+    let (eps_f, v) = (p.transverse_contrast, transverse.v0_m_s);
+    let eps_r = p.rear_transverse_contrast.unwrap_or(eps_f);
+    if v <= 0.0 {
+        return (None, None);
+    }
+    let (rate2, rate3) = initial_rates(eps_f, eps_r, v);
+    let base = |t: f64| (transverse.radius(t), transverse.velocity(t));
+    let end = collapse_s.min(100e-6);
+    let mode = |degree: u32, rate: f64| {
+        (rate != 0.0).then(|| {
+            ShellMode::integrate(
+                degree,
+                transverse.omega,
+                base,
+                [0.0, rate, 0.0, 0.0],
+                end,
+                1e-9,
+            )
+        })
+    };
+    (mode(2, rate2), mode(3, rate3))
+}
+
+impl LateTimeModel {
+    /// Build the model of `params` in one pass: the shell, then its
+    /// break-ups, the ring and the jets on it, then the fragments (sampled
+    /// after the jets: the lobes' excess left with them, and a later
+    /// break-up scatters a round shell).
+    pub fn new(params: LateTimeParams) -> Self {
+        let shell = Shell::new(params);
+        let (first, last) = shell.find_breakups();
+        let ring = shell.form_ring(last);
+        let jets = shell.form_all_jets(last);
+        let first_half = first.map(|(_, half)| half);
+        let half_breakup =
+            first.map(|(t, half)| (t, half, shell.fragments_of(t, Some(half), &jets)));
+        let breakup = last.map(|tb| {
+            (
+                tb,
+                shell.fragments_of(tb, first_half.map(Half::other), &jets),
+            )
+        });
+        LateTimeModel {
+            shell,
+            breakup,
+            half_breakup,
+            ring,
+            jets,
+        }
+    }
+
+    /// The parameters the model was built from.
+    pub fn params(&self) -> &LateTimeParams {
+        &self.shell.params
+    }
+
+    /// The jets grown from the lobes (empty without them).
+    pub fn jets(&self) -> &[LobeJet] {
+        &self.jets.list
+    }
+
+    /// What has left the body by t, to draw with it: the jets' pieces
+    /// ([`Self::jets_at`]) and the fragments of a half that broke first,
+    /// moving ballistically from its break-up.
+    pub fn detached_at(&self, t: f64) -> Vec<Fragment> {
+        let mut pieces = self.jets_at(t);
+        if let Some((th, _, frags)) = &self.half_breakup
+            && t >= *th
+        {
+            pieces.extend(frags.iter().map(|f| Fragment {
+                position_m: f.position_m + f.velocity_m_s * (t - th),
+                ..*f
+            }));
+        }
+        pieces
+    }
+
+    /// The jets at t as spheres (ligaments, then their drops), to draw
+    /// with the body.
+    pub fn jets_at(&self, t: f64) -> Vec<Fragment> {
+        let v = DVec3::X * self.shell.params.centre_velocity_m_s;
+        self.jets
+            .list
+            .iter()
+            .flat_map(|j| j.pieces(t, v * t, v))
+            .collect()
+    }
+
+    /// The ring, if the shell formed one.
+    pub fn ring(&self) -> Option<&EquatorialRing> {
+        self.ring.as_ref()
+    }
+
+    /// The half that broke first, and when, if one did.
+    pub fn half_breakup(&self) -> Option<(f64, Half)> {
+        self.half_breakup.as_ref().map(|(t, h, _)| (*t, *h))
+    }
+
+    /// The break-up time, if the shell breaks up before collapsing.
+    pub fn breakup_time(&self) -> Option<f64> {
+        self.breakup.as_ref().map(|(t, _)| *t)
+    }
+
     /// The droplet at time t after the pulse (s).
     pub fn body_at(&self, t: f64) -> LateTimeBody {
-        let centre = DVec3::X * self.params.centre_velocity_m_s * t;
+        let centre = DVec3::X * self.shell.params.centre_velocity_m_s * t;
         if let Some((tb, frags)) = &self.breakup
             && t >= *tb
         {
@@ -686,15 +827,15 @@ impl LateTimeModel {
             .as_ref()
             .filter(|(th, _, _)| t >= *th)
             .map(|(_, h, _)| *h);
-        if t >= self.collapse_s {
+        if t >= self.shell.collapse_s {
             // What is left of a shell that lost a half: half the volume.
             let left = if broken.is_some() { 0.5 } else { 1.0 };
             return LateTimeBody::Collapsed {
                 centre_m: centre,
-                radius_m: self.params.radius_m * f64::cbrt(left),
+                radius_m: self.shell.params.radius_m * f64::cbrt(left),
             };
         }
-        let (f, r, b) = self.axes(t);
+        let (f, r, b) = self.shell.axes(t);
         // A half that broke first is gone from the shell (its fragments
         // are in `detached_at`); the other stays open at x = 0.
         let (f, r) = match broken {
@@ -707,69 +848,85 @@ impl LateTimeModel {
             front_m: f.max(0.0),
             rear_m: r.max(0.0),
             transverse_m: b.max(0.0),
-            rear_shape: self.rear_shape(t),
-            thickness_m: self.thickness(t),
+            rear_shape: self.shell.rear_shape(t),
+            thickness_m: self.shell.thickness(t),
             front_ellipticity: self.transverse_ellipticity(t),
             rear_ellipticity: self.rear_ellipticity(t),
-            e_field: self.params.e_field(),
+            e_field: self.shell.params.e_field(),
         }
     }
 
-    /// The polarisation lobes as the ℓ = 2 and ℓ = 3 membrane modes
-    /// ([`ShellMode`]; [`super::lobe_modes`]) on the transverse oscillator,
-    /// started at t = 0 with δ = 0, the rates of [`initial_rates`] (δ̇₂ =
-    /// ε v̄ when the rear rim's contrast is the front's) and no flow along
-    /// the shell; None for a mode without a rate, both without an
-    /// expanding shell.
-    fn integrate_lobes(&self) -> (Option<ShellMode>, Option<ShellMode>) {
-        let p = &self.params;
-        let (eps_f, v) = (p.transverse_contrast, self.transverse.v0_m_s);
-        let eps_r = p.rear_transverse_contrast.unwrap_or(eps_f);
-        if v <= 0.0 {
-            return (None, None);
-        }
-        let (rate2, rate3) = initial_rates(eps_f, eps_r, v);
-        let base = |t: f64| (self.transverse.radius(t), self.transverse.velocity(t));
-        let end = self.collapse_s.min(100e-6);
-        let mode = |degree: u32, rate: f64| {
-            (rate != 0.0).then(|| {
-                ShellMode::integrate(
-                    degree,
-                    self.transverse.omega,
-                    base,
-                    [0.0, rate, 0.0, 0.0],
-                    end,
-                    1e-9,
-                )
-            })
-        };
-        (mode(2, rate2), mode(3, rate3))
+    /// Ellipticity η(t) = δ(t)/b̄(t) of the front half's cross-section
+    /// (clamped to ±0.9); the whole shell's when the rear rim's contrast
+    /// is the front's.
+    pub fn transverse_ellipticity(&self, t: f64) -> f64 {
+        self.shell.half_ellipticity(t, Half::Front, &self.jets)
     }
 
-    /// One half's lobe amplitude δ(t) (m) and its rate (m/s): the half's
-    /// transverse radius is b̄(t) + δ(t) cos 2φ at the equator
-    /// (docs/late_time.md, "Lobes"); from the ℓ = 2 and ℓ = 3 modes ([`half_lobe`]). After a mode's jets have
-    /// formed its crests are the jets: that mode is gone from the shell.
-    fn lobe_half(&self, t: f64, half: Half) -> (f64, f64) {
-        let at = |mode: &Option<ShellMode>, onset: Option<f64>| match mode {
-            Some(m) if !onset.is_some_and(|o| t >= o) => {
-                let [d, dd, _] = m.at(t);
-                (d, dd)
-            }
-            _ => (0.0, 0.0),
-        };
-        let (l2, l3) = (
-            at(&self.lobes, self.jet_onsets[0]),
-            at(&self.lobes_l3, self.jet_onsets[1]),
-        );
-        (half_lobe(l2.0, l3.0, half), half_lobe(l2.1, l3.1, half))
+    /// The same for the rear half.
+    pub fn rear_ellipticity(&self, t: f64) -> f64 {
+        self.shell.half_ellipticity(t, Half::Rear, &self.jets)
+    }
+
+    /// Rear over front extent along the laser axis at t (the seed's
+    /// morphology measure: elongated rear shells at high intensity).
+    pub fn rear_to_front_ratio(&self, t: f64) -> f64 {
+        let (f, r, _) = self.shell.axes(t.min(self.breakup_time().unwrap_or(t)));
+        r.max(0.0) / f.max(1e-12)
+    }
+
+    /// Shape κ of the rear half at t (1 with no rear cap or no rear shell).
+    pub fn rear_shape(&self, t: f64) -> f64 {
+        self.shell.rear_shape(t)
+    }
+
+    /// Wall thickness h = V / A, V = (4/3)πR0³ (m).
+    pub fn thickness(&self, t: f64) -> f64 {
+        self.shell.thickness(t)
+    }
+
+    /// The thinnest wall of `half`, q(t)·h (m): where it breaks
+    /// ([`super::shell_wall`], [`Self::thinnest_wall_ratio`]).
+    pub fn thinnest_wall(&self, t: f64, half: Half) -> f64 {
+        self.shell.thinnest_wall(t, half)
+    }
+
+    /// q(t) of `half`, its pole's wall over the mean wall at t: the given
+    /// q for a uniform or frozen wall; else the membrane's cap wall there
+    /// (docs/late_time.md, "Uneven walls evolve"), clamped to [[`MIN_RATIO`],
+    /// [`MAX_RATIO`]].
+    ///
+    /// [`MIN_RATIO`]: super::shell_wall::MIN_RATIO
+    /// [`MAX_RATIO`]: super::shell_wall::MAX_RATIO
+    pub fn thinnest_wall_ratio(&self, t: f64, half: Half) -> f64 {
+        self.shell.thinnest_wall_ratio(t, half)
+    }
+
+    /// The pole of `half` at t on the uneven wall's membrane: its cap's
+    /// wall over the mean wall, and its displacement from the uniform
+    /// shell over R (negative: the pole lags); None for a uniform or
+    /// frozen wall.
+    pub fn pole_wall_state(&self, t: f64, half: Half) -> Option<(f64, f64)> {
+        self.shell.pole_wall_state(t, half)
+    }
+
+    /// The time the shell ends as a drop (R back at R0), if it does not
+    /// break up first.
+    pub fn collapse_time(&self) -> f64 {
+        self.shell.collapse_time()
+    }
+
+    /// When the transverse semi-axis is largest, t_max (s): the shell
+    /// turns back after it.
+    pub fn transverse_time_of_max(&self) -> f64 {
+        self.shell.transverse_time_of_max()
     }
 
     /// The lobes' fractional mass excess −D(t) at their crest (0 without
     /// lobes): the share of extra mass the tension has drawn along the
     /// shell into them.
     pub fn lobe_mass_excess(&self, t: f64) -> f64 {
-        self.lobes.as_ref().map_or(0.0, |m| -m.at(t)[2])
+        self.shell.lobe_mass_excess(t)
     }
 
     /// The first time the lobes hold half again the mean mass per solid
@@ -777,50 +934,13 @@ impl LateTimeModel {
     /// the seed's "convexities" would begin; None if it does not happen
     /// before the shell ends.
     pub fn lobe_nonlinear_s(&self) -> Option<f64> {
-        Self::nonlinear_onset(&self.lobes, self.breakup_time().unwrap_or(self.collapse_s))
+        self.shell.lobe_nonlinear_s(self.breakup_time())
     }
 
     /// The same for the ℓ = 3 lobes (|D₃| = 1/2, Y₃ being 1 at its
     /// crests); None without them.
     pub fn l3_lobe_nonlinear_s(&self) -> Option<f64> {
-        Self::nonlinear_onset(
-            &self.lobes_l3,
-            self.breakup_time().unwrap_or(self.collapse_s),
-        )
-    }
-
-    /// The first time `mode` reaches |D| = 1/2, if before `end`.
-    fn nonlinear_onset(mode: &Option<ShellMode>, end: f64) -> Option<f64> {
-        mode.as_ref()
-            .and_then(|m| m.first_divergence_above(0.5))
-            .filter(|t| *t < end)
-    }
-
-    /// Ellipticity η(t) = δ(t)/b̄(t) of the front half's cross-section
-    /// (clamped to ±0.9); the whole shell's when the rear rim's contrast
-    /// is the front's.
-    pub fn transverse_ellipticity(&self, t: f64) -> f64 {
-        self.half_ellipticity(t, Half::Front)
-    }
-
-    /// The same for the rear half.
-    pub fn rear_ellipticity(&self, t: f64) -> f64 {
-        self.half_ellipticity(t, Half::Rear)
-    }
-
-    fn half_ellipticity(&self, t: f64, half: Half) -> f64 {
-        let b = self.transverse.radius(t);
-        if b <= 0.0 {
-            return 0.0;
-        }
-        (self.lobe_half(t, half).0 / b).clamp(-0.9, 0.9)
-    }
-
-    /// Rear over front extent along the laser axis at t (the seed's
-    /// morphology measure: elongated rear shells at high intensity).
-    pub fn rear_to_front_ratio(&self, t: f64) -> f64 {
-        let (f, r, _) = self.axes(t.min(self.breakup_time().unwrap_or(t)));
-        r.max(0.0) / f.max(1e-12)
+        self.shell.l3_lobe_nonlinear_s(self.breakup_time())
     }
 }
 

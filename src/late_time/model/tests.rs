@@ -95,12 +95,12 @@ fn the_polarisation_lobes_are_the_membrane_mode() {
         assert!((e_field - DVec3::new(0.0, alpha.cos(), alpha.sin())).length() < 1e-15);
     }
     let tb = m.breakup_time().expect("120 m/s breaks up");
-    let (lobe, lobe_rate) = m.lobe_half(tb, Half::Front);
+    let (lobe, lobe_rate) = m.shell.lobe_half(tb, Half::Front, &m.jets);
     let (want_r, want_v) = (round.radius(tb) + lobe, round.velocity(tb) + lobe_rate);
     let LateTimeBody::Fragments(frags) = m.body_at(tb) else {
         panic!()
     };
-    let e = m.params.e_field();
+    let e = m.params().e_field();
     let near_e: Vec<_> = frags
         .iter()
         .filter(|f| {
@@ -197,9 +197,9 @@ fn opposite_rim_contrasts_stretch_the_halves_opposite_ways() {
             .with_transverse_contrast(-eps, 0.0)
             .with_rear_transverse_contrast(Some(eps)),
     );
-    assert!(m.lobes.is_none() && m.lobes_l3.is_some());
+    assert!(m.shell.lobes.is_none() && m.shell.lobes_l3.is_some());
     let t = 0.1e-6;
-    let b = m.transverse.radius(t);
+    let b = m.shell.transverse.radius(t);
     let (front, rear) = (m.transverse_ellipticity(t), m.rear_ellipticity(t));
     assert!((b * (1.0 + front) / osc(v * (1.0 - eps)).radius(t) - 1.0).abs() < 1e-4);
     assert!((b * (1.0 + rear) / osc(v * (1.0 + eps)).radius(t) - 1.0).abs() < 1e-4);
@@ -215,7 +215,7 @@ fn opposite_rim_contrasts_stretch_the_halves_opposite_ways() {
     );
     let l2 =
         LateTimeModel::new(LateTimeParams::tin(24.5e-6, v, 0.0).with_transverse_contrast(eps, 0.0));
-    assert!(same.lobes_l3.is_none());
+    assert!(same.shell.lobes_l3.is_none());
     for t in [0.5e-6, 2e-6] {
         assert_eq!(same.transverse_ellipticity(t), l2.transverse_ellipticity(t));
         assert_eq!(same.rear_ellipticity(t), l2.transverse_ellipticity(t));
@@ -238,11 +238,11 @@ fn the_l3_lobes_throw_four_jets_across_and_along_e() {
     let tn = m.l3_lobe_nonlinear_s().expect("nonlinear ℓ = 3 lobes");
     assert!(m.lobe_nonlinear_s().is_none());
     assert_eq!(m.jets().len(), 4);
-    let [_, _, d] = m.lobes_l3.as_ref().unwrap().at(tn);
+    let [_, _, d] = m.shell.lobes_l3.as_ref().unwrap().at(tn);
     let c = 1.0 / 3f64.sqrt();
     for j in m.jets() {
         assert_eq!(j.formed_s, tn);
-        assert!((j.volume_m3 / jet_volume_l3(m.volume(), d) - 1.0).abs() < 1e-12);
+        assert!((j.volume_m3 / jet_volume_l3(m.shell.volume(), d) - 1.0).abs() < 1e-12);
         let k = j.direction;
         assert!((k.x.abs() - c).abs() < 1e-12, "{k}");
         if k.x > 0.0 {
@@ -286,31 +286,31 @@ fn the_l3_lobes_throw_four_jets_across_and_along_e() {
 fn a_ray_leaves_the_shell_on_its_quadric() {
     let t = 1e-6;
     let sphere = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 30.0, 30.0));
-    let r = sphere.transverse.radius(t);
+    let r = sphere.shell.transverse.radius(t);
     for dir in [
         DVec3::new(0.6, 0.8, 0.0),
         DVec3::new(-0.6, 0.0, 0.8),
         DVec3::Y,
     ] {
-        assert!((sphere.shell_radius_along(dir, t) / r - 1.0).abs() < 1e-12);
+        assert!((sphere.shell.shell_radius_along(dir, t) / r - 1.0).abs() < 1e-12);
     }
     let d = DVec3::new(0.6, 0.8, 0.0);
     let long = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 30.0, 90.0));
-    let (a, b) = (long.rear.radius(t), long.transverse.radius(t));
+    let (a, b) = (long.shell.rear.radius(t), long.shell.transverse.radius(t));
     let want = 1.0 / (d.x * d.x / (a * a) + d.y * d.y / (b * b)).sqrt();
-    assert!((long.shell_radius_along(d, t) / want - 1.0).abs() < 1e-12);
+    assert!((long.shell.shell_radius_along(d, t) / want - 1.0).abs() < 1e-12);
     let t = 2e-6;
     let cone = LateTimeModel::new(
         LateTimeParams::tin(24.5e-6, 130.0, 500.0).with_rear_cap(Some(7.8f64.to_radians())),
     );
     let k = cone.rear_shape(t);
     assert!(k < -0.9, "{k}");
-    let (a, b) = (cone.rear.radius(t), cone.transverse.radius(t));
+    let (a, b) = (cone.shell.rear.radius(t), cone.shell.transverse.radius(t));
     for d in [
         DVec3::new(0.6, 0.8, 0.0),
         DVec3::new(0.95, 0.0, 0.1).normalize(),
     ] {
-        let rho = cone.shell_radius_along(d, t);
+        let rho = cone.shell.shell_radius_along(d, t);
         let (u, perp) = (rho * d.x / a, rho * (d.y * d.y + d.z * d.z).sqrt());
         let on = b * b * (1.0 - u) * (1.0 + k * u);
         assert!((perp * perp / on - 1.0).abs() < 1e-9, "{d}: {perp} {on}");
@@ -341,7 +341,7 @@ fn jets_and_fragments_share_the_droplets_volume() {
 fn a_spherical_shell_thins_as_r0_cubed_over_3r_squared() {
     let m = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 10.0, 10.0));
     let t = 1e-6;
-    let r = m.transverse.radius(t);
+    let r = m.shell.transverse.radius(t);
     let h = m.thickness(t);
     // The spheroid's closed-form area is exact for a sphere.
     assert!(
@@ -441,7 +441,7 @@ fn a_breaking_shell_leaves_a_ring_and_a_collapsing_one_none() {
     let tb = m.breakup_time().expect("100 m/s breaks up");
     let ring = m.ring().expect("a ring at break-up").clone();
     assert_eq!(ring.formed_s, tb);
-    assert!((ring.radius_m - m.transverse.radius(tb)).abs() < 1e-15);
+    assert!((ring.radius_m - m.shell.transverse.radius(tb)).abs() < 1e-15);
     let t = tb + 0.5 * (ring.breakup_s - tb);
     let LateTimeBody::Fragments(f) = m.body_at(t) else {
         panic!("fragments")
@@ -548,7 +548,7 @@ fn the_hole_gate_sets_the_break_up_threshold() {
         // Near its maximum, where the expansion has almost stopped.
         let o = round(v + 0.02, h);
         assert!(
-            tb < o.collapse_time() && o.transverse.velocity(tb) < 0.1 * v,
+            tb < o.collapse_time() && o.shell.transverse.velocity(tb) < 0.1 * v,
             "gate {h}: {tb}"
         );
     }
@@ -585,8 +585,8 @@ fn uneven_walls_lag_and_thicken_on_the_way_out_and_thin_on_the_way_back() {
         front: 0.9,
     };
     let m = LateTimeModel::new(LateTimeParams::tin(r0, v0, v0).with_thinnest_walls(walls));
-    let w = m.params.omega();
-    let r = m.transverse.radius(t);
+    let w = m.params().omega();
+    let r = m.shell.transverse.radius(t);
     for (half, q) in [(Half::Rear, 0.4), (Half::Front, 0.9)] {
         let (ratio, lag) = m.pole_wall_state(t, half).expect("an uneven wall");
         let expect = -w * w * (1.0 / q - 1.0) * (r0 * t * t / 2.0 + v0 * t.powi(3) / 6.0) / r;
@@ -608,7 +608,7 @@ fn uneven_walls_lag_and_thicken_on_the_way_out_and_thin_on_the_way_back() {
             front: 0.9,
         },
     ));
-    let frozen = LateTimeModel::new(m.params.clone().with_frozen_walls());
+    let frozen = LateTimeModel::new(m.params().clone().with_frozen_walls());
     let t3 = 2e-6;
     assert!(frozen.half_breakup().is_none_or(|(t, _)| t > t3));
     assert!(m.half_breakup().is_none_or(|(t, _)| t > t3));
@@ -622,7 +622,7 @@ fn uneven_walls_lag_and_thicken_on_the_way_out_and_thin_on_the_way_back() {
     };
     let ((rear, across), (rear0, across0)) = (shape(&m), shape(&frozen));
     let (_, lag) = m.pole_wall_state(t3, Half::Rear).unwrap();
-    let r3 = m.transverse.radius(t3);
+    let r3 = m.shell.transverse.radius(t3);
     assert!(
         (rear - rear0 - lag * r3).abs() < 1e-12 * r0,
         "{rear} {rear0}"
@@ -658,13 +658,13 @@ fn uneven_walls_lag_and_thicken_on_the_way_out_and_thin_on_the_way_back() {
     let LateTimeBody::Shell { transverse_m, .. } = fast.body_at(tb - 1e-9) else {
         panic!("a shell just before the break-up")
     };
-    let (_, [_, _, ub]) = fast.membrane_offsets(tb);
+    let (_, [_, _, ub]) = fast.shell.membrane_offsets(tb);
     assert!(
         (ring.radius_m - transverse_m).abs() < 1e-3 * r0,
         "{} {transverse_m}",
         ring.radius_m
     );
-    assert!(ub > 0.0 && ring.speed_m_s > fast.transverse.velocity(tb));
+    assert!(ub > 0.0 && ring.speed_m_s > fast.shell.transverse.velocity(tb));
     eprintln!(
         "q = 1/2: 11.05 m/s holds (q {late} at 0.95 of the collapse), 16.8 m/s breaks at {tb} s"
     );
@@ -810,7 +810,7 @@ fn morphology_follows_the_shell_velocities() {
     assert!(low < 0.5, "no rear shell without spall: {low}");
     let slow = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 2.0, 0.0));
     let fast = LateTimeModel::new(LateTimeParams::tin(24.5e-6, 30.0, 0.0));
-    let extent = |m: &LateTimeModel| m.transverse.max_radius();
+    let extent = |m: &LateTimeModel| m.shell.transverse.max_radius();
     assert!(extent(&slow) < 1.1 * 24.5e-6, "{}", extent(&slow));
     assert!(extent(&fast) > 3.0 * 24.5e-6, "{}", extent(&fast));
     assert!(
