@@ -222,3 +222,14 @@ fn two_temp_launch_config_heating_depth() {
     assert_eq!(c.launch.heating_depth.setting, HeatingDepth::Given);
     assert_eq!(c.launch.heating_depth.depth_m, 70e-9);
 }
+
+/// `two-temp --rebuild-table` writes by default to the file the binary
+/// embeds: `table::TABLE_PATH` names the committed table, byte for byte.
+#[test]
+fn the_rebuild_path_is_the_embedded_table() {
+    use droplet_rig::laser::two_temp::table::{TABLE_CSV, TABLE_PATH};
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let on_disk = std::fs::read_to_string(root.join(TABLE_PATH))
+        .unwrap_or_else(|e| panic!("{TABLE_PATH}: {e}"));
+    assert_eq!(on_disk, TABLE_CSV);
+}

@@ -8,7 +8,7 @@ use super::{TwoTempError, TwoTempParams, TwoTempResult, run};
 pub const TABLE_CSV: &str = include_str!("heating_depth_table.csv");
 
 /// Path of the table in the repository (for the rebuild command).
-pub const TABLE_PATH: &str = "src/physics/two_temp/heating_depth_table.csv";
+pub const TABLE_PATH: &str = "src/laser/two_temp/heating_depth_table.csv";
 
 /// Absorbed fluences of the table (J/cm²). The seed's absorbed range is
 /// A·I_L·τ_L = 0.125 × (0.4–8.0)e13 W/cm² × 800 fs = 0.4–8 J/cm²; the fits
