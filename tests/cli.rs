@@ -817,3 +817,40 @@ fn validate_reports_the_velocities_over_replicas() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("--replicas must be in [1, 16]"));
     assert!(!dir.join("bad").exists());
 }
+
+/// `contact-sheet` keeps the laser's range as `shot` does: a row outside
+/// 0.08–1.66 mJ on target (1e16 W/cm², or 1e9) is refused before any shot
+/// runs, naming the option, the row and the range, and no PNG is written;
+/// `--allow-out-of-range` runs it.
+#[test]
+fn contact_sheet_keeps_the_lasers_range() {
+    let dir = tmp("sheet_range");
+    let png = dir.join("sheet.png");
+    for rows in ["1.1e13,1e16", "1e9"] {
+        let o = bin()
+            .args(["contact-sheet", "--intensities-w-cm2", rows, "--out"])
+            .arg(&png)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{rows}: {err}");
+        assert!(
+            err.contains("--intensities-w-cm2")
+                && err.contains("energy_j")
+                && err.contains("[8e-5, 1.66e-3] J"),
+            "{rows}: {err}"
+        );
+        assert!(!png.exists(), "{rows}: no shot may run");
+    }
+    let err = contact_sheet_stderr(
+        &[
+            "--intensities-w-cm2",
+            "1e9",
+            "--delays-s",
+            "1e-6",
+            "--allow-out-of-range",
+        ],
+        &png,
+    );
+    assert!(png.exists(), "{err}");
+}

@@ -433,3 +433,83 @@ fn the_example_recording_still_reads() {
             .contains("shot --fidelity preview")
     );
 }
+
+/// Offsets of the top-level chunk records of an MCAP file (opcode 0x06),
+/// walked record by record (opcode, u64 length, body) up to the data end.
+fn chunk_offsets(b: &[u8]) -> Vec<(usize, usize)> {
+    let (mut pos, mut out) = (8, Vec::new());
+    while pos + 9 <= b.len() {
+        let len = u64::from_le_bytes(b[pos + 1..pos + 9].try_into().unwrap()) as usize;
+        match b[pos] {
+            0x0f => break,
+            0x06 => out.push((pos, pos + 9 + len)),
+            _ => {}
+        }
+        pos += 9 + len;
+    }
+    out
+}
+
+/// A flipped bit in the first chunk of the shipped example recording: its
+/// readers refuse it (`info` lists it, `replay --to-rerun` names the
+/// damage and `recover`); `recover` drops that chunk alone, says so, and
+/// keeps both intact chunks after it, CRCs checked by Foxglove's reader;
+/// and `recover a.mcap -o ./a.mcap` refuses to overwrite its input.
+#[test]
+fn a_corrupted_chunk_is_refused_dropped_and_the_input_never_overwritten() {
+    ensure_mcap_readers();
+    let dir = tmp("corrupt");
+    let example = common::package_root().join("recordings/example-shot-preview.mcap");
+    let good = std::fs::read(&example).unwrap();
+    let chunks = chunk_offsets(&good);
+    assert_eq!(chunks.len(), 3, "{chunks:?}");
+    let mut bad = good.clone();
+    let (start, end) = chunks[0];
+    bad[(start + end) / 2] ^= 0x04;
+    let broken = dir.join("a.mcap");
+    std::fs::write(&broken, &bad).unwrap();
+    let rrd = Command::new(rig())
+        .arg("replay")
+        .arg(&broken)
+        .arg("--to-rerun")
+        .arg(dir.join("a.rrd"))
+        .output()
+        .unwrap();
+    assert!(!rrd.status.success());
+    let err = String::from_utf8_lossy(&rrd.stderr);
+    assert!(err.contains("recover") && err.contains("a.mcap"), "{err}");
+    assert!(!dir.join("a.rrd").exists());
+    // The same file under another spelling is refused, and left as it was.
+    let same = Command::new(rig())
+        .current_dir(&dir)
+        .args(["recover", "a.mcap", "-o", "./a.mcap"])
+        .output()
+        .unwrap();
+    assert!(!same.status.success());
+    assert!(String::from_utf8_lossy(&same.stderr).contains("is the damaged file itself"));
+    assert_eq!(std::fs::read(&broken).unwrap(), bad);
+    let fixed = dir.join("fixed.mcap");
+    let o = Command::new(rig())
+        .arg("recover")
+        .arg(&broken)
+        .arg("-o")
+        .arg(&fixed)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("(2 chunks)"), "{out}");
+    let dropped: Vec<&str> = out.lines().filter(|l| l.starts_with("dropped: ")).collect();
+    assert_eq!(dropped.len(), 1, "{out}");
+    assert!(
+        dropped[0].contains(&format!("chunk at byte {start}")),
+        "{out}"
+    );
+    // What is kept is the intact file's messages less the first chunk's.
+    let whole = info(&example)["messages"].as_u64().unwrap();
+    let kept = info(&fixed)["messages"].as_u64().unwrap();
+    assert!(kept > 0 && kept < whole, "kept {kept} of {whole}");
+    let r = readers(&fixed);
+    assert_eq!(mcap_decoded(&r), kept, "{r}");
+    assert!(!dir.join("fixed.mcap.partial").exists());
+}

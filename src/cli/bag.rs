@@ -248,21 +248,43 @@ fn print_ignoring_closed_pipe(text: &str) -> Result<()> {
     }
 }
 
-/// Rebuild a damaged recording.
+/// Whether `a` and `b` name the same file: the same path once resolved
+/// (`./a.mcap` and `a.mcap`, links), for an `b` that may not exist yet.
+fn same_file(a: &Path, b: &Path) -> bool {
+    let resolve = |p: &Path| {
+        std::fs::canonicalize(p).ok().or_else(|| {
+            let parent = match p.parent() {
+                Some(d) if !d.as_os_str().is_empty() => d,
+                _ => Path::new("."),
+            };
+            Some(std::fs::canonicalize(parent).ok()?.join(p.file_name()?))
+        })
+    };
+    match (resolve(a), resolve(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => a == b,
+    }
+}
+
+/// Rebuild a damaged recording: every chunk that passes its CRC, and a
+/// line for each part left out.
 pub fn run_recover(file: &Path, out: &Path) -> Result<()> {
     let buf = read_file(file)?;
-    if out == file {
-        bail!("-o must differ from the damaged file (it is read, never overwritten)");
+    if same_file(file, out) {
+        bail!(
+            "-o {} is the damaged file itself: give another path (the damaged file is read, never overwritten)",
+            out.display()
+        );
     }
     let r = recover(&buf, out).with_context(|| format!("{}", file.display()))?;
     println!(
-        "recovered {} messages into {}{}",
+        "recovered {} messages ({} chunks) into {}",
         r.messages_kept,
-        out.display(),
-        r.stopped_by
-            .as_deref()
-            .map(|e| format!(" (the damaged file ends in an incomplete record: {e})"))
-            .unwrap_or_default()
+        r.chunks_kept,
+        out.display()
     );
+    for d in &r.dropped {
+        println!("dropped: {d}");
+    }
     Ok(())
 }

@@ -52,6 +52,10 @@ pub struct ContactSheetArgs {
     /// docs/late_time.md, "The hole gate").
     #[arg(long, default_value_t = droplet_rig::late_time::DEFAULT_HOLE_GATE_M)]
     pub hole_gate_m: f64,
+    /// Run rows outside the laser's 0.08–1.66 mJ on target (as `shot
+    /// --allow-out-of-range`).
+    #[arg(long)]
+    pub allow_out_of_range: bool,
     /// Output PNG.
     #[arg(long, default_value = "recordings/contact_sheet.png")]
     pub out: std::path::PathBuf,
@@ -87,16 +91,23 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
         LEFT + n_c * (a.frame_px + GAP),
         TOP + n_r * (a.frame_px + GAP),
     );
+    let spec_of = |i: f64| ShotSpec {
+        laser: LaserInput::IntensityWCm2(i),
+        fidelity: a.fidelity,
+        allow_out_of_range: a.allow_out_of_range,
+        polarization: a.polarization,
+        strength_scale: a.strength_scale,
+        ..ShotSpec::default()
+    };
+    // Every row in the laser's range (the shot's own check) before any runs.
+    for &i in &a.intensities_w_cm2 {
+        spec_of(i)
+            .check()
+            .map_err(|e| anyhow::anyhow!("--intensities-w-cm2 {i:e}: {e}"))?;
+    }
     let mut buf = vec![255u8; (w * h * 3) as usize];
     for (row, &i) in a.intensities_w_cm2.iter().enumerate() {
-        let spec = ShotSpec {
-            laser: LaserInput::IntensityWCm2(i),
-            fidelity: a.fidelity,
-            allow_out_of_range: true,
-            polarization: a.polarization,
-            strength_scale: a.strength_scale,
-            ..ShotSpec::default()
-        };
+        let spec = spec_of(i);
         let r =
             run_shot(&spec, &mut |_: f64| {}).with_context(|| format!("shot at {i:e} W/cm^2"))?;
         eprintln!(

@@ -439,6 +439,14 @@ impl ShotSpec {
         Ok((e, i))
     }
 
+    /// Check the specification and the pulse against the laser's range
+    /// without running it: the error a [`run_shot`] of it would stop with
+    /// before the simulation.
+    pub fn check(&self) -> Result<(), ShotError> {
+        self.validate()?;
+        self.laser().map(|_| ())
+    }
+
     fn validate(&self) -> Result<(), ShotError> {
         let a = self.absorption;
         if !(a > 0.0 && a <= 1.0) {

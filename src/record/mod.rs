@@ -4,6 +4,7 @@
 //! rig, replay) lives in `ros::bag`.
 
 pub mod reader;
+mod salvage;
 pub mod shot;
 pub mod writer;
 

@@ -1,6 +1,7 @@
 //! Reading recordings: `info` (summary, topics, provenance), the messages
-//! in order (for replay), and `recover` (a linear read of every complete
-//! chunk of a damaged file, rewritten with a fresh summary and indexes).
+//! in order (for replay; every chunk's CRC checked), and `recover` (every
+//! chunk of a damaged file that passes its CRC, [`super::salvage`],
+//! rewritten with a fresh summary and indexes).
 
 use super::RecordError;
 use super::writer::{METADATA_NAME, Provenance, Recorder, RecordingSummary, TopicFilter};
@@ -167,7 +168,8 @@ pub fn read_messages(buf: &[u8]) -> Result<Vec<RecordedMessage>, RecordError> {
 /// The messages a linear read reaches, and the error that stopped it.
 fn linear_messages(buf: &[u8]) -> (Vec<RecordedMessage>, Option<mcap::McapError>) {
     let mut out = Vec::new();
-    let stream = match mcap::MessageStream::new_with_options(buf, Options::IgnoreEndMagic.into()) {
+    let options = Options::IgnoreEndMagic | Options::ValidateChunkCrcs;
+    let stream = match mcap::MessageStream::new_with_options(buf, options) {
         Ok(s) => s,
         Err(e) => return (out, Some(e)),
     };
@@ -190,36 +192,50 @@ fn linear_messages(buf: &[u8]) -> (Vec<RecordedMessage>, Option<mcap::McapError>
     (out, None)
 }
 
-/// What `recover` kept.
+/// What `recover` kept and what it left out.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct RecoveryReport {
-    /// Messages kept (every message of every complete chunk).
+    /// Messages kept (every message of every chunk that passed its CRC).
     pub messages_kept: u64,
-    /// Why the linear read stopped, if it did before the end.
-    pub stopped_by: Option<String>,
+    /// Chunks kept.
+    pub chunks_kept: u64,
+    /// What was left out and why (byte offsets in the damaged file): chunks
+    /// that failed their CRC or did not decompress, stretches skipped to
+    /// the next good chunk, a record cut off at the end.
+    pub dropped: Vec<String>,
     /// The rebuilt file.
     pub output: RecordingSummary,
 }
 
-/// Rebuild `out` from every complete chunk of the damaged recording `buf`,
-/// with its provenance and a fresh summary and indexes.
+/// Rebuild `out` from every chunk of the damaged recording `buf` that
+/// passes its CRC ([`super::salvage`]), with its provenance and a fresh
+/// summary and indexes. The file is written beside `out` under a
+/// temporary name and renamed over it at the end, so a failure leaves
+/// `out` as it was.
 pub fn recover(buf: &[u8], out: &Path) -> Result<RecoveryReport, RecordError> {
     let h = header(buf)?;
     require_ros2(&h)?;
-    let (messages, error) = linear_messages(buf);
-    let meta = metadata_records(buf);
-    let provenance = meta
+    let s = super::salvage::salvage(buf);
+    let provenance = s
+        .metadata
         .get(METADATA_NAME)
         .map(provenance_of)
         .unwrap_or_default();
-    let mut w = Recorder::create(out, &provenance, TopicFilter::All)?;
-    for m in &messages {
+    let mut name = out.file_name().unwrap_or_default().to_os_string();
+    name.push(".partial");
+    let partial = out.with_file_name(name);
+    let mut w = Recorder::create(&partial, &provenance, TopicFilter::All)?;
+    for m in &s.messages {
         w.record_cdr(&m.topic, &m.type_name, &m.data, m.log_time_ns)?;
     }
+    let mut output = w.finish()?;
+    std::fs::rename(&partial, out).map_err(|e| RecordError::io(out, e))?;
+    output.path = out.to_path_buf();
     Ok(RecoveryReport {
-        messages_kept: messages.len() as u64,
-        stopped_by: error.map(|e| e.to_string()),
-        output: w.finish()?,
+        messages_kept: s.messages.len() as u64,
+        chunks_kept: s.chunks_kept,
+        dropped: s.dropped,
+        output,
     })
 }
 
@@ -327,7 +343,7 @@ mod tests {
             rep.messages_kept > 5_000 && rep.messages_kept < 40_000,
             "{rep:?}"
         );
-        assert!(rep.stopped_by.is_some());
+        assert!(!rep.dropped.is_empty(), "{rep:?}");
         let fixed = read_file(&dir.join("fixed.mcap")).unwrap();
         let info = inspect(&fixed).unwrap();
         assert_eq!(info.messages, rep.messages_kept);

@@ -1,6 +1,7 @@
 """Independent readers of a droplet-rig recording: Foxglove's `mcap` +
-`mcap-ros2-support` decodes every message; `rosbags` opens the file, lists
-its topics and deserializes every message. Prints one JSON object."""
+`mcap-ros2-support` decodes every message, checking every chunk's CRC;
+`rosbags` opens the file, lists its topics and deserializes every message.
+Prints one JSON object."""
 import json
 import sys
 from pathlib import Path
@@ -12,7 +13,7 @@ from rosbags.highlevel import AnyReader
 path = sys.argv[1]
 out = {"mcap": {}, "rosbags": {}, "last": {}}
 with open(path, "rb") as f:
-    reader = make_reader(f, decoder_factories=[DecoderFactory()])
+    reader = make_reader(f, validate_crcs=True, decoder_factories=[DecoderFactory()])
     profile = reader.get_header().profile
     for schema, channel, message, m in reader.iter_decoded_messages(log_time_order=False):
         out["mcap"][channel.topic] = out["mcap"].get(channel.topic, 0) + 1
