@@ -57,3 +57,42 @@ impl RecordError {
         }
     }
 }
+
+/// A test recording of `n` clock and trigger pairs at 10 ms (several
+/// chunks for n in the thousands).
+#[cfg(test)]
+pub(crate) fn sample_recording(path: &Path, n: u64) -> RecordingSummary {
+    use crate::interface::msgs::{Clock, FireTrigger, Time};
+    let mut r = Recorder::create(
+        path,
+        &Provenance {
+            command: "test".into(),
+            config: "launch: {seed: 3}\n".into(),
+            config_format: "yaml".into(),
+            fidelity: "preview".into(),
+            seed: 3,
+        },
+        TopicFilter::All,
+    )
+    .unwrap();
+    for k in 0..n {
+        let t = 1_000_000_000 + k * 10_000_000;
+        r.record(
+            "/clock",
+            &Clock {
+                clock: Time::from_secs_f64(k as f64 * 0.01),
+            },
+            t,
+        )
+        .unwrap();
+        r.record(
+            "/rig/laser/trigger",
+            &FireTrigger {
+                energy_j: 1e-3 + k as f64 * 1e-6,
+            },
+            t,
+        )
+        .unwrap();
+    }
+    r.finish().unwrap()
+}

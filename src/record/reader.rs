@@ -253,48 +253,12 @@ fn provenance_of(m: &BTreeMap<String, String>) -> Provenance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::interface::msgs::{Clock, FireTrigger, Time};
-
-    fn sample(path: &Path, n: u64) -> RecordingSummary {
-        let mut r = Recorder::create(
-            path,
-            &Provenance {
-                command: "test".into(),
-                config: "launch: {seed: 3}\n".into(),
-                config_format: "yaml".into(),
-                fidelity: "preview".into(),
-                seed: 3,
-            },
-            TopicFilter::All,
-        )
-        .unwrap();
-        for k in 0..n {
-            let t = 1_000_000_000 + k * 10_000_000;
-            r.record(
-                "/clock",
-                &Clock {
-                    clock: Time::from_secs_f64(k as f64 * 0.01),
-                },
-                t,
-            )
-            .unwrap();
-            r.record(
-                "/rig/laser/trigger",
-                &FireTrigger {
-                    energy_j: 1e-3 + k as f64 * 1e-6,
-                },
-                t,
-            )
-            .unwrap();
-        }
-        r.finish().unwrap()
-    }
 
     #[test]
     fn a_recording_reads_back_with_its_topics_counts_and_provenance() {
         let dir = std::env::temp_dir().join(format!("droplet-rig-rec-{}", std::process::id()));
         let path = dir.join("a.mcap");
-        let s = sample(&path, 50);
+        let s = crate::record::sample_recording(&path, 50);
         assert_eq!(s.messages, 100);
         let buf = read_file(&path).unwrap();
         let info = inspect(&buf).unwrap();
@@ -330,7 +294,7 @@ mod tests {
     fn damaged_and_foreign_files_get_errors_and_truncated_ones_recover() {
         let dir = std::env::temp_dir().join(format!("droplet-rig-rec2-{}", std::process::id()));
         let path = dir.join("big.mcap");
-        sample(&path, 20_000);
+        crate::record::sample_recording(&path, 20_000);
         let buf = read_file(&path).unwrap();
         let cut = &buf[..buf.len() / 2];
         assert!(matches!(inspect(cut), Err(RecordError::Unfinished(_))));

@@ -265,34 +265,12 @@ pub(crate) fn salvage(buf: &[u8]) -> Salvage {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::interface::msgs::{Clock, FireTrigger, Time};
-    use crate::record::writer::{Provenance, Recorder, TopicFilter};
 
     /// A recording of `n` clock and trigger pairs, several chunks long.
     fn recording(name: &str, n: u64) -> Vec<u8> {
         let dir = std::env::temp_dir().join(format!("droplet-rig-salvage-{}", std::process::id()));
         let path = dir.join(name);
-        let mut r = Recorder::create(&path, &Provenance::default(), TopicFilter::All).unwrap();
-        for k in 0..n {
-            let t = 1_000_000_000 + k * 10_000_000;
-            r.record(
-                "/clock",
-                &Clock {
-                    clock: Time::from_secs_f64(k as f64 * 0.01),
-                },
-                t,
-            )
-            .unwrap();
-            r.record(
-                "/rig/laser/trigger",
-                &FireTrigger {
-                    energy_j: 1e-3 + k as f64 * 1e-9,
-                },
-                t,
-            )
-            .unwrap();
-        }
-        r.finish().unwrap();
+        crate::record::sample_recording(&path, n);
         std::fs::read(&path).unwrap()
     }
 
