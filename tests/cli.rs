@@ -854,3 +854,72 @@ fn contact_sheet_keeps_the_lasers_range() {
     );
     assert!(png.exists(), "{err}");
 }
+
+/// Refusals name what the user gave: a negative `--intensity-w-cm2` is the
+/// intensity's (not `energy_j`); a `--pixel-m` out of range is its own
+/// (not `magnification`); `late-time` takes a negative velocity in either
+/// form and refuses it with its range instead of an "unexpected argument"
+/// or a silent 0; a bad `--heating-depth` lists the word `--help` gives.
+#[test]
+fn refusals_name_the_option_the_user_gave() {
+    let dir = tmp("named_refusals");
+    let out = |args: &[&str]| {
+        let o = bin().args(args).output().unwrap();
+        (
+            o.status.success(),
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
+    };
+    let (ok, err) = out(&[
+        "shot",
+        "--intensity-w-cm2=-1e13",
+        "--fidelity",
+        "preview",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        !ok && err.contains("intensity_w_cm2") && !err.contains("energy_j"),
+        "{err}"
+    );
+    let png = dir.join("sheet.png");
+    let (ok, err) = out(&[
+        "contact-sheet",
+        "--pixel-m",
+        "1e-12",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(
+        !ok && err.contains("--pixel-m") && err.contains("[5e-9, 5e-4] m"),
+        "{err}"
+    );
+    assert!(!err.contains("magnification"), "{err}");
+    for v in [
+        ["--front-transverse-m-s", "-50"],
+        ["--front-transverse-m-s=-50", ""],
+    ] {
+        let mut args = vec![
+            "late-time",
+            "--camera-delays-s",
+            "1e-6",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        args.extend(v.iter().filter(|s| !s.is_empty()));
+        let (ok, err) = out(&args);
+        assert!(
+            !ok && err.contains("--front-transverse-m-s must be in [0, 1e4] m/s (got -50)"),
+            "{v:?}: {err}"
+        );
+    }
+    let (ok, err) = out(&[
+        "shot",
+        "--heating-depth",
+        "bogus",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("`fresh`"), "{err}");
+    assert!(!dir.join("shot.json").exists() && !png.exists());
+}

@@ -53,15 +53,16 @@ fn two_temp_json_fields_are_consistent() {
     assert!((v["end_time_s"].as_f64().unwrap() - 1e-11).abs() < 1e-17);
 }
 
-/// Fluences ≤ 0, not numbers or above the fits' range are refused naming
-/// the flag and the valid range; `--allow-beyond-fits` runs 1 J/cm².
+/// Fluences ≤ 0, below 1e-4 J/cm² (where the energy balance fails), not
+/// numbers or above the fits' range are refused naming the flag and the
+/// valid range; `--allow-beyond-fits` runs 1 J/cm².
 #[test]
 fn two_temp_refuses_bad_fluences_with_the_range() {
-    for f in ["0", "-1", "0.9", "nan"] {
+    for f in ["0", "-1", "0.9", "nan", "1e-30"] {
         let (ok, _, err) = run(&["two-temp", "--fluence-j-cm2", f]);
         assert!(!ok, "{f} accepted");
         assert!(
-            err.contains("--fluence-j-cm2") && err.contains("(0, 0.8] J/cm^2"),
+            err.contains("--fluence-j-cm2") && err.contains("[1e-4, 0.8] J/cm^2"),
             "{f}: {err}"
         );
     }
@@ -232,4 +233,34 @@ fn the_rebuild_path_is_the_embedded_table() {
     let on_disk = std::fs::read_to_string(root.join(TABLE_PATH))
         .unwrap_or_else(|e| panic!("{TABLE_PATH}: {e}"));
     assert_eq!(on_disk, TABLE_CSV);
+}
+
+/// Each refusal names the option that is wrong, not the fluence: a pulse
+/// duration out of range is `--pulse-duration-s`'s; and the advertised
+/// lowest skin depth, 1 nm, runs (its surface cell is made half of it).
+#[test]
+fn two_temp_errors_name_the_option_that_is_wrong() {
+    let (ok, _, err) = run(&[
+        "two-temp",
+        "--fluence-j-cm2",
+        "0.4",
+        "--pulse-duration-s",
+        "1",
+    ]);
+    assert!(!ok);
+    assert!(
+        err.contains("--pulse-duration-s: ") && !err.contains("--fluence-j-cm2"),
+        "{err}"
+    );
+    let (ok, out, err) = run(&[
+        "two-temp",
+        "--fluence-j-cm2",
+        "0.2",
+        "--skin-depth-m",
+        "1e-9",
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["skin_depth_m"], 1e-9);
 }

@@ -70,13 +70,19 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
     let cam = |d: f64| ShadowgraphCamera {
         width: a.frame_px,
         height: a.frame_px,
-        magnification: 5e-6 / a.pixel_m,
+        magnification: ShadowgraphCamera::side(0.0).pixel_pitch_m / a.pixel_m,
         ..match a.view {
             View::Side => ShadowgraphCamera::side(d),
             View::Rear => ShadowgraphCamera::rear(d),
         }
     };
     super::late_time::check_hole_gate(a.hole_gate_m)?;
+    // The object pixel sets the magnification of the 5 µm sensor pixel:
+    // refused here by its own name, with the range the magnification's
+    // [0.01, 1000] allows.
+    let pitch = ShadowgraphCamera::side(0.0).pixel_pitch_m;
+    droplet_rig::field_error::in_range("--pixel-m", a.pixel_m, pitch / 1000.0, pitch / 0.01, "m")
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     for &d in &a.delays_s {
         cam(d)
             .validate()

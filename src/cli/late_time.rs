@@ -11,12 +11,12 @@ pub struct LateTimeArgs {
     /// Droplet diameter (m, 1e-6 to 1e-3).
     #[arg(long, default_value_t = 49e-6)]
     pub diameter_m: f64,
-    /// Front shell's transverse expansion velocity (m/s).
-    #[arg(long)]
+    /// Front shell's transverse expansion velocity (m/s, 0 to 1e4).
+    #[arg(long, allow_negative_numbers = true)]
     pub front_transverse_m_s: f64,
-    /// Rear shell's longitudinal expansion velocity (m/s); below 5 m/s no
-    /// rear shell forms.
-    #[arg(long, default_value_t = 0.0)]
+    /// Rear shell's longitudinal expansion velocity (m/s, 0 to 1e4); below
+    /// 5 m/s no rear shell forms.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub rear_longitudinal_m_s: f64,
     /// Half-angle of the spalled rear cap (deg, 0–90); omitted: no spall,
     /// the rear half is an ellipsoid.
@@ -75,6 +75,19 @@ impl LateTimeArgs {
                 "--diameter-m must be in [1e-6, 1e-3] m (got {})",
                 self.diameter_m
             );
+        }
+        // An expansion speed below 0 is not a shell of this model: refused,
+        // not clamped (a message from the SPH may carry one; the model
+        // then starts that shell at rest).
+        for (option, v) in [
+            ("--front-transverse-m-s", self.front_transverse_m_s),
+            ("--rear-longitudinal-m-s", self.rear_longitudinal_m_s),
+        ] {
+            if !(0.0..=1e4).contains(&v) {
+                bail!(
+                    "{option} must be in [0, 1e4] m/s (got {v}); a shell that does not expand is 0"
+                );
+            }
         }
         let cap_deg = self.rear_cap_half_angle_deg.unwrap_or(0.0);
         if !(0.0..=90.0).contains(&cap_deg) {

@@ -2,7 +2,7 @@
 //! the absorbed fluence), its profiles, and the cached δR table.
 
 use anyhow::{Context, Result, bail};
-use droplet_rig::laser::two_temp::{TwoTempParams, TwoTempResult, run, table};
+use droplet_rig::laser::two_temp::{TwoTempError, TwoTempParams, TwoTempResult, run, table};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -10,8 +10,9 @@ use std::time::Instant;
 /// Command-line options of `two-temp`.
 #[derive(clap::Args)]
 pub struct TwoTempArgs {
-    /// Absorbed fluence F_abs (J/cm^2), in (0, 0.8] where the seed's fits
-    /// hold (T_e <= 1e5 K).
+    /// Absorbed fluence F_abs (J/cm^2), in [1e-4, 0.8]: up to where the
+    /// seed's fits hold (T_e <= 1e5 K), down to where the energy balance
+    /// still closes.
     #[arg(
         long,
         required_unless_present = "rebuild_table",
@@ -47,6 +48,23 @@ pub struct TwoTempArgs {
     pub table: PathBuf,
 }
 
+/// The option a 2T error is about, as a prefix (`--skin-depth-m: `); none
+/// for a setting the command line does not give.
+fn option_of(e: &TwoTempError) -> String {
+    let field = match e {
+        TwoTempError::Input(f) => f.field.as_str(),
+        TwoTempError::TooHot { .. } => "fluence_j_m2",
+        TwoTempError::Shallow { .. } => "depth_m",
+    };
+    match field {
+        "fluence_j_m2" => "--fluence-j-cm2: ".into(),
+        "pulse_duration_s" | "skin_depth_m" | "end_time_s" => {
+            format!("--{}: ", field.replace('_', "-"))
+        }
+        _ => String::new(),
+    }
+}
+
 /// Run the subcommand.
 pub fn run_cmd(a: TwoTempArgs) -> Result<()> {
     if a.rebuild_table {
@@ -59,10 +77,14 @@ pub fn run_cmd(a: TwoTempArgs) -> Result<()> {
         skin_depth_m: a.skin_depth_m,
         end_time_s: a.end_time_s,
         allow_beyond_fits: a.allow_beyond_fits,
+        // The surface cell resolves the skin: at most half of it.
+        surface_cell_m: TwoTempParams::default()
+            .surface_cell_m
+            .min(0.5 * a.skin_depth_m),
         ..Default::default()
     };
     let start = Instant::now();
-    let r = run(&p).map_err(|e| anyhow::anyhow!("--fluence-j-cm2 {f}: {e}"))?;
+    let r = run(&p).map_err(|e| anyhow::anyhow!("{}{e}", option_of(&e)))?;
     let wall = start.elapsed().as_secs_f64();
     if let Some(out) = &a.out {
         write_outputs(&r, out)?;

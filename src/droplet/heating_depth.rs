@@ -51,7 +51,7 @@ impl std::str::FromStr for HeatingDepthRequest {
             "computed_fresh" | "fresh" => HeatingDepth::ComputedFresh,
             t => {
                 let d: f64 = t.parse().map_err(|_| {
-                    format!("heating_depth: `{t}` is neither a depth in m (e.g. 7e-8) nor `computed` / `computed_fresh`")
+                    format!("heating_depth: `{t}` is neither a depth in m (e.g. 7e-8) nor `computed` / `fresh` (also `computed_fresh`)")
                 })?;
                 if !(d > 0.0 && d < 1e-5) {
                     return Err(format!("heating_depth: must be in (0, 1e-5) m (got {d:e})"));

@@ -407,7 +407,15 @@ impl ShotSpec {
                 e,
                 intensity_w_m2(e, self.pulse_duration_s, self.focal_diameter_m),
             ),
-            LaserInput::IntensityWCm2(i) => (i * W_CM2 * area, i * W_CM2),
+            LaserInput::IntensityWCm2(i) => {
+                if !(i > 0.0 && i.is_finite()) {
+                    return Err(input(
+                        "intensity_w_cm2",
+                        format!("must be a finite number > 0 W/cm^2 (got {i})"),
+                    ));
+                }
+                (i * W_CM2 * area, i * W_CM2)
+            }
             LaserInput::SkinAmplitudeJKg(a) => {
                 let per_mass = specific_energy_of_field(a, self.heating_depth_m, self.sim_radius_m);
                 let i = intensity_for_specific_energy(

@@ -34,7 +34,7 @@ mod heating_depth_tests {
         // Above the fits' range: refused, naming the field and the range.
         let e = resolve_heating_depth(&spec, 1e18).unwrap_err().to_string();
         assert!(
-            e.contains("heating_depth") && e.contains("(0, 0.8] J/cm^2"),
+            e.contains("heating_depth") && e.contains("[1e-4, 0.8] J/cm^2"),
             "{e}"
         );
         let spec = ShotSpec {

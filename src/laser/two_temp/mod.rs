@@ -73,6 +73,12 @@ pub const MAX_FLUENCE_J_M2: f64 = 8.0e3;
 /// The hard limit with [`TwoTempParams::allow_beyond_fits`] (J/m²): 10 J/cm².
 pub const MAX_FLUENCE_BEYOND_FITS_J_M2: f64 = 1.0e5;
 
+/// Lowest absorbed fluence (J/m²): 1e-4 J/cm², far below any shot of the
+/// rig (0.35 J/cm² absorbed at its 0.08 mJ minimum). Down to it the energy
+/// balance of a run holds to 3e-13; far below it the heat is lost in the
+/// ions' round-off (a relative energy error of 4.5e11 at 1e-30 J/cm²).
+pub const MIN_FLUENCE_J_M2: f64 = 1.0;
+
 /// Cells expanded below this fraction of ρ₀ at the end count as blown off
 /// (not used for δR's reference maximum).
 pub const CONDENSED_FRACTION: f64 = 0.5;
@@ -186,7 +192,7 @@ impl TwoTempParams {
         } else {
             MAX_FLUENCE_J_M2
         };
-        if !(f.is_finite() && f > 0.0 && f <= max) {
+        if !(f.is_finite() && f >= MIN_FLUENCE_J_M2 && f <= max) {
             let why = if self.allow_beyond_fits {
                 "the hard limit with the fits extrapolated"
             } else {
@@ -195,7 +201,8 @@ impl TwoTempParams {
             return Err(input(
                 "fluence_j_m2",
                 format!(
-                    "the absorbed fluence must be in (0, {max:e}] J/m^2 = (0, {}] J/cm^2, {why} (got {f:e} J/m^2)",
+                    "the absorbed fluence must be in [{MIN_FLUENCE_J_M2:e}, {max:e}] J/m^2 = [{:e}, {}] J/cm^2, {why} (got {f:e} J/m^2)",
+                    MIN_FLUENCE_J_M2 / 1e4,
                     max / 1e4
                 ),
             ));
@@ -451,15 +458,32 @@ mod tests {
 
     #[test]
     fn two_temp_refuses_bad_fluences_naming_the_range() {
-        for f in [0.0, -1.0, f64::NAN, 1.01 * MAX_FLUENCE_J_M2] {
+        for f in [
+            0.0,
+            -1.0,
+            f64::NAN,
+            1e-26,
+            0.99 * MIN_FLUENCE_J_M2,
+            1.01 * MAX_FLUENCE_J_M2,
+        ] {
             let e = run(&TwoTempParams {
                 fluence_j_m2: f,
                 ..Default::default()
             })
             .unwrap_err();
             let s = e.to_string();
-            assert!(s.contains("fluence_j_m2") && s.contains("(0, "), "{s}");
+            assert!(
+                s.contains("fluence_j_m2") && s.contains("[1e0, 8e3] J/m^2"),
+                "{s}"
+            );
         }
+        // At the lowest fluence taken the energy balance still holds.
+        let r = run(&TwoTempParams {
+            fluence_j_m2: MIN_FLUENCE_J_M2,
+            ..Default::default()
+        })
+        .unwrap();
+        assert!(r.energy_error_rel < 1e-9, "{}", r.energy_error_rel);
     }
 
     /// A run that passes the fits' 100 000 K although its fluence is inside
