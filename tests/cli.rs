@@ -923,3 +923,62 @@ fn refusals_name_the_option_the_user_gave() {
     assert!(!ok && err.contains("`fresh`"), "{err}");
     assert!(!dir.join("shot.json").exists() && !png.exists());
 }
+
+/// Where a command will write is checked before it runs: `sim` whose
+/// `summary.json` is taken by a folder, `contact-sheet --out` naming a
+/// folder and `late-time --out` naming a file are refused at once, naming
+/// the path, and nothing is computed or written.
+#[test]
+fn output_paths_are_checked_before_the_run() {
+    let dir = tmp("out_paths");
+    let sim_out = dir.join("sim");
+    std::fs::create_dir_all(sim_out.join("summary.json")).unwrap();
+    let scene = common::package_root().join("tests/verification/sod/scene.yaml");
+    let o = bin()
+        .arg("sim")
+        .arg(&scene)
+        .arg("--out")
+        .arg(&sim_out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{err}");
+    assert!(
+        err.contains("summary.json") && err.contains("is a folder"),
+        "{err}"
+    );
+    assert!(
+        !sim_out.join("particles.csv").exists(),
+        "the run must not start"
+    );
+    let o = bin()
+        .args(["contact-sheet", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains(dir.to_str().unwrap()) && err.contains("is a folder"),
+        "{err}"
+    );
+    let file = dir.join("taken");
+    std::fs::write(&file, b"x").unwrap();
+    let o = bin()
+        .args([
+            "late-time",
+            "--front-transverse-m-s",
+            "20",
+            "--camera-delays-s",
+            "1e-6",
+            "--out",
+        ])
+        .arg(&file)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("taken") && err.contains("is a file"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(&file).unwrap(), b"x");
+}

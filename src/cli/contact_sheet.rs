@@ -77,6 +77,7 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
         }
     };
     super::late_time::check_hole_gate(a.hole_gate_m)?;
+    super::out_path::writable_file(&a.out)?;
     // The object pixel sets the magnification of the 5 µm sensor pixel:
     // refused here by its own name, with the range the magnification's
     // [0.01, 1000] allows.

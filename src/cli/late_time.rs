@@ -139,6 +139,7 @@ pub(crate) fn check_hole_gate(gate_m: f64) -> Result<()> {
 /// Render the model at each delay, write late_time.json and print it.
 pub fn run(a: LateTimeArgs) -> Result<()> {
     let sv = a.shells()?;
+    super::out_path::writable_files_in(&a.out, &["late_time.json"])?;
     let mut model = LateTimeModel::new(sv.params(a.diameter_m));
     if a.frozen_walls || a.hole_gate_m != model.params().hole_gate_m {
         let mut params = model.params().clone().with_hole_gate(a.hole_gate_m);

@@ -5,6 +5,7 @@ pub mod contact_sheet;
 pub mod late_time;
 pub mod launch;
 pub mod logging;
+pub mod out_path;
 pub mod shot;
 pub mod sim;
 pub mod two_temp;

@@ -306,7 +306,7 @@ pub fn run(a: ShotArgs) -> Result<()> {
             a.replicas
         );
     }
-    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    super::out_path::writable_files_in(&a.out, &["shot.json", "shell_velocities.csv"])?;
     let recording = droplet_rig::record::writer::timestamped_path(&a.out, "shot");
     let rrd = recording.with_extension("rrd");
     let targets = a.rerun.targets(&rrd);

@@ -26,7 +26,7 @@ pub fn run(scene_path: &Path, out: &Path, spacing_scale: f64) -> Result<()> {
 
 /// Run a parsed scene, writing CSVs at each output time and `summary.json`.
 pub fn run_scene(scene: &Scene, out: &Path) -> Result<Summary> {
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    super::out_path::writable_files_in(out, &["summary.json", "particles.csv"])?;
     let (config, particles) = scene.build()?;
     let wall = Instant::now();
     let mut sim = Simulation::new(config, particles)?;

@@ -83,6 +83,9 @@ pub fn run_cmd(a: TwoTempArgs) -> Result<()> {
             .min(0.5 * a.skin_depth_m),
         ..Default::default()
     };
+    if let Some(out) = &a.out {
+        super::out_path::writable_files_in(out, &["profiles.csv", "profiles.png"])?;
+    }
     let start = Instant::now();
     let r = run(&p).map_err(|e| anyhow::anyhow!("{}{e}", option_of(&e)))?;
     let wall = start.elapsed().as_secs_f64();

@@ -1,6 +1,6 @@
 //! `droplet-rig validate`: the shot physics against the seed's numbers.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use droplet_rig::droplet::shot::{Fidelity, StrengthScale};
 use droplet_rig::validate::validate;
 use std::io::Write;
@@ -20,7 +20,7 @@ pub fn run(
     if !(1..=MAX_REPLICAS).contains(&replicas) {
         anyhow::bail!("--replicas must be in [1, {MAX_REPLICAS}] (got {replicas})");
     }
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    super::out_path::writable_files_in(out, &["validation.json", "fig9.csv"])?;
     let v = validate(
         fidelity,
         intensities,
