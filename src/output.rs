@@ -79,6 +79,8 @@ pub struct Summary {
     pub neighbour_list_builds: u64,
     /// EOS evaluations with an active guard (compression clamp or c floor).
     pub eos_guard_hits: u64,
+    /// The step at which a guard was first active (null: never).
+    pub eos_guard_first_step: Option<u64>,
     /// Snapshots written.
     pub outputs: Vec<Snapshot>,
 }

@@ -982,3 +982,64 @@ fn output_paths_are_checked_before_the_run() {
     );
     assert_eq!(std::fs::read(&file).unwrap(), b"x");
 }
+
+/// A run in which the EOS guards fire says so: tin slabs colliding at
+/// ±15 km/s (η past the compression clamp) exit 0 but warn on stderr with
+/// the count and the first step, and `summary.json` carries both; the
+/// ±500 m/s verification impact fires none and prints no warning.
+#[test]
+fn eos_guard_hits_are_reported() {
+    let dir = tmp("guards");
+    let base = std::fs::read_to_string(
+        common::package_root().join("tests/verification/tin_impact/scene.yaml"),
+    )
+    .unwrap();
+    let hard = base
+        .replace("500.0, 0, 0", "15000.0, 0, 0")
+        .replace("spacing_m: 2.5e-7", "spacing_m: 1.0e-6")
+        .replace("end_time_s: 1.2e-8", "end_time_s: 2.0e-9")
+        .replace(
+            "output_times_s: [4.0e-9, 6.0e-9, 8.0e-9, 1.0e-8]",
+            "output_times_s: []",
+        );
+    let soft = base
+        .replace("spacing_m: 2.5e-7", "spacing_m: 1.0e-6")
+        .replace(
+            "output_times_s: [4.0e-9, 6.0e-9, 8.0e-9, 1.0e-8]",
+            "output_times_s: []",
+        );
+    for (name, scene, fires) in [("hard", hard, true), ("soft", soft, false)] {
+        let (path, out) = (dir.join(format!("{name}.yaml")), dir.join(name));
+        std::fs::write(&path, scene).unwrap();
+        let o = bin()
+            .arg("sim")
+            .arg(&path)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(o.status.success(), "{name}: {err}");
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        let hits = s["eos_guard_hits"].as_u64().unwrap();
+        if fires {
+            let first = s["eos_guard_first_step"].as_u64().expect("the first step");
+            assert!(hits > 1000, "{s}");
+            assert!(
+                err.contains(&format!(
+                    "active in {hits} evaluations, first at step {first}"
+                )),
+                "{err}"
+            );
+        } else {
+            assert_eq!(
+                (hits, s["eos_guard_first_step"].is_null()),
+                (0, true),
+                "{s}"
+            );
+            assert!(!err.contains("warning"), "{err}");
+        }
+    }
+}

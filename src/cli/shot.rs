@@ -350,6 +350,12 @@ pub fn run(a: ShotArgs) -> Result<()> {
     write_recording(&result, &model, &spec, &recording, &cameras)?;
     let rrd_written = (!a.rerun.no_rerun).then_some(rrd.as_path());
     write_outputs(&result, wall_s, &a.out, &recording, rrd_written)?;
+    if let Some(step) = result.eos_guard_first_step {
+        eprintln!(
+            "droplet-rig: {}",
+            super::sim::guard_warning(result.eos_guard_hits, step)
+        );
+    }
     if !a.camera_delays_s.is_empty() {
         let cams =
             write_model_shadowgraphs(&model, &a.camera_delays_s, a.camera_bit_depth, &a.out)?;

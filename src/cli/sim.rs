@@ -69,11 +69,23 @@ pub fn run_scene(scene: &Scene, out: &Path) -> Result<Summary> {
         neighbours_per_particle: sim.pair_count() as f64 / sim.particles.len() as f64,
         neighbour_list_builds: sim.neighbour_list_builds(),
         eos_guard_hits: sim.eos_guard_hits,
+        eos_guard_first_step: sim.eos_guard_first_step,
         outputs,
     };
     std::fs::write(
         out.join("summary.json"),
         serde_json::to_string_pretty(&summary)?,
     )?;
+    if let Some(step) = summary.eos_guard_first_step {
+        eprintln!("{}", guard_warning(summary.eos_guard_hits, step));
+    }
     Ok(summary)
+}
+
+/// The warning printed when the EOS guards fired: the count, the first
+/// step, and what it means for the results.
+pub(crate) fn guard_warning(hits: u64, first_step: u64) -> String {
+    format!(
+        "warning: the equation of state's guards (compression clamp, sound-speed floor) were active in {hits} evaluations, first at step {first_step}: the states there lie outside the EOS's validity and the results near them are not physical (eos_guard_hits in the summary)"
+    )
 }

@@ -393,6 +393,11 @@ pub struct ShotResult {
     /// Pressure slices through the axis at the profile times.
     #[serde(skip)]
     pub slices: Vec<SliceMap>,
+    /// EOS evaluations with an active guard (compression clamp or
+    /// sound-speed floor) over the shot.
+    pub eos_guard_hits: u64,
+    /// The solver step at which a guard was first active (None: never).
+    pub eos_guard_first_step: Option<u64>,
     /// Relative total-energy drift, including the ablated energy.
     pub energy_drift_rel: f64,
 }
@@ -730,6 +735,8 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         ),
         final_pressure_pa: mirrored(&sim.pressures(), spec.symmetry),
         slices,
+        eos_guard_hits: sim.eos_guard_hits,
+        eos_guard_first_step: sim.eos_guard_first_step,
         energy_drift_rel: (e_end - e0).abs() / e0,
     })
 }

@@ -354,6 +354,8 @@ pub struct Simulation {
     pub steps: u64,
     /// Number of EOS evaluations where a guard was active.
     pub eos_guard_hits: u64,
+    /// The step count when a guard was first active (None: never).
+    pub eos_guard_first_step: Option<u64>,
     config: SolverConfig,
     pair_loop: PairLoop,
     /// Per-material constants the pair loop reads, by material index.
@@ -460,6 +462,7 @@ impl Simulation {
             time_s: 0.0,
             steps: 0,
             eos_guard_hits: 0,
+            eos_guard_first_step: None,
             config,
             pair_loop,
             constants,
@@ -481,6 +484,9 @@ impl Simulation {
     fn absorb(&mut self, ev: Evaluation) {
         self.scratch.rates = ev.rates;
         self.eos_guard_hits += ev.guard_hits;
+        if ev.guard_hits > 0 && self.eos_guard_first_step.is_none() {
+            self.eos_guard_first_step = Some(self.steps);
+        }
         if let Some(d) = ev.density {
             self.particles.density = d;
         }
