@@ -1043,3 +1043,50 @@ fn eos_guard_hits_are_reported() {
         }
     }
 }
+
+/// A shot whose solver stops (0.1 J, 60 times the laser's range, run to
+/// t* = 50: a particle leaves the domain at t* ≈ 41) exits non-zero and
+/// still writes `shot.json`: the reason, the step, and the shell
+/// velocities and profiles of every profile time it reached (all eight,
+/// t* = 0.25 to 5).
+#[test]
+fn a_stopped_shot_writes_what_it_measured() {
+    let dir = tmp("stopped_shot");
+    let o = bin()
+        .args([
+            "shot",
+            "--fidelity",
+            "preview",
+            "--allow-out-of-range",
+            "--energy-j",
+            "0.1",
+        ])
+        .args(["--end-t-star", "50", "--no-rerun", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{err}");
+    assert!(
+        err.contains("the solver stopped at t*") && err.contains("shot.json"),
+        "{err}"
+    );
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
+    let st = &j["stopped"];
+    assert!(
+        st["reason"].as_str().unwrap().contains("left the domain"),
+        "{st}"
+    );
+    assert!(st["step"].as_u64().unwrap() > 100, "{st}");
+    let t = st["t_star"].as_f64().unwrap();
+    assert!(t > 5.0 && t < 50.0, "{st}");
+    assert_eq!(st["shell_history"].as_array().unwrap().len(), 8, "{st}");
+    assert_eq!(st["profiles"].as_array().unwrap().len(), 8);
+    assert!(
+        st["shell_history"][7]["front_transverse_m_s"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+}

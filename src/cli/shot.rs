@@ -331,7 +331,15 @@ pub fn run(a: ShotArgs) -> Result<()> {
         None => run_shot(&spec, &mut progress),
     };
     bar.finish_and_clear();
-    let result = result?;
+    let result = match result {
+        Ok(r) => r,
+        Err(droplet_rig::droplet::shot::ShotError::Solver {
+            stopped: Some(st),
+            t_star,
+            diagnostic,
+        }) => return Err(write_stopped(&st, &a.out, t_star, &diagnostic)),
+        Err(e) => return Err(e.into()),
+    };
     let wall_s = wall.elapsed().as_secs_f64();
     let cameras = droplet_rig::rig::camera::CameraTimings::default().cameras();
     // One late-time model of the shot, drawn by the recording's cameras,
@@ -433,6 +441,32 @@ fn write_recording(
     droplet_rig::record::shot::record_shot(&mut rec, "/rig", r, model, writer::now_ns(), cameras)?;
     rec.finish()?;
     Ok(())
+}
+
+/// `shot.json` of a shot whose solver stopped: `stopped` with the reason,
+/// the step and everything measured up to it; the error to exit with.
+fn write_stopped(
+    st: &droplet_rig::droplet::shot::StoppedShot,
+    out: &Path,
+    t_star: f64,
+    diagnostic: &droplet_rig::sph::SolverError,
+) -> anyhow::Error {
+    let path = out.join("shot.json");
+    let text = serde_json::to_string_pretty(&serde_json::json!({ "stopped": st }));
+    let written = text
+        .map_err(anyhow::Error::from)
+        .and_then(|t| std::fs::write(&path, t).map_err(anyhow::Error::from));
+    match written {
+        Ok(()) => anyhow::anyhow!(
+            "the solver stopped at t* = {t_star:.3}: {diagnostic}; what was measured up to step {} is in {}",
+            st.step,
+            path.display()
+        ),
+        Err(e) => anyhow::anyhow!(
+            "the solver stopped at t* = {t_star:.3}: {diagnostic}; writing {} failed too: {e}",
+            path.display()
+        ),
+    }
 }
 
 fn write_outputs(

@@ -311,11 +311,41 @@ pub enum ShotError {
         /// The diagnostic (in the message, so not also an error source:
         /// printed once).
         diagnostic: SolverError,
+        /// What the shot had measured by then (None when it stopped
+        /// before its first step).
+        stopped: Option<Box<StoppedShot>>,
     },
 }
 
 fn input(field: &'static str, message: String) -> ShotError {
     ShotError::Input(FieldError::new(field, message).in_context("shot"))
+}
+
+/// What a shot had measured when its solver stopped (`shot.json` of a
+/// stopped shot, under `stopped`): why and where, and every profile and
+/// shell velocity taken before.
+#[derive(Clone, Debug, Serialize)]
+pub struct StoppedShot {
+    /// The specification.
+    pub spec: ShotSpec,
+    /// The solver's diagnostic.
+    pub reason: String,
+    /// Solver steps taken.
+    pub step: u64,
+    /// Reduced time t* = c0 t / R when it stopped.
+    pub t_star: f64,
+    /// That time scaled to the experimental droplet (s).
+    pub t_experiment_s: f64,
+    /// Particles still simulated.
+    pub particles: usize,
+    /// Ablated mass fraction by then.
+    pub ablated_mass_fraction: f64,
+    /// Shell velocities at each profile time reached.
+    pub shell_history: Vec<ShellVelocities>,
+    /// Axial profiles at each profile time reached.
+    pub profiles: Vec<AxialProfile>,
+    /// EOS evaluations with an active guard by then.
+    pub eos_guard_hits: u64,
 }
 
 /// The result of a shot (`shot.json`).
@@ -629,6 +659,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
     let mut sim = Simulation::new(config, droplet.particles).map_err(|s| ShotError::Solver {
         t_star: 0.0,
         diagnostic: s,
+        stopped: None,
     })?;
     let initial_peak_pressure_pa = sim.pressures().iter().cloned().fold(f64::MIN, f64::max);
     let e0 = sim.totals().energy;
@@ -648,11 +679,26 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
     for &t_star in &times {
         let target = t_of(t_star);
         while sim.time_s < target {
-            sim.step(target - sim.time_s)
-                .map_err(|s| ShotError::Solver {
-                    t_star: c0 * sim.time_s / r,
+            if let Err(s) = sim.step(target - sim.time_s) {
+                let t_star = c0 * sim.time_s / r;
+                let stopped = StoppedShot {
+                    spec: spec.clone(),
+                    reason: s.to_string(),
+                    step: sim.steps,
+                    t_star,
+                    t_experiment_s: sim.time_s * r_exp / r,
+                    particles: sim.particles.len(),
+                    ablated_mass_fraction: ablated_mass / total_mass,
+                    shell_history: history,
+                    profiles,
+                    eos_guard_hits: sim.eos_guard_hits,
+                };
+                return Err(ShotError::Solver {
+                    t_star,
                     diagnostic: s,
-                })?;
+                    stopped: Some(Box::new(stopped)),
+                });
+            }
             if sim.steps % 10 == 0 {
                 let (m, e) = ablate(&mut sim, r);
                 if sim.particles.len() != initial.len() {
