@@ -69,6 +69,14 @@ enum Command {
         /// Multiply every region's lattice spacing by this factor (resolution study).
         #[arg(long, default_value_t = 1.0)]
         spacing_scale: f64,
+        /// Refuse scenes of more particles than this (default: what the
+        /// machine's available memory holds at ~1.4 kB a particle).
+        #[arg(long)]
+        max_particles: Option<f64>,
+        /// Refuse runs estimated (end time over the first stable time
+        /// step) to take more steps than this.
+        #[arg(long, default_value_t = 1e8)]
+        max_steps: f64,
     },
     /// Run one virtual shot without ROS: the laser pulse heats the skin of a
     /// scaled tin droplet (similarity to the experimental droplet), contact
@@ -227,7 +235,17 @@ fn run() -> Result<()> {
             scene,
             out,
             spacing_scale,
-        } => cli::sim::run(&scene, &out, spacing_scale),
+            max_particles,
+            max_steps,
+        } => cli::sim::run(
+            &scene,
+            &out,
+            spacing_scale,
+            cli::sim::Limits {
+                max_particles: max_particles.unwrap_or_else(cli::sim::memory_budget),
+                max_steps,
+            },
+        ),
         Command::Shot(args) => cli::shot::run(args),
         Command::Launch {
             file,

@@ -1090,3 +1090,59 @@ fn a_stopped_shot_writes_what_it_measured() {
             > 0.0
     );
 }
+
+/// Scenes that cannot be run are refused before anything is made: a 1 m
+/// sphere at 10 µm spacing (4e15 particles) with the count and the
+/// memory, overlapping regions and a region outside `domain` naming the
+/// regions, and an end time of 1e300 s with the steps it would take.
+#[test]
+fn scenes_beyond_the_machine_are_refused_before_the_run() {
+    let dir = tmp("scene_budget");
+    let sod =
+        std::fs::read_to_string(common::package_root().join("tests/verification/sod/scene.yaml"))
+            .unwrap();
+    let run = |name: &str, text: &str| {
+        let path = dir.join(format!("{name}.yaml"));
+        std::fs::write(&path, text).unwrap();
+        let o = bin()
+            .arg("sim")
+            .arg(&path)
+            .arg("--out")
+            .arg(dir.join(name))
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "{name} ran");
+        assert!(
+            !dir.join(name).join("particles.csv").exists(),
+            "{name} wrote particles"
+        );
+        String::from_utf8_lossy(&o.stderr).to_string()
+    };
+    let ball = "name: ball\ndimension: 3\nmaterials:\n  gas: {ideal_gas: {gamma: 1.4}}\nregions:\n  - material: gas\n    shape: {sphere: {centre_m: [0, 0, 0], radius_m: 1.0}}\n    spacing_m: 1.0e-5\n    density_kg_m3: 1.0\n    pressure_pa: 1.0e5\nend_time_s: 1.0e-3\n";
+    let e = run("ball", ball);
+    assert!(
+        e.contains("4.189e15 particles") && e.contains("GB") && e.contains("--max-particles"),
+        "{e}"
+    );
+    let over = sod.replacen("max_m: [0.0, 0, 0]", "max_m: [0.1, 0, 0]", 1);
+    assert_ne!(over, sod, "the left region ends at x = 0");
+    let e = run("overlap", &over);
+    assert!(
+        e.contains("regions[1] (right) overlaps regions[0] (left)"),
+        "{e}"
+    );
+    let outside = sod.replace("max: [0.5, 0, 0]}", "max: [0.4, 0, 0]}");
+    assert_ne!(outside, sod);
+    let e = run("outside", &outside);
+    assert!(
+        e.contains("regions[1] (right) reaches outside `domain`"),
+        "{e}"
+    );
+    let forever = sod.replace("end_time_s: 0.15", "end_time_s: 1.0e300");
+    assert_ne!(forever, sod);
+    let e = run("forever", &forever);
+    assert!(
+        e.contains("end_time_s = 1e300 s") && e.contains("--max-steps"),
+        "{e}"
+    );
+}

@@ -1,6 +1,7 @@
 //! Scenes are data: parse a YAML scene, validate it (errors name the field
 //! and the allowed range), and build the particles and solver configuration.
 
+pub mod extent;
 pub mod schema;
 
 pub use schema::Scene;
@@ -116,7 +117,7 @@ impl Scene {
         for (k, r) in self.regions.iter().enumerate() {
             self.validate_region(&format!("regions[{k}]"), r)?;
         }
-        Ok(())
+        self.validate_layout()
     }
 
     fn validate_boundaries(&self) -> Result<(), SceneError> {

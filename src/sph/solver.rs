@@ -686,6 +686,15 @@ impl Simulation {
 
     /// Step until `t_end_s` is reached exactly.
     pub fn advance_to(&mut self, t_end_s: f64) -> Result<(), SolverError> {
+        self.advance_to_observed(t_end_s, |_| {})
+    }
+
+    /// [`Self::advance_to`], calling `after_step` after each step (progress).
+    pub fn advance_to_observed(
+        &mut self,
+        t_end_s: f64,
+        mut after_step: impl FnMut(&Simulation),
+    ) -> Result<(), SolverError> {
         while self.time_s < t_end_s {
             let remaining = t_end_s - self.time_s;
             if remaining <= 1e-12 * t_end_s.abs() {
@@ -693,6 +702,7 @@ impl Simulation {
                 break;
             }
             self.step(remaining)?;
+            after_step(self);
         }
         Ok(())
     }
