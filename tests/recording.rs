@@ -200,6 +200,17 @@ fn truncated_and_killed_recordings_are_recovered() {
     );
     let o = run_isolated(&script);
     assert!(o.status.success());
+    // What the launch config does unasked is said at start-up: the file it
+    // records to and the scan it starts.
+    let log = std::fs::read_to_string(dir.join("a.log")).unwrap();
+    assert!(
+        log.contains(&format!("droplet-rig: recording to {}", full.display())),
+        "{log}"
+    );
+    assert!(
+        log.contains("droplet-rig: the launch config's scan starts now, unasked by any client: 8 shots: 2 energies × 1 delays × 4 repetitions"),
+        "{log}"
+    );
     let whole = info(&full);
     let n_full = whole["messages"].as_u64().unwrap();
     assert!(whole["chunks"].as_u64().unwrap() >= 3, "{whole}");

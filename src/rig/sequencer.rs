@@ -31,6 +31,17 @@ pub struct ScanShot {
 }
 
 impl ScanPlan {
+    /// What the scan will do, in one line (said when it starts).
+    pub fn describe(&self) -> String {
+        let shots = self.energies_j.len() * self.delays_s.len() * self.repetitions as usize;
+        format!(
+            "{shots} shots: {} energies × {} delays × {} repetitions",
+            self.energies_j.len(),
+            self.delays_s.len(),
+            self.repetitions
+        )
+    }
+
     /// Check the ranges: energies within the laser's, delays 0–100 µs,
     /// 1–10000 repetitions.
     pub fn validate(&self) -> Result<(), FieldError> {
@@ -135,6 +146,21 @@ impl Sequencer {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The start-up line counts the plan's shots.
+    #[test]
+    fn a_plan_describes_its_shots() {
+        let plan = ScanPlan {
+            energies_j: vec![0.6e-3, 1.2e-3],
+            delays_s: vec![1e-6, 2e-6, 3e-6],
+            repetitions: 4,
+        };
+        assert_eq!(
+            plan.describe(),
+            "24 shots: 2 energies × 3 delays × 4 repetitions"
+        );
+        assert_eq!(plan.shots().len(), 24);
+    }
 
     #[test]
     fn plan_order_and_statistics() {

@@ -452,6 +452,7 @@ fn sequencer(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let statistics: Tapped<SettingStatistics> = n.publisher("sequencer", "statistics")?;
     let client = n.fire_client()?;
     spin(&mut n.node)?;
+    log::info!("sequencer: the scan starts now: {}", plan.describe());
     for shot in plan.shots() {
         let Some(shot_id) = fire(&client, shot.energy_j, stop)? else {
             return Ok(());

@@ -657,6 +657,10 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         })
     };
     if let Some(plan) = opts.sequencer.clone() {
+        log::info!(
+            "the launch config's scan starts now, unasked by any client: {} (its `{ns}/sequencer` block)",
+            plan.describe()
+        );
         // The sequencer drives the rig: every shot of the plan, waiting for
         // room in the queue (its own shots are never refused).
         let q = queue.clone();
