@@ -71,11 +71,11 @@ enum Command {
         spacing_scale: f64,
         /// Refuse scenes of more particles than this (default: what the
         /// machine's available memory holds at ~1.4 kB a particle).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         max_particles: Option<f64>,
         /// Refuse runs estimated (end time over the first stable time
         /// step) to take more steps than this.
-        #[arg(long, default_value_t = 1e8)]
+        #[arg(long, default_value_t = 1e8, allow_negative_numbers = true)]
         max_steps: f64,
     },
     /// Run one virtual shot without ROS: the laser pulse heats the skin of a

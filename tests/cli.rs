@@ -1146,3 +1146,39 @@ fn scenes_beyond_the_machine_are_refused_before_the_run() {
         "{e}"
     );
 }
+
+/// `sim --max-particles` and `--max-steps` take only finite numbers > 0,
+/// refused by name before the scene is read; an unknown
+/// `DROPLET_RIG_LOG` is said on stderr (with the levels) and the command
+/// still runs.
+#[test]
+fn sim_limits_and_the_log_level_are_checked() {
+    let dir = tmp("sim_limits");
+    let scene = common::package_root().join("tests/verification/sod/scene.yaml");
+    for (option, v) in [
+        ("--max-particles", "0"),
+        ("--max-steps", "-5"),
+        ("--max-steps", "nan"),
+    ] {
+        let o = bin()
+            .arg("sim")
+            .arg(&scene)
+            .args([option, v, "--out"])
+            .arg(dir.join("out"))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{option} {v}: {err}");
+        assert!(
+            err.contains(&format!("{option} must be a finite number > 0")),
+            "{err}"
+        );
+    }
+    let o = bin()
+        .env("DROPLET_RIG_LOG", "loud")
+        .arg("--help")
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("DROPLET_RIG_LOG=loud is not one of"));
+}

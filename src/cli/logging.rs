@@ -21,23 +21,34 @@ impl log::Log for Stderr {
     fn flush(&self) {}
 }
 
-/// The level `DROPLET_RIG_LOG` names; `info` when unset or unknown.
-fn level(value: Option<&str>) -> LevelFilter {
-    match value.map(str::trim) {
+/// The level `DROPLET_RIG_LOG` names (`info` when unset); an unknown
+/// value is an error naming the variable and the levels.
+fn level(value: Option<&str>) -> Result<LevelFilter, String> {
+    Ok(match value.map(str::trim) {
+        None | Some("") | Some("info") => LevelFilter::Info,
         Some("off") => LevelFilter::Off,
         Some("error") => LevelFilter::Error,
         Some("warn") => LevelFilter::Warn,
         Some("debug") => LevelFilter::Debug,
         Some("trace") => LevelFilter::Trace,
-        _ => LevelFilter::Info,
-    }
+        Some(v) => {
+            return Err(format!(
+                "DROPLET_RIG_LOG={v} is not one of off, error, warn, info, debug, trace; using info"
+            ));
+        }
+    })
 }
 
-/// Install the stderr logger (once, at start).
+/// Install the stderr logger (once, at start); an unknown
+/// `DROPLET_RIG_LOG` is said on stderr and `info` is used.
 pub fn init() {
     static LOGGER: Stderr = Stderr;
     if log::set_logger(&LOGGER).is_ok() {
-        log::set_max_level(level(std::env::var("DROPLET_RIG_LOG").ok().as_deref()));
+        let level = level(std::env::var("DROPLET_RIG_LOG").ok().as_deref()).unwrap_or_else(|e| {
+            eprintln!("droplet-rig: {e}");
+            LevelFilter::Info
+        });
+        log::set_max_level(level);
     }
 }
 
@@ -47,9 +58,13 @@ mod tests {
 
     #[test]
     fn the_level_is_named_by_the_variable_and_defaults_to_info() {
-        assert_eq!(level(None), LevelFilter::Info);
-        assert_eq!(level(Some("warn")), LevelFilter::Warn);
-        assert_eq!(level(Some("off")), LevelFilter::Off);
-        assert_eq!(level(Some("loud")), LevelFilter::Info);
+        assert_eq!(level(None), Ok(LevelFilter::Info));
+        assert_eq!(level(Some("warn")), Ok(LevelFilter::Warn));
+        assert_eq!(level(Some("off")), Ok(LevelFilter::Off));
+        let e = level(Some("loud")).unwrap_err();
+        assert!(
+            e.contains("DROPLET_RIG_LOG=loud") && e.contains("off, error, warn, info"),
+            "{e}"
+        );
     }
 }

@@ -44,6 +44,14 @@ pub fn run(scene_path: &Path, out: &Path, spacing_scale: f64, limits: Limits) ->
     for r in &mut scene.regions {
         r.spacing_m *= spacing_scale;
     }
+    for (option, v) in [
+        ("--max-particles", limits.max_particles),
+        ("--max-steps", limits.max_steps),
+    ] {
+        if !(v > 0.0 && v.is_finite()) {
+            bail!("{option} must be a finite number > 0 (got {v})");
+        }
+    }
     scene
         .check_budget(limits.max_particles)
         .with_context(|| format!("scene {}", scene_path.display()))?;

@@ -38,9 +38,6 @@ use glam::DVec3;
 use super::body::Fragment;
 use super::capillary::{RP_EFOLDS, RP_WAVELENGTH_OVER_RADIUS, TIME_STEP_S, rp_growth_rate};
 
-/// Time step of the jet's integration (s).
-const DT_S: f64 = TIME_STEP_S;
-
 /// Volume of one jet from a lobe of mass excess |D| on a droplet of
 /// volume `droplet_volume_m3`: V |D|/(3π) (module doc, "Mass").
 pub fn jet_volume(droplet_volume_m3: f64, mass_excess: f64) -> f64 {
@@ -71,7 +68,7 @@ pub struct LobeJet {
     pub breakup_s: Option<f64>,
     /// The time the tip fell back to the base, if it did (no jet after).
     pub absorbed_s: Option<f64>,
-    /// (base radius, base speed, tip radius) every [`DT_S`] from
+    /// (base radius, base speed, tip radius) every [`TIME_STEP_S`] from
     /// formation up to the break-up, absorption or end of the span (m, m/s).
     track: Vec<[f64; 3]>,
     /// Drops at the break-up: (radius from the axis (m), radial speed
@@ -124,7 +121,7 @@ impl LobeJet {
                 break;
             }
             if len > RP_WAVELENGTH_OVER_RADIUS * a {
-                efolds += rp_growth_rate(a, rho, sigma) * DT_S;
+                efolds += rp_growth_rate(a, rho, sigma) * TIME_STEP_S;
             }
             if efolds >= RP_EFOLDS {
                 jet.break_into_drops(t, rb, vb, tip, u);
@@ -133,9 +130,9 @@ impl LobeJet {
             if t >= end_s {
                 break;
             }
-            let mid = tip + 0.5 * DT_S * tip_speed(tip, t);
-            tip += DT_S * tip_speed(mid, t + 0.5 * DT_S);
-            t += DT_S;
+            let mid = tip + 0.5 * TIME_STEP_S * tip_speed(tip, t);
+            tip += TIME_STEP_S * tip_speed(mid, t + 0.5 * TIME_STEP_S);
+            t += TIME_STEP_S;
         }
         jet
     }
@@ -174,7 +171,7 @@ impl LobeJet {
         if t < self.formed_s {
             return None;
         }
-        let x = (t - self.formed_s) / DT_S;
+        let x = (t - self.formed_s) / TIME_STEP_S;
         let k = x.floor() as usize;
         if k + 1 >= self.track.len() {
             return self.track.last().copied();

@@ -1,12 +1,12 @@
 //! The geometry the particles live in: the seam where a reduced geometry
 //! plugs into the solver. It answers what the solver needs to know of the
 //! space: the dimension of the kernel, the volume a particle of mass m and
-//! density ρ stands for, its smoothing length, and whether the domain has
-//! an axis that needs ghosts.
+//! density ρ stands for, and its smoothing length. (Ghosts across a
+//! symmetry axis come with the geometry that has one.)
 //!
 //! Today the one geometry is Cartesian in 1, 2 or 3 dimensions: V = m/ρ,
 //! h = η (m/ρ)^(1/d) (Monaghan 2005, Rep. Prog. Phys. 68, 1703, §2.5;
-//! docs/physics.md §1.5), no axis. An axisymmetric (r–z) geometry
+//! docs/physics.md §1.5). An axisymmetric (r–z) geometry
 //! (docs/physics.md §5.1; García-Senz et al. 2009, MNRAS 392, 346) is a
 //! second variant: a 2D kernel, V = m/(2π r ρ), h = η (m/(2π r ρ))^(1/2),
 //! and reflected ghosts across r = 0. The solver calls these functions for
@@ -44,22 +44,13 @@ impl Geometry {
     pub fn smoothing_length(self, eta: f64, m: f64, rho: f64) -> f64 {
         eta * self.kernel_dimension().root(self.volume(m, rho))
     }
-
-    /// Whether the domain has a symmetry axis whose neighbourhood needs
-    /// ghost particles (the r = 0 axis of an r–z geometry); none in
-    /// Cartesian space, where mirrors and periodic faces are boundaries.
-    pub fn has_axis(self) -> bool {
-        match self {
-            Geometry::Cartesian(_) => false,
-        }
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// Cartesian h is η (m/ρ)^(1/d) in each dimension, with no axis.
+    /// Cartesian h is η (m/ρ)^(1/d) in each dimension.
     #[test]
     fn cartesian_smoothing_length_is_eta_times_the_dth_root_of_the_volume() {
         let (eta, m, rho) = (1.2, 8e-3, 1000.0);
@@ -73,7 +64,6 @@ mod tests {
             assert_eq!(g.kernel_dimension(), d);
             assert_eq!(g.volume(m, rho), v);
             assert!((g.smoothing_length(eta, m, rho) - eta * root).abs() < 1e-15);
-            assert!(!g.has_axis());
         }
         // 3D: a 2 mm cube of water-density matter has h = 1.2 × 2 mm.
         assert!(
