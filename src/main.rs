@@ -40,6 +40,10 @@ struct RigFlags {
     /// Let DDS discovery use every network interface, not just 127.0.0.1.
     #[arg(long)]
     all_networks: bool,
+    /// The run id in every shot id, run_id × 10^6 + n (default: the file's,
+    /// else the start time in Unix milliseconds, so a restart repeats no id).
+    #[arg(long)]
+    run_id: Option<u64>,
 }
 
 impl RigFlags {
@@ -52,6 +56,7 @@ impl RigFlags {
             end_t_star: self.end_t_star,
             duration_s: self.duration_s,
             all_networks: self.all_networks,
+            run_id: self.run_id,
         }
     }
 }

@@ -20,6 +20,7 @@ pub struct LaunchArgs<'a> {
     pub end_t_star: Option<f64>,
     pub duration_s: Option<f64>,
     pub all_networks: bool,
+    pub run_id: Option<u64>,
 }
 
 /// The rig's options: the launch or params file, then the flags.
@@ -57,6 +58,11 @@ fn options(a: &LaunchArgs) -> Result<RigOptions> {
     }
     if a.all_networks {
         opts.loopback_only = false;
+    }
+    if let Some(id) = a.run_id {
+        droplet_rig::rig::shots::RunId::new(id)
+            .map_err(|e| anyhow::anyhow!("--run-id: {}", e.message))?;
+        opts.run_id = Some(id);
     }
     Ok(opts)
 }

@@ -9,6 +9,9 @@ use crate::interface::convert::*;
 use crate::interface::msgs::header;
 use crate::interface::msgs::{ShellVelocities, TargetStatus};
 use crate::late_time::LateTimeModel;
+
+/// The recorded shot's id: shot 1 of run 0 (`rig::shots`; 0 means no shot).
+pub const SHOT_ID: u64 = 1;
 use crate::rig::camera::CameraSettings;
 use crate::rig::laser::{LaserSettings, PulseEvent, peak_fluence_j_m2};
 
@@ -28,7 +31,7 @@ pub fn record_shot(
     let at = |t_s: f64| t0_ns + (t_s * 1e9).round() as u64;
     let t_per_star = r.t_end_experiment_s / r.spec.end_t_star;
     let pulse = PulseEvent {
-        shot_id: 0,
+        shot_id: SHOT_ID,
         droplet_id: 0,
         time_s: 0.0,
         energy_j: r.energy_j,
@@ -47,7 +50,7 @@ pub fn record_shot(
         let t = p.t_star * t_per_star;
         rec.record(
             &format!("{ns}/target/axial_profile"),
-            &axial_profile_msg(t, 0, p),
+            &axial_profile_msg(t, SHOT_ID, p),
             at(t),
         )?;
     }
@@ -57,7 +60,7 @@ pub fn record_shot(
             front_transverse_m_s: h.front_transverse_m_s,
             rear_longitudinal_m_s: h.rear_longitudinal_m_s,
             converged: false,
-            ..shells_msg(t, 0, r)
+            ..shells_msg(t, SHOT_ID, r)
         };
         rec.record(&format!("{ns}/target/shells"), &m, at(t))?;
     }
@@ -65,7 +68,7 @@ pub fn record_shot(
     // The final ShellVelocities carry the shot's result (as `shot.json`).
     rec.record(
         &format!("{ns}/target/shells"),
-        &shells_msg(t_end, 0, r),
+        &shells_msg(t_end, SHOT_ID, r),
         at(t_end),
     )?;
     rec.record(
@@ -90,7 +93,7 @@ pub fn record_shot(
     }
     let done = TargetStatus {
         header: header(t_end, "target"),
-        shot_id: 0,
+        shot_id: SHOT_ID,
         state: "done".into(),
         progress: 1.0,
         message: String::new(),

@@ -116,7 +116,6 @@ pub struct Laser {
     settings: LaserSettings,
     attenuator: Attenuator,
     armed: Option<u64>,
-    next_shot: u64,
     rng: ChaCha8Rng,
 }
 
@@ -130,7 +129,6 @@ impl Laser {
                 plate_angle_rad: 0.0,
             },
             armed: None,
-            next_shot: 0,
             rng: ChaCha8Rng::seed_from_u64(seed),
         })
     }
@@ -157,27 +155,33 @@ impl Laser {
         self.settings.head_energy_j * self.attenuator.transmission()
     }
 
-    /// Set the energy on target (0.08–1.66 mJ) by turning the attenuator.
-    pub fn set_energy(&mut self, energy_j: f64) -> Result<(), FieldError> {
-        let e = in_range(
+    /// Whether the laser, as set now, can put `energy_j` on target: within
+    /// 0.08–1.66 mJ and at most `head_energy_j` (the attenuator only
+    /// takes energy away). The error names the range of the live settings.
+    pub fn check_energy(&self, energy_j: f64) -> Result<f64, FieldError> {
+        in_range(
             "energy_j",
             energy_j,
             ENERGY_RANGE_J.0,
             ENERGY_RANGE_J.1.min(self.settings.head_energy_j),
             "J",
-        )?;
+        )
+    }
+
+    /// Set the energy on target (0.08–1.66 mJ) by turning the attenuator.
+    pub fn set_energy(&mut self, energy_j: f64) -> Result<(), FieldError> {
+        let e = self.check_energy(energy_j)?;
         self.attenuator = Attenuator::for_transmission(e / self.settings.head_energy_j)?;
         Ok(())
     }
 
-    /// Trigger: set the energy and arm; the laser fires on the next
-    /// droplet. Returns the shot number.
-    pub fn arm(&mut self, energy_j: f64) -> Result<u64, FieldError> {
+    /// Trigger shot `shot_id` (given when the trigger was accepted,
+    /// `rig::shots::ShotBook`): set the energy and arm; the laser fires on
+    /// the next droplet.
+    pub fn arm(&mut self, shot_id: u64, energy_j: f64) -> Result<(), FieldError> {
         self.set_energy(energy_j)?;
-        let id = self.next_shot;
-        self.next_shot += 1;
-        self.armed = Some(id);
-        Ok(id)
+        self.armed = Some(shot_id);
+        Ok(())
     }
 
     /// Whether a trigger is waiting for a droplet.
@@ -241,7 +245,8 @@ mod tests {
         .unwrap();
         let d0 = droplets.next_droplet();
         assert!(laser.fire_on(&d0).is_none(), "not armed: no pulse");
-        let id = laser.arm(1.66e-3).unwrap();
+        let id = 7;
+        laser.arm(id, 1.66e-3).unwrap();
         let d1 = droplets.next_droplet();
         let p = laser.fire_on(&d1).unwrap();
         assert_eq!((p.shot_id, p.droplet_id), (id, d1.droplet_id));
@@ -260,7 +265,7 @@ mod tests {
         laser.set_energy(0.4e-3).unwrap();
         assert!((laser.energy_setting_j() - 0.4e-3).abs() < 1e-15);
         assert!((laser.attenuator().transmission() - 0.4 / 1.66).abs() < 1e-12);
-        laser.arm(0.4e-3).unwrap();
+        laser.arm(1, 0.4e-3).unwrap();
         let d = DropletEvent {
             droplet_id: 0,
             arrival_time_s: 0.0,
@@ -281,7 +286,7 @@ mod tests {
         let d = DropletEvent::centred(0, 0.0, 49e-6);
         let energies: Vec<f64> = (0..4000)
             .map(|_| {
-                a.arm(1e-3).unwrap();
+                a.arm(1, 1e-3).unwrap();
                 a.fire_on(&d).unwrap().energy_j
             })
             .collect();
@@ -292,14 +297,14 @@ mod tests {
             "{mean} {std}"
         );
         let mut b = Laser::new(LaserSettings::default(), 7).unwrap();
-        b.arm(1e-3).unwrap();
+        b.arm(1, 1e-3).unwrap();
         assert_eq!(b.fire_on(&d).unwrap().energy_j, energies[0]);
     }
 
     #[test]
     fn out_of_range_energy_is_refused_with_the_range() {
         let mut laser = Laser::new(LaserSettings::default(), 0).unwrap();
-        let e = laser.arm(5e-3).unwrap_err();
+        let e = laser.arm(1, 5e-3).unwrap_err();
         assert_eq!(e.field, "energy_j");
         assert!(e.to_string().contains("[8e-5, 1.66e-3] J"), "{e}");
         assert!(!laser.is_armed());

@@ -13,7 +13,8 @@
 //!   end_t_star: 3.0          # each shot runs to t* = c0 t / R
 //!   heating_depth: 7.0e-8    # m, or computed (2T table) | computed_fresh (2T run)
 //!   strength_scale: simulated  # strain rates of the tensile strength: simulated | experimental
-//!   queue_capacity: 8        # triggers that may wait
+//!   queue_capacity: 8        # accepted shots open at once (waiting or running)
+//!   run_id: 7                # shot ids 7000001, 7000002, …; default: the start time (Unix ms)
 //!   seed: 1
 //!   record: []               # topics to record (MCAP, a later issue)
 //!   remap: {/rig/laser/pulse: /lab/laser/pulse}   # full name -> full name
@@ -77,8 +78,11 @@ pub struct LaunchSettings {
     pub heating_depth: crate::droplet::shot::HeatingDepthRequest,
     /// At which droplet's strain rates each shot reads the tensile strength.
     pub strength_scale: crate::droplet::shot::StrengthScale,
-    /// Trigger queue length.
+    /// Accepted shots that may be open (waiting or running) at once.
     pub queue_capacity: usize,
+    /// The run id of every shot id (`run_id × 10⁶ + n`); default: the
+    /// start time in Unix milliseconds, so a restarted rig repeats no id.
+    pub run_id: Option<u64>,
     /// Random seed of the instruments.
     pub seed: u64,
     /// Topics to record (used by the recording issue).
@@ -100,6 +104,7 @@ impl Default for LaunchSettings {
             heating_depth: Default::default(),
             strength_scale: Default::default(),
             queue_capacity: 8,
+            run_id: None,
             seed: 1,
             record: Vec::new(),
             remap: BTreeMap::new(),
@@ -205,6 +210,11 @@ impl LaunchConfig {
                     format!("names must be absolute ROS names (got {from:?} -> {to:?})"),
                 ));
             }
+        }
+        if let Some(id) = l.run_id
+            && let Err(e) = crate::rig::shots::RunId::new(id)
+        {
+            return Err(err("launch.run_id", e.message));
         }
         if !(1..=10_000).contains(&l.queue_capacity) {
             return Err(err(

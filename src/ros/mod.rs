@@ -8,11 +8,15 @@
 pub mod bag;
 /// Instrument events to and from ROS 2 messages.
 pub mod launch_config;
+/// Waiting for readers before a first write.
+pub mod matching;
 /// Each instrument as its own ROS 2 process (`droplet-rig node`).
 pub mod nodes;
 pub mod parameters;
 /// The `Fire` service, its replies held until the client's reader is matched.
 pub mod replies;
 pub mod rig;
+/// The target's side of a shot, shared by both modes.
+pub mod target;
 /// Participant, QoS, names, spinner.
 pub mod wire;

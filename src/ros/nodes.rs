@@ -16,17 +16,16 @@
 
 use super::parameters::live_parameters;
 use super::replies::FireService;
-use super::rig::{
-    QUEUE_FULL, RigOptions, camera_publishers, check_trigger_energy, fire_response, publish_images,
-    publish_shot, run_target, target_status,
-};
-use super::wire::{Tapped, Wiring, context, fire_client, publisher, spin, subscription};
+use super::rig::{RigOptions, fire_response};
+use super::target::*;
+use super::wire::{Tapped, Wiring, context, drain, fire_client, publisher, spin, subscription};
 use crate::interface::convert::*;
 use crate::interface::msgs::*;
 use crate::rig::camera::CameraTimings;
 use crate::rig::droplet_generator::{DropletEvent, DropletGenerator, DropletGeneratorSettings};
 use crate::rig::laser::{Laser, LaserSettings, PulseEvent};
 use crate::rig::sequencer::Sequencer;
+use crate::rig::shots::{Ending, NO_SHOT, ShotBook, is_busy};
 use anyhow::{Result, bail};
 use ros2_client::dds::{Context, Node, Subscription};
 use ros2_client::{NodeName, NodeOptions};
@@ -145,18 +144,6 @@ fn sleep_unless_stopped(d: Duration, stop: &AtomicBool) {
     }
 }
 
-/// Every message waiting on `sub`; a malformed one is reported and skipped.
-fn drain<M: ros2_client::Message + 'static>(sub: &Subscription<M>, what: &str) -> Vec<M> {
-    let mut out = Vec::new();
-    loop {
-        match sub.take() {
-            Ok(Some((m, _))) => out.push(m),
-            Ok(None) => return out,
-            Err(e) => log::warn!("a malformed {what} message was skipped: {e:?}"),
-        }
-    }
-}
-
 /// Run node `kind` until `stop` is set.
 pub fn run_node(kind: NodeKind, opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     match kind {
@@ -197,40 +184,65 @@ fn droplet_generator(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     Ok(())
 }
 
-/// The laser node: its settings as live parameters, triggers queued
-/// (bounded), each fired on the next droplet that arrives.
+/// The laser node's state: the laser with its live settings, the shot
+/// book (the one place shot ids are given, as in the one-process rig) and
+/// the accepted triggers waiting for a droplet. A shot stays open in the
+/// book until the target's status says `done` or `failed`, so the laser
+/// accepts only what the target will run.
 struct LaserState {
     laser: Laser,
-    pending: VecDeque<f64>,
-    accepted: u64,
+    book: ShotBook,
+    pending: VecDeque<(u64, f64)>,
 }
 
 impl LaserState {
-    /// Queue a trigger; the shot id it will get, or why it was refused.
-    fn accept(&mut self, energy_j: f64, capacity: usize) -> Result<u64, String> {
-        check_trigger_energy(energy_j)?;
-        if self.pending.len() >= capacity {
-            return Err(QUEUE_FULL.into());
-        }
-        self.pending.push_back(energy_j);
-        self.accepted += 1;
-        Ok(self.accepted - 1)
+    /// Accept a trigger: the shot id, or why it was refused.
+    fn accept(&mut self, energy_j: f64) -> Result<u64, String> {
+        let id = self.book.accept(energy_j, &self.laser)?;
+        self.pending.push_back((id, energy_j));
+        Ok(id)
     }
-    /// Fire the oldest trigger on `droplet`.
-    fn fire(&mut self, droplet: &DropletEvent) -> Option<Result<PulseEvent, String>> {
-        let energy = self.pending.pop_front()?;
-        Some(match self.laser.arm(energy) {
-            Ok(_) => Ok(self.laser.fire_on(droplet).expect("armed")),
-            Err(e) => Err(e.to_string()),
+    /// Fire the oldest accepted trigger on `droplet`: the pulse, or the
+    /// shot that failed and why (its settings changed since it was accepted).
+    fn fire(&mut self, droplet: &DropletEvent) -> Option<Result<PulseEvent, (u64, String)>> {
+        let (id, energy) = self.pending.pop_front()?;
+        Some(match self.laser.arm(id, energy) {
+            Ok(()) => self
+                .laser
+                .fire_on(droplet)
+                .ok_or((id, "the laser did not fire".into())),
+            Err(e) => {
+                self.book.end(id);
+                Err((
+                    id,
+                    format!(
+                        "the laser could not fire it with its settings of now (changed since the trigger was accepted): {e}"
+                    ),
+                ))
+            }
         })
+    }
+    /// A TargetStatus: a `done` or `failed` shot leaves the book.
+    fn observe(&mut self, status: &TargetStatus) {
+        if matches!(status.state.as_str(), "done" | "failed") {
+            self.book.end(status.shot_id);
+        }
+    }
+    /// The node stops: the triggers that never fired, now ended.
+    fn stop(&mut self) -> Vec<u64> {
+        let ids: Vec<u64> = self.pending.drain(..).map(|(id, _)| id).collect();
+        for id in &ids {
+            self.book.end(*id);
+        }
+        ids
     }
 }
 
 fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let state = Arc::new(Mutex::new(LaserState {
         laser: Laser::new(opts.laser.clone(), opts.seed.wrapping_add(1))?,
+        book: ShotBook::new(opts.run()?, opts.queue_capacity),
         pending: VecDeque::new(),
-        accepted: 0,
     }));
     let params = live_parameters(
         &opts.laser,
@@ -239,29 +251,56 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         |s, new| s.laser.set_settings(new),
         LaserSettings::validate,
     );
-    let capacity = opts.queue_capacity;
     let mut n = Standalone::new(NodeKind::Laser, opts, params)?;
     let droplets = n.droplets()?;
     let triggers: Subscription<FireTrigger> = n.subscription("laser", "trigger")?;
+    let statuses: Subscription<TargetStatus> = n.subscription("target", "status")?;
     let pulses: Tapped<LaserPulse> = n.publisher("laser", "pulse")?;
     let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     let mut fire = n.fire_service()?;
     spin(&mut n.node)?;
+    // The laser's time: the last droplet's arrival (wall time of the generator).
+    let mut t_s = 0.0;
+    let accepted = |t_s: f64, id: u64, energy_j: f64| {
+        target_status(t_s, id, "accepted", 0.0, format!("energy_j {energy_j:e} J"))
+    };
     while !stop.load(Ordering::Relaxed) {
         let mut s = state.lock().expect("laser");
+        for st in drain(&statuses, "TargetStatus") {
+            s.observe(&st);
+        }
         for t in drain(&triggers, "FireTrigger") {
-            if let Err(m) = s.accept(t.energy_j, capacity) {
-                status.publish(target_status(0.0, 0, "refused", 0.0, m));
+            match s.accept(t.energy_j) {
+                Ok(id) => status.publish(accepted(t_s, id, t.energy_j)),
+                Err(m) => {
+                    log::warn!(
+                        "a FireTrigger of energy_j {:e} J was refused: {m}",
+                        t.energy_j
+                    );
+                    status.publish(target_status(
+                        t_s,
+                        NO_SHOT,
+                        "refused",
+                        0.0,
+                        format!("FireTrigger energy_j {:e} J refused: {m}", t.energy_j),
+                    ))
+                }
             }
         }
-        fire.serve(|req| fire_response(s.accept(req.energy_j, capacity)));
+        fire.serve(|req| {
+            let r = s.accept(req.energy_j);
+            if let Ok(id) = r {
+                status.publish(accepted(t_s, id, req.energy_j));
+            }
+            fire_response(r)
+        });
         for d in drain(&droplets, "Droplet") {
+            t_s = d.header.stamp.as_secs_f64();
             match s.fire(&droplet_event(&d)) {
-                Some(Ok(p)) => {
-                    pulses.publish(pulse_msg(&p, s.laser.settings()));
-                }
-                Some(Err(m)) => {
-                    status.publish(target_status(0.0, 0, "refused", 0.0, m));
+                Some(Ok(p)) => pulses.publish(pulse_msg(&p, s.laser.settings())),
+                Some(Err((id, why))) => {
+                    log::warn!("shot {id} failed: {why}");
+                    status.publish(ending_status(t_s, id, &Ending::Failed(why)));
                 }
                 None => {}
             }
@@ -269,7 +308,17 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         drop(s);
         std::thread::sleep(Duration::from_millis(2));
     }
+    for id in state.lock().expect("laser").stop() {
+        let why = "the laser stopped before the shot was fired".to_string();
+        status.publish(ending_status(t_s, id, &Ending::Failed(why)));
+    }
+    linger();
     Ok(())
+}
+
+/// Let the last reliable samples be acknowledged before the node goes.
+fn linger() {
+    std::thread::sleep(Duration::from_millis(300));
 }
 
 /// Droplets remembered by the target and the cameras, to match pulses.
@@ -278,34 +327,58 @@ const DROPLET_MEMORY: usize = 256;
 const DROPLET_WAIT: Duration = Duration::from_secs(2);
 
 /// The target node: each pulse, matched with its droplet, is a shot on a
-/// worker thread; pulses wait in a bounded queue.
-fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
+/// worker thread. Every pulse ends in exactly one `done` or `failed` on
+/// the status topic (the laser counts its open shots by them).
+fn target(opts: RigOptions, stop: &Arc<AtomicBool>) -> Result<()> {
     let mut n = Standalone::new(NodeKind::Target, opts, NodeOptions::new())?;
     let droplets = n.droplets()?;
     let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse")?;
     let shells = n.publisher("target", "shells")?;
     let profile = n.publisher("target", "axial_profile")?;
     let particles = n.publisher("target", "particles")?;
-    let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
-    let worker_status: Tapped<TargetStatus> = n.publisher("target", "status")?;
+    let status: Arc<Tapped<TargetStatus>> = Arc::new(n.publisher("target", "status")?);
     spin(&mut n.node)?;
     let shot = n.opts.target_shot();
-    let (queue, jobs) = sync_channel::<(PulseEvent, DropletEvent)>(n.opts.queue_capacity);
-    let worker = std::thread::spawn(move || {
-        while let Ok((pulse, droplet)) = jobs.recv() {
-            if let Some(r) = run_target(&pulse, &droplet, &shot, &worker_status, None) {
-                publish_shot(
-                    pulse.shot_id,
-                    pulse.time_s,
-                    &r,
-                    &shells,
-                    &profile,
-                    &particles,
-                    &worker_status,
-                );
+    // The shots this node has taken and not ended; whoever removes one
+    // publishes its ending.
+    let open: Arc<Mutex<std::collections::BTreeSet<u64>>> = Arc::default();
+    let end = {
+        let (open, status) = (open.clone(), status.clone());
+        move |t_s: f64, id: u64, ending: Ending| {
+            if open.lock().is_ok_and(|mut o| o.remove(&id)) {
+                if let Ending::Failed(why) = &ending {
+                    log::warn!("shot {id} failed: {why}");
+                }
+                status.publish(ending_status(t_s, id, &ending));
             }
         }
-    });
+    };
+    let (queue, jobs) = sync_channel::<(PulseEvent, DropletEvent)>(n.opts.queue_capacity);
+    let (worker_exit, worker_gone) = sync_channel::<()>(1);
+    {
+        let (end, status, stop) = (end.clone(), status.clone(), stop.clone());
+        std::thread::spawn(move || {
+            let _exit = worker_exit;
+            while let Ok((pulse, droplet)) = jobs.recv() {
+                let (t, id) = (pulse.time_s, pulse.shot_id);
+                if stop.load(Ordering::Relaxed) {
+                    end(
+                        t,
+                        id,
+                        Ending::Failed("the target stopped before the shot ran".into()),
+                    );
+                    continue;
+                }
+                match run_target(&pulse, &droplet, &shot, &status, None) {
+                    Ok(r) => {
+                        publish_shot(id, t, &r, &shells, &profile, &particles);
+                        end(t, id, Ending::Done);
+                    }
+                    Err(why) => end(t, id, Ending::Failed(why)),
+                }
+            }
+        });
+    }
     let mut known: BTreeMap<u64, DropletEvent> = BTreeMap::new();
     let mut waiting: Vec<(PulseEvent, Instant)> = Vec::new();
     while !stop.load(Ordering::Relaxed) {
@@ -316,32 +389,32 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
             }
         }
         for p in drain(&pulses, "LaserPulse") {
+            let t = p.header.stamp.as_secs_f64();
+            if p.shot_id != NO_SHOT && !open.lock().is_ok_and(|mut o| o.insert(p.shot_id)) {
+                log::warn!("a second LaserPulse of shot {} was skipped", p.shot_id);
+                continue;
+            }
             match pulse_event(&p) {
                 Ok(e) => waiting.push((e, Instant::now())),
-                // A bad pulse is refused by field; the node keeps running.
-                Err(m) => status.publish(target_status(
-                    p.header.stamp.as_secs_f64(),
-                    p.shot_id,
-                    "refused",
-                    0.0,
-                    format!("LaserPulse: {m}"),
-                )),
+                // A bad pulse fails its shot, by field; the node keeps running.
+                Err(m) => end(t, p.shot_id, Ending::Failed(format!("LaserPulse: {m}"))),
             }
         }
         waiting.retain(|(p, since)| {
-            let refuse = |m: String| {
-                status.publish(target_status(p.time_s, p.shot_id, "refused", 0.0, m));
+            let fail = |m: String| {
+                end(p.time_s, p.shot_id, Ending::Failed(m));
                 false
             };
             match known.get(&p.droplet_id) {
                 Some(d) => match queue.try_send((*p, *d)) {
                     Ok(()) => false,
-                    Err(TrySendError::Full(_)) => {
-                        refuse("the target is busy and its queue is full".into())
-                    }
-                    Err(TrySendError::Disconnected(_)) => false,
+                    Err(TrySendError::Full(_)) => fail(format!(
+                        "the target's queue ({} shots) is full: its queue_capacity is below the laser's",
+                        n.opts.queue_capacity
+                    )),
+                    Err(TrySendError::Disconnected(_)) => fail("the target has stopped".into()),
                 },
-                None if since.elapsed() > DROPLET_WAIT => refuse(format!(
+                None if since.elapsed() > DROPLET_WAIT => fail(format!(
                     "no Droplet message for droplet_id {} within {:?}",
                     p.droplet_id, DROPLET_WAIT
                 )),
@@ -351,9 +424,24 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         std::thread::sleep(Duration::from_millis(5));
     }
     drop(queue);
-    let _ = worker.join();
+    let _ = worker_gone.recv_timeout(STOP_GRACE);
+    let still: Vec<u64> = open
+        .lock()
+        .map(|o| o.iter().copied().collect())
+        .unwrap_or_default();
+    for id in still {
+        end(
+            0.0,
+            id,
+            Ending::Failed("the target stopped before the shot ended".into()),
+        );
+    }
+    linger();
     Ok(())
 }
+
+/// How long a stopping target waits for its running shot before failing it.
+const STOP_GRACE: Duration = Duration::from_secs(2);
 
 /// The cameras node: for each shot's ShellVelocities, the shadowgraph of
 /// its late-time droplet (the droplet's diameter from its Droplet message,
@@ -449,6 +537,7 @@ fn sequencer(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let mut seq = Sequencer::new(plan.clone())?;
     let mut n = Standalone::new(NodeKind::Sequencer, opts, NodeOptions::new())?;
     let shells: Subscription<ShellVelocities> = n.subscription("target", "shells")?;
+    let statuses: Subscription<TargetStatus> = n.subscription("target", "status")?;
     let statistics: Tapped<SettingStatistics> = n.publisher("sequencer", "statistics")?;
     let client = n.fire_client()?;
     spin(&mut n.node)?;
@@ -457,8 +546,15 @@ fn sequencer(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         let Some(shot_id) = fire(&client, shot.energy_j, stop)? else {
             return Ok(());
         };
-        let Some(sv) = wait_for_shells(&shells, shot_id, stop) else {
-            return Ok(());
+        let sv = match wait_for_shells(&shells, &statuses, shot_id, stop) {
+            None => return Ok(()),
+            Some(Err(why)) => {
+                log::warn!(
+                    "sequencer: shot {shot_id} of the scan failed ({why}); its setting misses a sample"
+                );
+                continue;
+            }
+            Some(Ok(sv)) => sv,
         };
         if let Some(st) = record_scan_shot(
             &mut seq,
@@ -493,7 +589,7 @@ fn fire(
                     if r.accepted {
                         return Ok(Some(r.shot_id));
                     }
-                    if r.message != QUEUE_FULL {
+                    if !is_busy(&r.message) {
                         bail!(
                             "the laser refused the scan's energy {energy_j:e} J: {}",
                             r.message
@@ -509,18 +605,26 @@ fn fire(
     Ok(None)
 }
 
-/// The ShellVelocities of shot `shot_id`, or None once stopped.
+/// The ShellVelocities of shot `shot_id`, or why it failed (its
+/// `failed` status); None once stopped.
 fn wait_for_shells(
     shells: &Subscription<ShellVelocities>,
+    statuses: &Subscription<TargetStatus>,
     shot_id: u64,
     stop: &AtomicBool,
-) -> Option<ShellVelocities> {
+) -> Option<Result<ShellVelocities, String>> {
     while !stop.load(Ordering::Relaxed) {
         if let Some(sv) = drain(shells, "ShellVelocities")
             .into_iter()
             .find(|s| s.shot_id == shot_id)
         {
-            return Some(sv);
+            return Some(Ok(sv));
+        }
+        if let Some(st) = drain(statuses, "TargetStatus")
+            .into_iter()
+            .find(|s| s.shot_id == shot_id && s.state == "failed")
+        {
+            return Some(Err(st.message));
         }
         std::thread::sleep(Duration::from_millis(10));
     }
@@ -530,30 +634,76 @@ fn wait_for_shells(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::rig::shots::RunId;
 
-    #[test]
-    fn the_laser_queue_is_bounded_and_fires_in_order() {
-        let mut s = LaserState {
-            laser: Laser::new(LaserSettings::default(), 1).unwrap(),
+    fn state(head_energy_j: f64, capacity: usize) -> LaserState {
+        LaserState {
+            laser: Laser::new(
+                LaserSettings {
+                    head_energy_j,
+                    ..Default::default()
+                },
+                1,
+            )
+            .unwrap(),
+            book: ShotBook::new(RunId::new(3).unwrap(), capacity),
             pending: VecDeque::new(),
-            accepted: 0,
-        };
-        assert_eq!(s.accept(1.0e-3, 2), Ok(0));
-        assert_eq!(s.accept(0.5e-3, 2), Ok(1));
-        assert_eq!(s.accept(0.5e-3, 2), Err(QUEUE_FULL.to_string()));
-        assert!(s.accept(9.0, 2).unwrap_err().contains("energy_j"));
+        }
+    }
+
+    fn status(shot_id: u64, state: &str) -> TargetStatus {
+        target_status(0.0, shot_id, state, 1.0, String::new())
+    }
+
+    /// Triggers fire in order with the ids they were accepted with, and a
+    /// shot stays open until the target's status ends it.
+    #[test]
+    fn the_laser_fires_in_order_and_counts_open_shots_until_they_end() {
+        let mut s = state(1.66e-3, 2);
+        assert_eq!(s.accept(1.0e-3), Ok(3_000_001));
+        assert_eq!(s.accept(0.5e-3), Ok(3_000_002));
+        assert!(is_busy(&s.accept(0.5e-3).unwrap_err()));
+        assert!(s.accept(9.0).unwrap_err().contains("energy_j"));
         let d = DropletEvent::centred(7, 0.1, 49e-6);
         let p0 = s.fire(&d).unwrap().unwrap();
         let p1 = s.fire(&d).unwrap().unwrap();
-        assert_eq!(
-            (p0.shot_id, p1.shot_id),
-            (0, 1),
-            "shot ids are the accepted ids"
-        );
+        assert_eq!((p0.shot_id, p1.shot_id), (3_000_001, 3_000_002));
         assert!(
             p0.energy_j > 0.8e-3 && p1.energy_j < 0.6e-3,
             "fired in trigger order"
         );
         assert!(s.fire(&d).is_none(), "nothing pending: no pulse");
+        // Fired but not ended: still busy (the target has not run them).
+        assert!(is_busy(&s.accept(0.5e-3).unwrap_err()));
+        s.observe(&status(p0.shot_id, "running"));
+        assert!(is_busy(&s.accept(0.5e-3).unwrap_err()));
+        s.observe(&status(p0.shot_id, "done"));
+        assert_eq!(s.accept(0.5e-3), Ok(3_000_003));
+        s.observe(&status(p1.shot_id, "failed"));
+        assert_eq!(s.stop(), vec![3_000_003], "the unfired one ends at stop");
+        assert!(s.book.end_all().is_empty());
+    }
+
+    /// Issue 24 item 1: a head energy lowered after a trigger was accepted
+    /// fails that shot with the reason instead of losing it, and the ids of
+    /// later shots do not shift.
+    #[test]
+    fn a_shot_the_laser_can_no_longer_fire_fails_with_the_reason() {
+        let mut s = state(1.66e-3, 8);
+        let id = s.accept(1.5e-3).unwrap();
+        s.laser
+            .set_settings(LaserSettings {
+                head_energy_j: 1e-3,
+                ..Default::default()
+            })
+            .unwrap();
+        let d = DropletEvent::centred(1, 0.1, 49e-6);
+        let (failed, why) = s.fire(&d).unwrap().unwrap_err();
+        assert_eq!(failed, id);
+        assert!(why.contains("energy_j") && why.contains("1e-3"), "{why}");
+        assert!(s.accept(1.5e-3).unwrap_err().contains("[8e-5, 1e-3]"));
+        let next = s.accept(0.9e-3).unwrap();
+        assert_eq!(next, id + 1);
+        assert_eq!(s.fire(&d).unwrap().unwrap().shot_id, next);
     }
 }

@@ -14,27 +14,32 @@
 //!
 //! QoS: reliable, volatile, keep-last 10 on every topic; keep-last 1024 on
 //! the service request and reply topics, so bursts are answered, not lost.
-//! Shots run one at a time on a worker thread; triggers wait in a bounded
-//! queue, and a trigger that finds it full is refused with the reason.
+//! Shots run one at a time on a worker thread. Every trigger (topic,
+//! service, the launch config's scan) is accepted or refused in one place,
+//! the laser's `Desk` over `rig::shots::ShotBook`, which gives the shot id
+//! every later message carries; at most `queue_capacity` accepted shots are
+//! open at once, and each ends `done` or `failed` (see `target.rs`).
 
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
+use super::matching::wait_for_readers;
 use super::parameters::live_parameters;
 use super::replies::FireService;
+use super::target::*;
 pub use super::wire::Remaps;
-use super::wire::{Tapped, Wiring, context, header, publisher, spin, subscription};
-use crate::droplet::shot::{Fidelity, ShotResult, run_shot};
+use super::wire::{Tapped, Wiring, context, publisher, spin, subscription};
+use crate::droplet::shot::Fidelity;
 use crate::interface::convert::*;
 use crate::interface::msgs::*;
 use crate::rig::camera::CameraTimings;
-use crate::rig::droplet_generator::{DropletGenerator, DropletGeneratorSettings};
-use crate::rig::laser::{Laser, LaserSettings};
-use crate::rig::sequencer::{ScanPlan, Sequencer};
-use crate::rig::target::shot_spec;
+use crate::rig::droplet_generator::{DropletEvent, DropletGenerator, DropletGeneratorSettings};
+use crate::rig::laser::{Laser, LaserSettings, PulseEvent};
+use crate::rig::sequencer::{ScanPlan, ScanShot, Sequencer};
+use crate::rig::shots::{Ending, NO_SHOT, RunId, ShotBook, is_busy};
 use anyhow::Result;
 use ros2_client::dds::ServiceMapping;
 use ros2_client::{NodeName, NodeOptions};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{SyncSender, TrySendError, sync_channel};
+use std::sync::mpsc::{Sender, channel};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
@@ -58,8 +63,11 @@ pub struct RigOptions {
     pub strength_scale: crate::droplet::shot::StrengthScale,
     /// Seed of the instruments' random streams.
     pub seed: u64,
-    /// Triggers that may wait for the target.
+    /// Accepted shots that may be open (waiting or running) at once.
     pub queue_capacity: usize,
+    /// The run id in every shot id (`run_id × 10⁶ + n`); None: the start
+    /// time in Unix milliseconds.
+    pub run_id: Option<u64>,
     /// Node namespace.
     pub namespace: String,
     /// Laser parameters.
@@ -109,6 +117,16 @@ impl RigOptions {
         }
     }
 
+    /// This run's id: the one asked for, or the start time.
+    pub(crate) fn run(&self) -> Result<RunId> {
+        let run = match self.run_id {
+            Some(id) => RunId::new(id)?,
+            None => RunId::from_wall_clock(),
+        };
+        log::info!("run {}: shot ids {} onwards", run.get(), run.shot_id(1));
+        Ok(run)
+    }
+
     /// Options from a launch file (flags may override them afterwards).
     pub fn from_launch(cfg: &LaunchConfig) -> Self {
         let l = &cfg.launch;
@@ -125,6 +143,7 @@ impl RigOptions {
             strength_scale: l.strength_scale,
             seed: l.seed,
             queue_capacity: l.queue_capacity,
+            run_id: l.run_id,
             namespace: l.namespace.trim_end_matches('/').to_string(),
             laser: cfg.laser.clone(),
             droplet_generator: cfg.droplet_generator.clone(),
@@ -157,6 +176,7 @@ impl Default for RigOptions {
             strength_scale: Default::default(),
             seed: 1,
             queue_capacity: 8,
+            run_id: None,
             namespace: "/rig".into(),
             laser: LaserSettings::default(),
             droplet_generator: DropletGeneratorSettings::default(),
@@ -188,162 +208,72 @@ struct Outputs {
     rerun: std::cell::RefCell<Option<crate::viz::RerunSink>>,
 }
 
-/// Each camera's image and camera-info publishers (side, then rear).
-pub(crate) type CameraPublishers = Vec<(Tapped<Image>, Tapped<CameraInfo>)>;
-
-/// The physics side of the rig: instruments and the simulated clock.
+/// The physics side of the rig: instruments, the shot book and the
+/// simulated clock.
 struct Bench {
     generator: DropletGenerator,
     laser: Laser,
+    book: ShotBook,
     cameras: CameraTimings,
     time_s: f64,
 }
 
-/// A status message of shot `shot_id`.
-pub(crate) fn target_status(
+/// End shot `shot_id` in the book and, if this call ended it, publish
+/// its ending on `status`.
+fn end_shot(
+    bench: &Mutex<Bench>,
+    status: &Tapped<TargetStatus>,
     t_s: f64,
     shot_id: u64,
-    state: &str,
-    progress: f64,
-    message: String,
-) -> TargetStatus {
-    TargetStatus {
-        header: header(t_s, "target"),
-        shot_id,
-        state: state.into(),
-        progress,
-        message,
-    }
-}
-
-/// Run the shot of `pulse` on `droplet`, reporting progress on `status`
-/// every 10 %; a failure is reported there too.
-pub(crate) fn run_target(
-    pulse: &crate::rig::laser::PulseEvent,
-    droplet: &crate::rig::droplet_generator::DropletEvent,
-    shot: &TargetShot,
-    status: &Tapped<TargetStatus>,
-    sink: Option<&mut crate::viz::RerunSink>,
-) -> Option<ShotResult> {
-    let t = pulse.time_s;
-    status.publish(target_status(
-        t,
-        pulse.shot_id,
-        "running",
-        0.0,
-        String::new(),
-    ));
-    let spec = crate::droplet::shot::ShotSpec {
-        end_t_star: shot.end_t_star,
-        strength_scale: shot.strength_scale,
-        ..shot
-            .heating_depth
-            .apply(shot_spec(pulse, droplet, shot.fidelity))
-    };
-    let mut last = 0.0;
-    let mut progress = |f: f64| {
-        if f - last >= 0.1 {
-            last = f;
-            status.publish(target_status(t, pulse.shot_id, "running", f, String::new()));
-        }
-    };
-    let result = match sink {
-        Some(sink) => {
-            sink.begin_shot(
-                pulse.shot_id,
-                pulse.energy_j,
-                pulse.intensity_on_droplet_w_m2 * 1e-4,
-                droplet.diameter_m,
-            );
-            run_shot(
-                &spec,
-                &mut crate::viz::WithProgress {
-                    sink,
-                    progress: &mut progress,
-                },
-            )
-        }
-        None => run_shot(&spec, &mut progress),
-    };
-    match result {
-        Ok(r) => Some(r),
-        Err(e) => {
-            status.publish(target_status(
-                t,
-                pulse.shot_id,
-                "failed",
-                last,
-                e.to_string(),
-            ));
-            None
-        }
-    }
-}
-
-/// Publish a finished shot: shell velocities, the axial profile, the
-/// final particles, then `done`.
-pub(crate) fn publish_shot(
-    shot_id: u64,
-    t_pulse_s: f64,
-    r: &ShotResult,
-    shells: &Tapped<ShellVelocities>,
-    profile: &Tapped<AxialProfile>,
-    particles: &Tapped<PointCloud2>,
-    status: &Tapped<TargetStatus>,
+    ending: Ending,
 ) {
-    shells.publish(shells_msg(t_pulse_s, shot_id, r));
-    if let Some(p) = profile_msg(t_pulse_s, shot_id, r) {
-        profile.publish(p);
-    }
-    particles.publish(particles_msg(
-        t_pulse_s + r.t_end_experiment_s,
-        &r.final_state,
-    ));
-    status.publish(target_status(
-        t_pulse_s,
-        shot_id,
-        "done",
-        1.0,
-        String::new(),
-    ));
-}
-
-/// Each camera's shadowgraph of the shot's late-time droplet at its delay
-/// (`render`), stamped at the pulse plus the delay, with its CameraInfo.
-pub(crate) fn publish_images(
-    cameras: &CameraPublishers,
-    timings: &CameraTimings,
-    t_pulse_s: f64,
-    model: &crate::late_time::LateTimeModel,
-) {
-    for (cam, (image, info)) in timings.cameras().iter().zip(cameras) {
-        match shadowgraph_frame(&shadowgraph_camera(cam), t_pulse_s, model) {
-            Ok((img, ci)) => {
-                image.publish(img);
-                info.publish(ci);
-            }
-            Err(e) => log::warn!("camera {}: {e}", cam.name),
+    let ended = bench
+        .lock()
+        .map(|mut b| b.book.end(shot_id))
+        .unwrap_or(false);
+    if ended {
+        if let Ending::Failed(why) = &ending {
+            log::warn!("shot {shot_id} failed: {why}");
         }
+        status.publish(ending_status(t_s, shot_id, &ending));
     }
 }
 
-/// Run one queued shot and publish everything it produces.
+/// Fire queued shot `job` on the next droplet: the droplet and the pulse,
+/// or why the laser could not fire it now.
+fn fire(
+    bench: &Mutex<Bench>,
+    job: &Job,
+) -> Result<(DropletEvent, PulseEvent, LaserSettings), String> {
+    let mut b = bench
+        .lock()
+        .map_err(|_| "the rig's state is poisoned".to_string())?;
+    let t = b.time_s;
+    let d = b.generator.next_droplet_after(t);
+    b.laser.arm(job.shot_id, job.energy_j).map_err(|e| {
+        format!("the laser could not fire it with its settings of now (changed since the trigger was accepted): {e}")
+    })?;
+    let p = b.laser.fire_on(&d).ok_or("the laser did not fire")?;
+    b.time_s = d.arrival_time_s;
+    Ok((d, p, b.laser.settings().clone()))
+}
+
+/// Run one queued shot and publish everything it produces; its shell
+/// velocities (front, rear) when it is done.
 fn process(
     bench: &Mutex<Bench>,
     out: &Outputs,
     opts: &RigOptions,
-    energy_j: f64,
+    job: &Job,
     wall_start: std::time::Instant,
 ) -> Option<(f64, f64)> {
-    let (droplet, pulse, laser_settings) = {
-        let mut b = bench.lock().expect("bench lock");
-        let t = b.time_s;
-        let d = b.generator.next_droplet_after(t);
-        // Validated when queued; a live parameter change cannot unarm it.
-        b.laser.arm(energy_j).ok()?;
-        let p = b.laser.fire_on(&d).expect("armed");
-        b.time_s = d.arrival_time_s;
-        (d, p, b.laser.settings().clone())
+    let (droplet, pulse, laser_settings) = match fire(bench, job) {
+        Ok(f) => f,
+        Err(why) => {
+            let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
+            end_shot(bench, &out.status, t, job.shot_id, Ending::Failed(why));
+            return None;
+        }
     };
     let t = droplet.arrival_time_s;
     if opts.wall_clock {
@@ -357,13 +287,19 @@ fn process(
     out.droplet.publish(droplet_msg(&droplet));
     out.pulse.publish(pulse_msg(&pulse, &laser_settings));
     let mut sink = out.rerun.borrow_mut();
-    let r = run_target(
+    let r = match run_target(
         &pulse,
         &droplet,
         &opts.target_shot(),
         &out.status,
         sink.as_mut(),
-    )?;
+    ) {
+        Ok(r) => r,
+        Err(why) => {
+            end_shot(bench, &out.status, t, pulse.shot_id, Ending::Failed(why));
+            return None;
+        }
+    };
     // One late-time model per shot, drawn by the ROS cameras and the Rerun
     // sink at the same (live or scanned) delays.
     let model = crate::late_time::late_time_model(&r);
@@ -381,9 +317,9 @@ fn process(
         &out.shells,
         &out.profile,
         &out.particles,
-        &out.status,
     );
     publish_images(&out.cameras, &timings, t, &model);
+    end_shot(bench, &out.status, t, pulse.shot_id, Ending::Done);
     log::info!(
         "shot {} done: {:.3e} W/cm^2 on the droplet, front {:.1} m/s, rear {:.1} m/s",
         pulse.shot_id,
@@ -431,58 +367,16 @@ fn camera_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOption
     )
 }
 
-/// Image and camera-info publishers of the side and rear cameras.
-pub(crate) fn camera_publishers(
-    wiring: &Wiring,
-    node: &mut ros2_client::dds::Node,
-    ns: &str,
-) -> Result<CameraPublishers> {
-    ["side", "rear"]
-        .iter()
-        .map(|name| {
-            let ns_cam = format!("{ns}/camera/{name}");
-            Ok((
-                publisher(wiring, node, &ns_cam, "image_raw")?,
-                publisher(wiring, node, &ns_cam, "camera_info")?,
-            ))
-        })
-        .collect()
+/// An accepted shot waiting for the target.
+struct Job {
+    shot_id: u64,
+    energy_j: f64,
+    /// The scan's shot, when the launch config's scan asked for it.
+    scan: Option<ScanShot>,
 }
 
-/// Work for the target.
-enum Job {
-    /// An external trigger (topic or service).
-    Trigger(f64),
-    /// A shot of the sequencer's scan.
-    Scan(crate::rig::sequencer::ScanShot),
-}
-
-/// Check a trigger's energy against the laser's range.
-pub(crate) fn check_trigger_energy(energy_j: f64) -> Result<(), String> {
-    let (lo, hi) = crate::rig::laser::ENERGY_RANGE_J;
-    if energy_j >= lo && energy_j <= hi {
-        Ok(())
-    } else {
-        Err(format!(
-            "energy_j must be in [{lo:e}, {hi:e}] J (got {energy_j:e})"
-        ))
-    }
-}
-
-/// Why a trigger that found the queue full was refused.
-pub(crate) const QUEUE_FULL: &str = "the target is busy and the trigger queue is full; try again after the next TargetStatus 'done'";
-
-/// Validate a trigger and queue it; the answer says why a trigger was refused.
-fn enqueue(queue: &SyncSender<Job>, energy_j: f64) -> Result<(), String> {
-    check_trigger_energy(energy_j)?;
-    match queue.try_send(Job::Trigger(energy_j)) {
-        Ok(()) => Ok(()),
-        Err(TrySendError::Full(_)) => Err(QUEUE_FULL.into()),
-        Err(TrySendError::Disconnected(_)) => Err("the target has stopped".into()),
-    }
-}
-
-/// The answer to a Fire request: accepted with the shot id, or refused with the reason.
+/// The answer to a Fire request: accepted with the shot id, or refused
+/// with the reason and [`NO_SHOT`].
 pub(crate) fn fire_response(result: Result<u64, String>) -> FireResponse {
     match result {
         Ok(shot_id) => FireResponse {
@@ -492,9 +386,116 @@ pub(crate) fn fire_response(result: Result<u64, String>) -> FireResponse {
         },
         Err(message) => FireResponse {
             accepted: false,
-            shot_id: 0,
+            shot_id: NO_SHOT,
             message,
         },
+    }
+}
+
+/// The laser's side of the one-process rig: every trigger (topic,
+/// service, scan) is accepted or refused here, through the shot book.
+struct Desk {
+    bench: Arc<Mutex<Bench>>,
+    queue: Sender<Job>,
+    /// The laser's writer on the target's status topic.
+    status: Tapped<TargetStatus>,
+}
+
+impl Desk {
+    /// Accept a trigger of `energy_j` (queued for the target, announced
+    /// `accepted`), or say why not.
+    fn accept(&self, energy_j: f64, scan: Option<ScanShot>) -> Result<u64, String> {
+        let (shot_id, t) = {
+            let mut b = self
+                .bench
+                .lock()
+                .map_err(|_| "the rig's state is poisoned")?;
+            let b = &mut *b;
+            (b.book.accept(energy_j, &b.laser)?, b.time_s)
+        };
+        self.status.publish(target_status(
+            t,
+            shot_id,
+            "accepted",
+            0.0,
+            format!("energy_j {energy_j:e} J"),
+        ));
+        let job = Job {
+            shot_id,
+            energy_j,
+            scan,
+        };
+        if self.queue.send(job).is_err() {
+            let why = Ending::Failed("the target has stopped".into());
+            end_shot(&self.bench, &self.status, t, shot_id, why);
+        }
+        Ok(shot_id)
+    }
+
+    /// A topic trigger has no reply: its refusal goes to the status
+    /// topic, with [`NO_SHOT`], the rig's time and the energy asked for.
+    fn refuse_topic_trigger(&self, energy_j: f64, why: &str) {
+        let t = self.bench.lock().map(|b| b.time_s).unwrap_or(0.0);
+        log::warn!("a FireTrigger of energy_j {energy_j:e} J was refused: {why}");
+        self.status.publish(target_status(
+            t,
+            NO_SHOT,
+            "refused",
+            0.0,
+            format!("FireTrigger energy_j {energy_j:e} J refused: {why}"),
+        ));
+    }
+}
+
+/// The rig is stopping: every shot still open fails with the reason.
+fn fail_open_shots(bench: &Mutex<Bench>, status: &Tapped<TargetStatus>) {
+    let (open, t) = match bench.lock() {
+        Ok(mut b) => (b.book.end_all(), b.time_s),
+        Err(_) => return,
+    };
+    for shot_id in open {
+        let why = "the rig stopped before the shot ended".to_string();
+        log::warn!("shot {shot_id} failed: {why}");
+        status.publish(ending_status(t, shot_id, &Ending::Failed(why)));
+    }
+}
+
+/// The launch config's scan, one shot at a time through the desk (so
+/// external triggers keep the rest of the capacity): the shot it waits
+/// for, and the shots still to ask.
+struct ScanRun {
+    shots: std::collections::VecDeque<ScanShot>,
+    waiting: Option<u64>,
+}
+
+impl ScanRun {
+    /// Ask for the next shot once the last one has ended; false when the
+    /// scan is over (or stopped on a refusal).
+    fn step(&mut self, desk: &Desk) -> bool {
+        if let Some(id) = self.waiting {
+            if desk.bench.lock().is_ok_and(|b| b.book.is_open(id)) {
+                return true;
+            }
+            self.waiting = None;
+        }
+        let Some(shot) = self.shots.front().copied() else {
+            return false;
+        };
+        match desk.accept(shot.energy_j, Some(shot)) {
+            Ok(id) => {
+                self.shots.pop_front();
+                self.waiting = Some(id);
+                true
+            }
+            Err(m) if is_busy(&m) => true,
+            Err(m) => {
+                log::error!(
+                    "the scan stopped: the laser refused its energy {:e} J: {m}",
+                    shot.energy_j
+                );
+                false
+            }
+        }
     }
 }
 
@@ -576,6 +577,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     let bench = Arc::new(Mutex::new(Bench {
         generator: DropletGenerator::new(opts.droplet_generator.clone(), opts.seed)?,
         laser: Laser::new(opts.laser.clone(), opts.seed.wrapping_add(1))?,
+        book: ShotBook::new(opts.run()?, opts.queue_capacity),
         cameras: opts.cameras.clone(),
         time_s: 0.0,
     }));
@@ -605,8 +607,11 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     let trigger_topic = super::wire::full_name(&wiring.remaps, &sub("laser"), "trigger");
     let triggers: ros2_client::dds::Subscription<FireTrigger> =
         subscription(r, &mut laser_node, &sub("laser"), "trigger")?;
-    // Refusals of topic triggers (which have no reply) go to the status topic.
-    let refusals: Tapped<TargetStatus> = publisher(r, &mut laser_node, &sub("target"), "status")?;
+    // The laser's own status writer: accepted triggers, refused topic
+    // triggers (which have no reply) and shots failed at stop.
+    let laser_status: Tapped<TargetStatus> =
+        publisher(r, &mut laser_node, &sub("target"), "status")?;
+    let (pulse_topic, shells_topic) = (out.pulse.dds_topic(), out.shells.dds_topic());
     let mut fire = FireService::new(
         &ctx,
         &mut laser_node,
@@ -624,82 +629,107 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     ] {
         spin(n)?;
     }
-    let (queue, jobs) = sync_channel::<Job>(opts.queue_capacity);
+    let (queue, jobs) = channel::<Job>();
     let mut sequencer = match &opts.sequencer {
         Some(plan) => Some(Sequencer::new(plan.clone())?),
         None => None,
     };
-    let worker = {
-        let (bench, opts) = (bench.clone(), opts.clone());
+    let (worker_exit, worker_gone) = channel::<()>();
+    {
+        let (bench, opts, stop) = (bench.clone(), opts.clone(), stop.clone());
         let wall_start = std::time::Instant::now();
         std::thread::spawn(move || {
+            let _exit = worker_exit;
             while let Ok(job) = jobs.recv() {
-                match job {
-                    Job::Trigger(energy) => {
-                        process(&bench, &out, &opts, energy, wall_start);
-                    }
-                    Job::Scan(shot) => {
-                        // The scan's delay is both cameras' delay for its shots.
-                        if let Ok(mut b) = bench.lock() {
-                            b.cameras.side_delay_s = shot.delay_s;
-                            b.cameras.rear_delay_s = shot.delay_s;
-                        }
-                        let result = process(&bench, &out, &opts, shot.energy_j, wall_start);
-                        if let (Some(seq), Some((front, rear))) = (sequencer.as_mut(), result)
-                            && let Some(st) = record_scan_shot(seq, &shot, front, rear)
-                        {
-                            let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
-                            out.statistics.publish(statistics_msg(t, &st));
-                        }
+                if stop.load(Ordering::Relaxed) {
+                    let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
+                    let why = Ending::Failed("the rig stopped before the shot was fired".into());
+                    end_shot(&bench, &out.status, t, job.shot_id, why);
+                    continue;
+                }
+                if let Some(shot) = &job.scan {
+                    // The scan's delay is both cameras' delay for its shots.
+                    if let Ok(mut b) = bench.lock() {
+                        b.cameras.side_delay_s = shot.delay_s;
+                        b.cameras.rear_delay_s = shot.delay_s;
                     }
                 }
-            }
-        })
-    };
-    if let Some(plan) = opts.sequencer.clone() {
-        log::info!(
-            "the launch config's scan starts now, unasked by any client: {} (its `{ns}/sequencer` block)",
-            plan.describe()
-        );
-        // The sequencer drives the rig: every shot of the plan, waiting for
-        // room in the queue (its own shots are never refused).
-        let q = queue.clone();
-        std::thread::spawn(move || {
-            for shot in plan.shots() {
-                if q.send(Job::Scan(shot)).is_err() {
-                    break;
+                let result = process(&bench, &out, &opts, &job, wall_start);
+                if let (Some(shot), Some(seq), Some((front, rear))) =
+                    (&job.scan, sequencer.as_mut(), result)
+                    && let Some(st) = record_scan_shot(seq, shot, front, rear)
+                {
+                    let t = bench.lock().map(|b| b.time_s).unwrap_or(0.0);
+                    out.statistics.publish(statistics_msg(t, &st));
                 }
             }
         });
     }
-    let mut next_shot_id = 0u64;
+    let desk = Desk {
+        bench: bench.clone(),
+        queue,
+        status: laser_status,
+    };
+    let mut scan = opts.sequencer.clone().map(|plan| {
+        log::info!(
+            "the launch config's scan starts now, unasked by any client: {} (its `{ns}/sequencer` block)",
+            plan.describe()
+        );
+        // A subscriber already running would lose the scan's first
+        // messages to the discovery race: wait for readers (bounded).
+        let topics = [pulse_topic.clone(), shells_topic.clone()];
+        if !wait_for_readers(&ctx.domain_participant(), &topics, SCAN_READER_WAIT, &stop) {
+            log::info!(
+                "the scan starts without a subscriber of {} after {SCAN_READER_WAIT:?}",
+                topics.join(" and ")
+            );
+        }
+        ScanRun {
+            shots: plan.shots().into(),
+            waiting: None,
+        }
+    });
     while !stop.load(Ordering::Relaxed) {
         let mut idle = true;
-        while let Ok(Some((t, _))) = triggers.take() {
-            idle = false;
-            wiring.record(&trigger_topic, &t);
-            // A topic has no answer: accepted triggers get the next shot id,
-            // refusals are reported on the status topic with the reason.
-            match enqueue(&queue, t.energy_j) {
-                Ok(()) => next_shot_id += 1,
-                Err(m) => {
-                    refusals.publish(target_status(0.0, 0, "refused", 0.0, m));
+        loop {
+            match triggers.take() {
+                Ok(Some((t, _))) => {
+                    idle = false;
+                    wiring.record(&trigger_topic, &t);
+                    if let Err(m) = desk.accept(t.energy_j, None) {
+                        desk.refuse_topic_trigger(t.energy_j, &m);
+                    }
+                }
+                Ok(None) => break,
+                Err(e) => {
+                    log::warn!("a malformed FireTrigger on {trigger_topic} was skipped: {e:?}")
                 }
             }
         }
-        let answered = fire.serve(|req| {
-            fire_response(enqueue(&queue, req.energy_j).map(|()| {
-                next_shot_id += 1;
-                next_shot_id - 1
-            }))
-        });
+        let answered = fire.serve(|req| fire_response(desk.accept(req.energy_j, None)));
         idle &= !answered;
+        if let Some(s) = &mut scan
+            && !s.step(&desk)
+        {
+            scan = None;
+        }
         if idle {
             wiring.tick();
             std::thread::sleep(Duration::from_millis(5));
         }
     }
+    // Stopping: the shot running gets a moment to end; every shot still
+    // open then fails with the reason, and the recording is closed.
+    let Desk { queue, status, .. } = desk;
     drop(queue);
-    let _ = worker.join();
+    let _ = worker_gone.recv_timeout(STOP_GRACE);
+    fail_open_shots(&bench, &status);
+    // Let the last reliable samples be acknowledged before the participant goes.
+    std::thread::sleep(Duration::from_millis(300));
     finish_recording(&wiring)
 }
+
+/// How long a stopping rig waits for its running shot before failing it.
+const STOP_GRACE: Duration = Duration::from_secs(2);
+/// How long a scan waits for subscribers of its pulses and shells.
+const SCAN_READER_WAIT: Duration = Duration::from_secs(2);

@@ -131,6 +131,23 @@ impl<M: RosType + serde::Serialize> Tapped<M> {
     pub fn topic(&self) -> &str {
         &self.topic
     }
+    /// The DDS topic name (`rt` + the ROS name).
+    pub fn dds_topic(&self) -> String {
+        format!("rt{}", self.topic)
+    }
+}
+
+/// Every message waiting on `sub`; a malformed one is reported (naming
+/// `what` and the error) and skipped.
+pub fn drain<M: ros2_client::Message + 'static>(sub: &Subscription<M>, what: &str) -> Vec<M> {
+    let mut out = Vec::new();
+    loop {
+        match sub.take() {
+            Ok(Some((m, _))) => out.push(m),
+            Ok(None) => return out,
+            Err(e) => log::warn!("a malformed {what} message was skipped: {e:?}"),
+        }
+    }
 }
 
 /// A publisher on `ns/name` (remapped), recorded if the wiring's recorder
