@@ -11,6 +11,15 @@
 mod common;
 use common::{ensure_cyclonedds, one_at_a_time, run_isolated};
 
+/// The JSON lines a peer printed.
+fn json_lines(stdout: &str) -> Vec<serde_json::Value> {
+    stdout
+        .lines()
+        .filter(|l| l.starts_with('{'))
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
 #[test]
 fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     let _serial = one_at_a_time();
@@ -48,11 +57,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         "peer failed:\n{stdout}\n{}\nrig log:\n{rig_log}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let results: Vec<serde_json::Value> = stdout
-        .lines()
-        .filter(|l| l.starts_with('{'))
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let results = json_lines(&stdout);
     assert_eq!(
         results.len(),
         5,
@@ -251,11 +256,7 @@ fn standalone_nodes_form_a_rig() {
     })
     .collect();
     assert!(out.status.success(), "{stdout}\n{logs}");
-    let lines: Vec<serde_json::Value> = stdout
-        .lines()
-        .filter(|l| l.starts_with('{'))
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let lines = json_lines(&stdout);
     assert_eq!(lines.len(), 2, "{stdout}");
     let (check, scan) = (&lines[0], &lines[1]);
     // Every node was still running when the peers finished.
@@ -284,4 +285,76 @@ fn standalone_nodes_form_a_rig() {
         stats[1]["front_mean"].as_f64().unwrap() > stats[0]["front_mean"].as_f64().unwrap(),
         "{scan}"
     );
+}
+
+/// On a `--service-mapping cyclone` rig, the parameter services answer in
+/// the Cyclone mapping (as rmw_cyclonedds' `ros2 param` calls them): the
+/// laser's parameters are listed, described with their unit and range,
+/// read, set in range, and refused out of range with the field and range
+/// (the instrument keeps its value); a standalone `node laser` answers the
+/// same. Every participant announces only `rosgraph_msgs/msg/Clock` on
+/// `/clock` (the standalone laser nothing).
+#[test]
+fn parameters_answer_in_the_cyclone_mapping_and_clock_has_one_type() {
+    let _serial = one_at_a_time();
+    ensure_cyclonedds();
+    let dir = common::tmp_dir("interop", "parameters");
+    let peer = common::package_root().join("tests/interop/peer.py");
+    let run = |what: &str| {
+        format!(
+            "{rig} {what} --service-mapping cyclone --duration-s 60 > {log} 2>&1 & R=$!; \
+             timeout 40 python3 {peer} parameters /rig/laser; S=$?; kill $R 2>/dev/null; wait $R 2>/dev/null; \
+             [ $S -eq 0 ] || exit $S; ",
+            rig = common::rig(),
+            log = dir
+                .join(format!("{}.log", what.replace(' ', "-")))
+                .display(),
+            peer = peer.display(),
+        )
+    };
+    let script = format!(
+        "export ROS_DOMAIN_ID=47; {}{}exit 0",
+        run("launch"),
+        run("node laser")
+    );
+    let out = run_isolated(&script);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let logs = ["launch", "node-laser"]
+        .map(|n| std::fs::read_to_string(dir.join(format!("{n}.log"))).unwrap_or_default())
+        .join("\n---\n");
+    assert!(out.status.success(), "{stdout}\nrig logs:\n{logs}");
+    let results = json_lines(&stdout);
+    assert_eq!(results.len(), 2, "launch and node laser: {stdout}");
+    for (r, clock) in results
+        .iter()
+        .zip([vec!["rosgraph_msgs::msg::dds_::Clock_"], vec![]])
+    {
+        eprintln!("{r}");
+        let names: Vec<&str> = r["names"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_str().unwrap())
+            .collect();
+        assert!(names.contains(&"wavelength_m") && names.contains(&"polarization"));
+        assert_eq!(r["description"], "Wavelength (m)");
+        assert_eq!(r["range"], serde_json::json!([7.8e-7, 8.2e-7]));
+        assert_eq!(r["polarization_type"], 4, "STRING");
+        assert!(
+            r["polarization_constraints"]
+                .as_str()
+                .unwrap()
+                .contains("linear:<deg>")
+        );
+        assert_eq!(r["before"], 8e-7);
+        assert_eq!(r["in_range"], serde_json::json!([true, ""]));
+        assert_eq!(r["out_of_range"][0], false);
+        let reason = r["out_of_range"][1].as_str().unwrap();
+        assert!(
+            reason.contains("wavelength_m") && reason.contains("[7.8e-7, 8.2e-7] m"),
+            "{reason}"
+        );
+        assert_eq!(r["after"], 8.1e-7, "the refused value was not applied");
+        assert_eq!(r["clock_types"], serde_json::json!(clock));
+    }
 }

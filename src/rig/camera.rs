@@ -10,6 +10,7 @@
 //! the simulated state at its last time (the scaled SPH window), not yet the
 //! requested delay.
 
+use super::spec::{SettingSpec, check_ranges};
 use super::{FieldError, in_range};
 use glam::DVec3;
 
@@ -83,8 +84,20 @@ impl CameraSettings {
     }
     /// Check the ranges.
     pub fn validate(&self) -> Result<(), FieldError> {
-        in_range("delay_s", self.delay_s, 0.0, 100e-6, "s")?;
-        in_range("exposure_s", self.exposure_s, 1e-12, 1e-3, "s")?;
+        in_range(
+            "delay_s",
+            self.delay_s,
+            DELAY_RANGE_S.0,
+            DELAY_RANGE_S.1,
+            "s",
+        )?;
+        in_range(
+            "exposure_s",
+            self.exposure_s,
+            EXPOSURE_RANGE_S.0,
+            EXPOSURE_RANGE_S.1,
+            "s",
+        )?;
         in_range("pixel_m", self.pixel_m, 1e-8, 1e-4, "m")?;
         in_range("width", self.width as f64, 8.0, 8192.0, "px")?;
         in_range("height", self.height as f64, 8.0, 8192.0, "px")?;
@@ -137,14 +150,48 @@ impl Default for CameraTimings {
     }
 }
 
+/// A camera's delay after the pulse (s): 0 – 100 µs.
+pub const DELAY_RANGE_S: (f64, f64) = (0.0, 100e-6);
+/// A camera's exposure (s): 1 ps – 1 ms.
+pub const EXPOSURE_RANGE_S: (f64, f64) = (1e-12, 1e-3);
+
+impl super::spec::Specified for CameraTimings {
+    const SPECS: &'static [SettingSpec<CameraTimings>] = &[
+        SettingSpec::number(
+            "side_delay_s",
+            "Side camera delay after the pulse",
+            "s",
+            |t| t.side_delay_s,
+            |_| DELAY_RANGE_S,
+        ),
+        SettingSpec::number(
+            "side_exposure_s",
+            "Side camera exposure",
+            "s",
+            |t| t.side_exposure_s,
+            |_| EXPOSURE_RANGE_S,
+        ),
+        SettingSpec::number(
+            "rear_delay_s",
+            "Rear camera delay after the pulse",
+            "s",
+            |t| t.rear_delay_s,
+            |_| DELAY_RANGE_S,
+        ),
+        SettingSpec::number(
+            "rear_exposure_s",
+            "Rear camera exposure",
+            "s",
+            |t| t.rear_exposure_s,
+            |_| EXPOSURE_RANGE_S,
+        ),
+    ];
+}
+
 impl CameraTimings {
-    /// Check the ranges (those of [`CameraSettings::validate`]).
+    /// Check the ranges (the specs', those of [`CameraSettings::validate`]).
     pub fn validate(&self) -> Result<(), FieldError> {
-        in_range("side_delay_s", self.side_delay_s, 0.0, 100e-6, "s")?;
-        in_range("side_exposure_s", self.side_exposure_s, 1e-12, 1e-3, "s")?;
-        in_range("rear_delay_s", self.rear_delay_s, 0.0, 100e-6, "s")?;
-        in_range("rear_exposure_s", self.rear_exposure_s, 1e-12, 1e-3, "s")?;
-        Ok(())
+        check_ranges(<Self as super::spec::Specified>::SPECS, self)
     }
 
     /// The side and rear cameras with these timings.

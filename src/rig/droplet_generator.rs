@@ -4,7 +4,8 @@
 //! from N(49.0, 1.6) µm, its velocity is about 10 m/s, and its centre lands
 //! off the focus by a Gaussian jitter in the plane perpendicular to the beam.
 
-use super::{FieldError, in_range, normal};
+use super::spec::{SettingSpec, check_ranges};
+use super::{FieldError, normal};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -44,29 +45,67 @@ impl Default for DropletGeneratorSettings {
     }
 }
 
-impl DropletGeneratorSettings {
-    /// Check every range.
-    pub fn validate(&self) -> Result<(), FieldError> {
-        in_range("frequency_hz", self.frequency_hz, 1.0, 1e6, "Hz")?;
-        in_range("phase_s", self.phase_s, 0.0, 1.0 / self.frequency_hz, "s")?;
-        in_range("diameter_mean_m", self.diameter_mean_m, 1e-6, 1e-3, "m")?;
-        in_range(
-            "diameter_std_m",
-            self.diameter_std_m,
-            0.0,
-            0.2 * self.diameter_mean_m,
+impl super::spec::Specified for DropletGeneratorSettings {
+    const SPECS: &'static [SettingSpec<DropletGeneratorSettings>] = &[
+        SettingSpec::number(
+            "frequency_hz",
+            "Droplet frequency at the focus",
+            "Hz",
+            |s| s.frequency_hz,
+            |_| (1.0, 1e6),
+        ),
+        SettingSpec::<Self>::number(
+            "phase_s",
+            "Arrival time of droplet 0",
+            "s",
+            |s| s.phase_s,
+            |s| (0.0, 1.0 / s.frequency_hz),
+        )
+        .constrained("at most one droplet period, 1/frequency_hz"),
+        SettingSpec::number(
+            "diameter_mean_m",
+            "Mean droplet diameter",
             "m",
-        )?;
-        in_range("velocity_m_s", self.velocity_m_s, 0.1, 100.0, "m/s")?;
-        in_range(
-            "velocity_std_m_s",
-            self.velocity_std_m_s,
-            0.0,
-            0.5 * self.velocity_m_s,
+            |s| s.diameter_mean_m,
+            |_| (1e-6, 1e-3),
+        ),
+        SettingSpec::<Self>::number(
+            "diameter_std_m",
+            "Standard deviation of the droplet diameter",
+            "m",
+            |s| s.diameter_std_m,
+            |s| (0.0, 0.2 * s.diameter_mean_m),
+        )
+        .constrained("at most 0.2 diameter_mean_m"),
+        SettingSpec::number(
+            "velocity_m_s",
+            "Mean fall velocity",
             "m/s",
-        )?;
-        in_range("position_jitter_m", self.position_jitter_m, 0.0, 1e-3, "m")?;
-        Ok(())
+            |s| s.velocity_m_s,
+            |_| (0.1, 100.0),
+        ),
+        SettingSpec::<Self>::number(
+            "velocity_std_m_s",
+            "Standard deviation of the fall velocity",
+            "m/s",
+            |s| s.velocity_std_m_s,
+            |s| (0.0, 0.5 * s.velocity_m_s),
+        )
+        .constrained("at most 0.5 velocity_m_s"),
+        SettingSpec::number(
+            "position_jitter_m",
+            "Standard deviation of the droplet centre's offset from the focus, per axis",
+            "m",
+            |s| s.position_jitter_m,
+            |_| (0.0, 1e-3),
+        ),
+    ];
+}
+
+impl DropletGeneratorSettings {
+    /// Check every range (the specs', in their order).
+    pub fn validate(&self) -> Result<(), FieldError> {
+        check_ranges(<Self as super::spec::Specified>::SPECS, self)
     }
 }
 

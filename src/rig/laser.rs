@@ -9,6 +9,7 @@
 
 use super::attenuator::Attenuator;
 use super::droplet_generator::DropletEvent;
+use super::spec::{SettingSpec, check_ranges};
 use super::{FieldError, in_range, normal};
 use crate::droplet::shot::Polarization;
 use crate::laser::pulse::intensity_w_m2;
@@ -53,21 +54,63 @@ impl Default for LaserSettings {
     }
 }
 
-impl LaserSettings {
-    /// Check every range.
-    pub fn validate(&self) -> Result<(), FieldError> {
-        in_range(
+impl super::spec::Specified for LaserSettings {
+    const SPECS: &'static [SettingSpec<LaserSettings>] = &[
+        SettingSpec::number(
             "head_energy_j",
-            self.head_energy_j,
-            ENERGY_RANGE_J.0,
-            10e-3,
+            "Energy into the attenuator: the top of the pulse-energy range on target",
             "J",
-        )?;
-        in_range("wavelength_m", self.wavelength_m, 780e-9, 820e-9, "m")?;
-        in_range("duration_s", self.duration_s, 10e-15, 100e-12, "s")?;
-        in_range("focal_diameter_m", self.focal_diameter_m, 1e-6, 1e-3, "m")?;
-        in_range("energy_jitter_rel", self.energy_jitter_rel, 0.0, 0.5, "")?;
-        in_range("pointing_jitter_m", self.pointing_jitter_m, 0.0, 1e-3, "m")?;
+            |s| s.head_energy_j,
+            |_| (ENERGY_RANGE_J.0, 10e-3),
+        ),
+        SettingSpec::number(
+            "wavelength_m",
+            "Wavelength",
+            "m",
+            |s| s.wavelength_m,
+            |_| (780e-9, 820e-9),
+        ),
+        SettingSpec::number(
+            "duration_s",
+            "Pulse duration",
+            "s",
+            |s| s.duration_s,
+            |_| (10e-15, 100e-12),
+        ),
+        SettingSpec::number(
+            "focal_diameter_m",
+            "Focal FWHM diameter",
+            "m",
+            |s| s.focal_diameter_m,
+            |_| (1e-6, 1e-3),
+        ),
+        SettingSpec::number(
+            "energy_jitter_rel",
+            "Shot-to-shot energy jitter, 1 sigma, as a fraction of the pulse energy (no unit)",
+            "",
+            |s| s.energy_jitter_rel,
+            |_| (0.0, 0.5),
+        ),
+        SettingSpec::number(
+            "pointing_jitter_m",
+            "Pointing jitter of the beam axis at the focus, 1 sigma per axis",
+            "m",
+            |s| s.pointing_jitter_m,
+            |_| (0.0, 1e-3),
+        ),
+        SettingSpec::text(
+            "polarization",
+            "Polarisation of the pulse",
+            "one of `ignored` (the cos theta deposition), `circular`, `linear` (E along +y) \
+             or `linear:<deg>` (E at deg from +y towards +z, deg in [0, 180))",
+        ),
+    ];
+}
+
+impl LaserSettings {
+    /// Check every range: the specs' ranges, then the polarisation angle.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        check_ranges(<Self as super::spec::Specified>::SPECS, self)?;
         if let Polarization::Linear { e_field_angle_deg } = self.polarization {
             in_range("polarization", e_field_angle_deg, 0.0, 179.999_999, "deg")?;
         }

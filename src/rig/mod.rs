@@ -7,6 +7,7 @@ pub mod camera;
 pub mod droplet_generator;
 pub mod laser;
 pub mod sequencer;
+pub mod spec;
 pub mod target;
 
 pub use crate::field_error::{FieldError, in_range};

@@ -10,8 +10,10 @@ pub mod bag;
 pub mod launch_config;
 /// Each instrument as its own ROS 2 process (`droplet-rig node`).
 pub mod nodes;
+/// The six rcl_interfaces parameter services of each node, in the rig's mapping.
+pub mod parameter_services;
 pub mod parameters;
-/// The `Fire` service, its replies held until the client's reader is matched.
+/// Service servers whose replies are held until the client's reader is matched.
 pub mod replies;
 pub mod rig;
 /// Participant, QoS, names, spinner.

@@ -14,13 +14,14 @@
 //! `/clock`. Topic names, types and QoS are those of the one-process rig
 //! (`rig.rs`), so a peer cannot tell the two apart.
 
-use super::parameters::live_parameters;
+use super::parameter_services::RigNode;
+use super::parameters::{LiveParameters, live_parameters};
 use super::replies::FireService;
 use super::rig::{
     QUEUE_FULL, RigOptions, camera_publishers, check_trigger_energy, fire_response, publish_images,
     publish_shot, run_target, target_status,
 };
-use super::wire::{Tapped, Wiring, context, fire_client, publisher, spin, subscription};
+use super::wire::{Tapped, Wiring, context, fire_client, publisher, subscription};
 use crate::interface::convert::*;
 use crate::interface::msgs::*;
 use crate::rig::camera::CameraTimings;
@@ -28,8 +29,7 @@ use crate::rig::droplet_generator::{DropletEvent, DropletGenerator, DropletGener
 use crate::rig::laser::{Laser, LaserSettings, PulseEvent};
 use crate::rig::sequencer::Sequencer;
 use anyhow::{Result, bail};
-use ros2_client::dds::{Context, Node, Subscription};
-use ros2_client::{NodeName, NodeOptions};
+use ros2_client::dds::{Context, Subscription};
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{TrySendError, sync_channel};
@@ -71,17 +71,20 @@ impl NodeKind {
 /// One node's context: its ROS node, namespace and options.
 struct Standalone {
     ctx: Context,
-    node: Node,
+    node: RigNode,
     opts: RigOptions,
     wiring: Wiring,
 }
 
 impl Standalone {
-    fn new(kind: NodeKind, opts: RigOptions, node_options: NodeOptions) -> Result<Self> {
+    fn new(kind: NodeKind, opts: RigOptions, params: LiveParameters) -> Result<Self> {
         let ctx = context(opts.domain_id, opts.loopback_only)?;
-        let node = ctx.new_node(
-            NodeName::new(&opts.namespace, kind.node_name())?,
-            node_options,
+        let node = super::parameter_services::node(
+            &ctx,
+            &opts.namespace,
+            kind.node_name(),
+            opts.service_mapping,
+            params,
         )?;
         Ok(Standalone {
             ctx,
@@ -176,7 +179,6 @@ fn droplet_generator(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         opts.seed,
     )?));
     let params = live_parameters(
-        &opts.droplet_generator,
         &state,
         |g| g.settings(),
         |g, s| g.set_settings(s),
@@ -184,7 +186,6 @@ fn droplet_generator(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     );
     let mut n = Standalone::new(NodeKind::DropletGenerator, opts, params)?;
     let droplets: Tapped<Droplet> = n.publisher("droplet_generator", "droplet")?;
-    spin(&mut n.node)?;
     let start = Instant::now();
     while !stop.load(Ordering::Relaxed) {
         let d = state.lock().expect("generator").next_droplet();
@@ -233,7 +234,6 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         accepted: 0,
     }));
     let params = live_parameters(
-        &opts.laser,
         &state,
         |s| s.laser.settings(),
         |s, new| s.laser.set_settings(new),
@@ -246,7 +246,6 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let pulses: Tapped<LaserPulse> = n.publisher("laser", "pulse")?;
     let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     let mut fire = n.fire_service()?;
-    spin(&mut n.node)?;
     while !stop.load(Ordering::Relaxed) {
         let mut s = state.lock().expect("laser");
         for t in drain(&triggers, "FireTrigger") {
@@ -280,7 +279,7 @@ const DROPLET_WAIT: Duration = Duration::from_secs(2);
 /// The target node: each pulse, matched with its droplet, is a shot on a
 /// worker thread; pulses wait in a bounded queue.
 fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
-    let mut n = Standalone::new(NodeKind::Target, opts, NodeOptions::new())?;
+    let mut n = Standalone::new(NodeKind::Target, opts, LiveParameters::none())?;
     let droplets = n.droplets()?;
     let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse")?;
     let shells = n.publisher("target", "shells")?;
@@ -288,7 +287,6 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let particles = n.publisher("target", "particles")?;
     let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     let worker_status: Tapped<TargetStatus> = n.publisher("target", "status")?;
-    spin(&mut n.node)?;
     let shot = n.opts.target_shot();
     let (queue, jobs) = sync_channel::<(PulseEvent, DropletEvent)>(n.opts.queue_capacity);
     let worker = std::thread::spawn(move || {
@@ -362,7 +360,6 @@ fn target(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
 fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let state = Arc::new(Mutex::new(opts.cameras.clone()));
     let params = live_parameters(
-        &opts.cameras,
         &state,
         |t| t,
         |t, new| {
@@ -378,7 +375,6 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let shells: Subscription<ShellVelocities> = n.subscription("target", "shells")?;
     let ns = n.opts.namespace.clone();
     let publishers = camera_publishers(&n.wiring, &mut n.node, &ns)?;
-    spin(&mut n.node)?;
     let mut diameters: BTreeMap<u64, f64> = BTreeMap::new();
     let mut shots: BTreeMap<u64, (f64, u64)> = BTreeMap::new();
     while !stop.load(Ordering::Relaxed) {
@@ -418,10 +414,9 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
 
 /// The clock node: `/clock` at each droplet's arrival.
 fn clock(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
-    let mut n = Standalone::new(NodeKind::Clock, opts, NodeOptions::new())?;
+    let mut n = Standalone::new(NodeKind::Clock, opts, LiveParameters::none())?;
     let droplets = n.droplets()?;
     let clock: Tapped<Clock> = publisher(&n.wiring, &mut n.node, "/", "clock")?;
-    spin(&mut n.node)?;
     while !stop.load(Ordering::Relaxed) {
         for d in drain(&droplets, "Droplet") {
             clock.publish(Clock {
@@ -447,11 +442,10 @@ fn sequencer(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         );
     };
     let mut seq = Sequencer::new(plan.clone())?;
-    let mut n = Standalone::new(NodeKind::Sequencer, opts, NodeOptions::new())?;
+    let mut n = Standalone::new(NodeKind::Sequencer, opts, LiveParameters::none())?;
     let shells: Subscription<ShellVelocities> = n.subscription("target", "shells")?;
     let statistics: Tapped<SettingStatistics> = n.publisher("sequencer", "statistics")?;
     let client = n.fire_client()?;
-    spin(&mut n.node)?;
     log::info!("sequencer: the scan starts now: {}", plan.describe());
     for shot in plan.shots() {
         let Some(shot_id) = fire(&client, shot.energy_j, stop)? else {

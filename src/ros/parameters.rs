@@ -1,43 +1,130 @@
 //! Instrument settings as live ROS 2 parameters: every numeric or text
 //! field of an instrument's settings struct (the laser's `polarization` is
-//! text) is declared as a parameter of its node; a
+//! text) is a parameter of its node, read from the running instrument; a
 //! `ros2 param set` is checked against the instrument's ranges before it is
-//! applied, and a refusal carries the field and the allowed range.
+//! applied, and a refusal carries the field and the allowed range. Each
+//! parameter is described (meaning, unit, range) from its setting's spec
+//! (`rig::spec`), the one the settings' `validate` checks against.
 
-use ros2_client::{NodeOptions, ParameterValue};
+use crate::field_error::FieldError;
+use crate::rig::spec::{SettingSpec, Specified};
+use ros2_client::ParameterValue;
+use ros2_client::parameters::raw;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use std::sync::{Arc, Mutex};
 
-/// Node options that declare every numeric field of the settings `initial`
-/// as a live parameter. A `ros2 param set` is checked with `validate`
-/// against the settings read from the running instrument (`get`) and, if it
-/// passes, applied with `set`; a refusal names the field and the range.
-pub fn live_parameters<T, S>(
-    initial: &S,
-    state: &Arc<Mutex<T>>,
+/// An instrument's settings as parameters, read and written under the
+/// instrument's lock.
+pub trait SettingsStore: Send {
+    /// Every parameter with its current value.
+    fn values(&self) -> Result<Vec<(String, ParameterValue)>, String>;
+    /// Parameter `name`'s descriptor at the current settings, if it is one.
+    fn describe(&self, name: &str) -> Option<raw::ParameterDescriptor>;
+    /// Set every one of `changes`, checked together: all apply, or none
+    /// and the refusal names the field and its range.
+    fn set(&self, changes: &[(String, ParameterValue)]) -> Result<(), String>;
+}
+
+/// A node's parameters: an instrument's live settings, or none.
+pub struct LiveParameters(pub(crate) Option<Box<dyn SettingsStore>>);
+
+impl LiveParameters {
+    /// A node without settings.
+    pub fn none() -> Self {
+        LiveParameters(None)
+    }
+}
+
+/// The settings `S` of a running instrument `T`.
+struct Live<T, S> {
+    state: Arc<Mutex<T>>,
     get: fn(&T) -> &S,
-    set: fn(&mut T, S) -> Result<(), crate::field_error::FieldError>,
-    validate: fn(&S) -> Result<(), crate::field_error::FieldError>,
-) -> NodeOptions
+    set: fn(&mut T, S) -> Result<(), FieldError>,
+    validate: fn(&S) -> Result<(), FieldError>,
+}
+
+impl<T, S> SettingsStore for Live<T, S>
 where
     T: Send + 'static,
-    S: Serialize + DeserializeOwned + 'static,
+    S: Specified + Serialize + DeserializeOwned,
 {
-    let mut o = NodeOptions::new();
-    for (name, value) in declared(initial) {
-        o = o.declare_parameter(&name, value);
+    fn values(&self) -> Result<Vec<(String, ParameterValue)>, String> {
+        let b = self.state.lock().map_err(|_| "instrument stopped")?;
+        Ok(declared((self.get)(&b)))
     }
-    let (b1, b2) = (state.clone(), state.clone());
-    o.parameter_validator(Box::new(move |name, value| {
-        let b = b1.lock().map_err(|_| "instrument stopped".to_string())?;
-        with_parameter(get(&b), name, value, validate).map(|_| ())
-    }))
-    .parameter_set_action(Box::new(move |name, value| {
-        let mut b = b2.lock().map_err(|_| "instrument stopped".to_string())?;
-        let new = with_parameter(get(&b), name, value, validate)?;
-        set(&mut b, new).map_err(|e| e.to_string())
-    }))
+
+    fn describe(&self, name: &str) -> Option<raw::ParameterDescriptor> {
+        let b = self.state.lock().ok()?;
+        let settings = (self.get)(&b);
+        let spec = S::SPECS.iter().find(|p| p.name == name)?;
+        let (_, value) = declared(settings).into_iter().find(|(n, _)| n == name)?;
+        Some(descriptor(spec, settings, &value))
+    }
+
+    fn set(&self, changes: &[(String, ParameterValue)]) -> Result<(), String> {
+        let mut b = self.state.lock().map_err(|_| "instrument stopped")?;
+        let mut new: Option<S> = None;
+        for (name, value) in changes {
+            let from = new.as_ref().unwrap_or_else(|| (self.get)(&b));
+            new = Some(with_parameter(from, name, value, |_| Ok::<(), String>(()))?);
+        }
+        let Some(new) = new else {
+            return Ok(());
+        };
+        (self.validate)(&new).map_err(|e| e.to_string())?;
+        (self.set)(&mut b, new).map_err(|e| e.to_string())
+    }
+}
+
+/// The descriptor of `spec`'s parameter, holding `value`, at `settings`:
+/// its description with the unit, its range (numbers), and in words what
+/// the range does not say.
+pub fn descriptor<S>(
+    spec: &SettingSpec<S>,
+    settings: &S,
+    value: &ParameterValue,
+) -> raw::ParameterDescriptor {
+    raw::ParameterDescriptor {
+        name: spec.name.to_string(),
+        r#type: ParameterValue::to_parameter_type_raw(value),
+        description: spec.described(),
+        additional_constraints: spec.constraints.to_string(),
+        read_only: false,
+        dynamic_typing: false,
+        floating_point_range: spec
+            .range(settings)
+            .map(|(from_value, to_value)| raw::FloatingPointRange {
+                from_value,
+                to_value,
+                step: 0.0,
+            })
+            .into_iter()
+            .collect(),
+        integer_range: Vec::new(),
+    }
+}
+
+/// Every numeric and text field of the settings read from the running
+/// instrument (`get`) as a live parameter. A `ros2 param set` is checked
+/// with `validate` and, if it passes, applied with `set`; a refusal names
+/// the field and the range.
+pub fn live_parameters<T, S>(
+    state: &Arc<Mutex<T>>,
+    get: fn(&T) -> &S,
+    set: fn(&mut T, S) -> Result<(), FieldError>,
+    validate: fn(&S) -> Result<(), FieldError>,
+) -> LiveParameters
+where
+    T: Send + 'static,
+    S: Specified + Serialize + DeserializeOwned,
+{
+    LiveParameters(Some(Box::new(Live {
+        state: state.clone(),
+        get,
+        set,
+        validate,
+    })))
 }
 
 /// The numeric (double) and text (string) fields of `settings` as

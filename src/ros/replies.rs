@@ -1,4 +1,5 @@
-//! The laser's `Fire` service with replies held until the client can hear them.
+//! Service servers (the laser's `Fire`, the parameter services) with
+//! replies held until the client can hear them.
 //!
 //! DDS discovery is asymmetric. A client learns of the rig's request reader
 //! (and sends requests) independently of the rig learning of the client's
@@ -19,6 +20,7 @@
 use super::wire::{Remaps, fire_server, full_name};
 use crate::interface::msgs::{FireRequest, FireResponse};
 use anyhow::Result;
+use ros2_client::Message;
 use ros2_client::dds::rustdds::DomainParticipant;
 use ros2_client::dds::{Context, Node, Server, ServiceMapping};
 use ros2_client::request_id::RmwRequestId;
@@ -83,23 +85,31 @@ impl ReplyGate {
 }
 
 /// A reply waiting for its client's reader.
-struct Held {
+struct Held<Resp> {
     id: RmwRequestId,
-    reply: FireResponse,
+    reply: Resp,
     received: Instant,
 }
 
-/// The `Fire` server with its held replies.
-pub struct FireService {
-    server: Server<FireRequest, FireResponse>,
+/// A service server with its held replies.
+pub struct GatedServer<Req: Message + 'static, Resp: Message + 'static> {
+    server: Server<Req, Resp>,
     participant: DomainParticipant,
+    /// How messages name the service (`Fire`, `/rig/laser/get_parameters`).
+    what: String,
     /// The reply topic's DDS name, `rr<service>Reply`.
     reply_topic: String,
+    /// Read the discovery database every [`OBSERVE_PERIOD`] while no reply
+    /// is held, so a client known before its first request is not held.
+    observe_idle: bool,
     gate: ReplyGate,
     /// When the discovery database was last read.
     observed: Option<Instant>,
-    held: VecDeque<Held>,
+    held: VecDeque<Held<Resp>>,
 }
+
+/// The laser's `Fire` server.
+pub type FireService = GatedServer<FireRequest, FireResponse>;
 
 impl FireService {
     /// The server of `<laser_ns>/fire` (remapped) on `node` of `ctx`.
@@ -110,19 +120,43 @@ impl FireService {
         remaps: &Remaps,
         laser_ns: &str,
     ) -> Result<Self> {
-        Ok(FireService {
-            server: fire_server(node, mapping, remaps, laser_ns)?,
+        let server = fire_server(node, mapping, remaps, laser_ns)?;
+        Ok(GatedServer::with_server(
+            ctx,
+            server,
+            &full_name(remaps, laser_ns, "fire"),
+            "Fire",
+            true,
+        ))
+    }
+}
+
+impl<Req: Message + 'static, Resp: Message + 'static> GatedServer<Req, Resp> {
+    /// `server` of the service named `service` (full ROS name) on `ctx`'s
+    /// participant, called `what` in messages; `observe_idle`: keep
+    /// discovery read while no reply is held.
+    pub fn with_server(
+        ctx: &Context,
+        server: Server<Req, Resp>,
+        service: &str,
+        what: &str,
+        observe_idle: bool,
+    ) -> Self {
+        GatedServer {
+            server,
             participant: ctx.domain_participant(),
-            reply_topic: format!("rr{}Reply", full_name(remaps, laser_ns, "fire")),
+            what: what.to_string(),
+            reply_topic: format!("rr{service}Reply"),
+            observe_idle,
             gate: ReplyGate::default(),
             observed: None,
             held: VecDeque::new(),
-        })
+        }
     }
 
     /// Answer every waiting request with `answer`, in arrival order, and send
     /// every reply whose client can hear it. True if a request came.
-    pub fn serve(&mut self, mut answer: impl FnMut(&FireRequest) -> FireResponse) -> bool {
+    pub fn serve(&mut self, mut answer: impl FnMut(&Req) -> Resp) -> bool {
         let mut any = false;
         loop {
             match self.server.receive_request() {
@@ -136,7 +170,7 @@ impl FireService {
                 }
                 Ok(None) => break,
                 Err(e) => {
-                    log::warn!("a Fire request could not be read: {e:?} (skipped)");
+                    log::warn!("a {} request could not be read: {e:?} (skipped)", self.what);
                     break;
                 }
             }
@@ -162,14 +196,14 @@ impl FireService {
     fn flush(&mut self) {
         let now = Instant::now();
         if self.held.is_empty() {
-            if self.observed.is_none_or(|t| now - t >= OBSERVE_PERIOD) {
+            if self.observe_idle && self.observed.is_none_or(|t| now - t >= OBSERVE_PERIOD) {
                 self.observe(now);
             }
             return;
         }
         self.observe(now);
         let mut kept = VecDeque::new();
-        for h in self.held.drain(..) {
+        for h in std::mem::take(&mut self.held) {
             match self
                 .gate
                 .verdict(&key_of(h.id.writer_gid.to_bytes16()), h.received, now)
@@ -178,13 +212,18 @@ impl FireService {
                 v => {
                     if v == Verdict::GiveUp {
                         log::warn!(
-                            "Fire reply {} sent without a matched reply reader after {:?}",
+                            "{} reply {} sent without a matched reply reader after {:?}",
+                            self.what,
                             h.id.sequence_number,
                             WAIT_LIMIT
                         );
                     }
                     if let Err(e) = self.server.send_response(h.id, h.reply) {
-                        log::warn!("Fire reply {} not sent: {e:?}", h.id.sequence_number);
+                        log::warn!(
+                            "{} reply {} not sent: {e:?}",
+                            self.what,
+                            h.id.sequence_number
+                        );
                     }
                 }
             }

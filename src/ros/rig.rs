@@ -18,10 +18,11 @@
 //! queue, and a trigger that finds it full is refused with the reason.
 
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
-use super::parameters::live_parameters;
+use super::parameter_services::RigNode;
+use super::parameters::{LiveParameters, live_parameters};
 use super::replies::FireService;
 pub use super::wire::Remaps;
-use super::wire::{Tapped, Wiring, context, header, publisher, spin, subscription};
+use super::wire::{Tapped, Wiring, context, header, publisher, subscription};
 use crate::droplet::shot::{Fidelity, ShotResult, run_shot};
 use crate::interface::convert::*;
 use crate::interface::msgs::*;
@@ -32,7 +33,6 @@ use crate::rig::sequencer::{ScanPlan, Sequencer};
 use crate::rig::target::shot_spec;
 use anyhow::Result;
 use ros2_client::dds::ServiceMapping;
-use ros2_client::{NodeName, NodeOptions};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{SyncSender, TrySendError, sync_channel};
 use std::sync::{Arc, Mutex};
@@ -395,9 +395,8 @@ fn process(
 }
 
 /// The live parameters of the laser node.
-fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+fn laser_parameters(bench: &Arc<Mutex<Bench>>) -> LiveParameters {
     live_parameters(
-        &opts.laser,
         bench,
         |b| b.laser.settings(),
         |b, s| b.laser.set_settings(s),
@@ -406,9 +405,8 @@ fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions
 }
 
 /// The live parameters of the droplet generator node.
-fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+fn generator_parameters(bench: &Arc<Mutex<Bench>>) -> LiveParameters {
     live_parameters(
-        &opts.droplet_generator,
         bench,
         |b| b.generator.settings(),
         |b, s| b.generator.set_settings(s),
@@ -417,9 +415,8 @@ fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOpt
 }
 
 /// The live parameters of the cameras node.
-fn camera_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+fn camera_parameters(bench: &Arc<Mutex<Bench>>) -> LiveParameters {
     live_parameters(
-        &opts.cameras,
         bench,
         |b| &b.cameras,
         |b, s| {
@@ -579,15 +576,15 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         cameras: opts.cameras.clone(),
         time_s: 0.0,
     }));
-    let new_node = |name: &str, o: NodeOptions| -> Result<ros2_client::dds::Node> {
-        Ok(ctx.new_node(NodeName::new(ns, name)?, o)?)
+    let new_node = |name: &str, p: LiveParameters| -> Result<RigNode> {
+        super::parameter_services::node(&ctx, ns, name, opts.service_mapping, p)
     };
-    let mut laser_node = new_node("laser", laser_parameters(&opts, &bench))?;
-    let mut generator_node = new_node("droplet_generator", generator_parameters(&opts, &bench))?;
-    let mut target_node = new_node("target", NodeOptions::new())?;
-    let mut clock_node = new_node("clock", NodeOptions::new())?;
-    let mut sequencer_node = new_node("sequencer", NodeOptions::new())?;
-    let mut cameras_node = new_node("cameras", camera_parameters(&opts, &bench))?;
+    let mut laser_node = new_node("laser", laser_parameters(&bench))?;
+    let mut generator_node = new_node("droplet_generator", generator_parameters(&bench))?;
+    let mut target_node = new_node("target", LiveParameters::none())?;
+    let mut clock_node = new_node("clock", LiveParameters::none())?;
+    let mut sequencer_node = new_node("sequencer", LiveParameters::none())?;
+    let mut cameras_node = new_node("cameras", camera_parameters(&bench))?;
     let wiring = wiring(&opts)?;
     let r = &wiring;
     let out = Outputs {
@@ -614,16 +611,6 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         &r.remaps,
         &sub("laser"),
     )?;
-    for n in [
-        &mut laser_node,
-        &mut generator_node,
-        &mut target_node,
-        &mut clock_node,
-        &mut sequencer_node,
-        &mut cameras_node,
-    ] {
-        spin(n)?;
-    }
     let (queue, jobs) = sync_channel::<Job>(opts.queue_capacity);
     let mut sequencer = match &opts.sequencer {
         Some(plan) => Some(Sequencer::new(plan.clone())?),

@@ -2,17 +2,21 @@
 loopback only. Triggers shots by topic and by service (Cyclone service
 mapping), receives LaserPulse and ShellVelocities, checks their values, reads
 the topic and type names a ROS 2 tool would see, and sends an out-of-range
-request. Prints one JSON line with the results; exits non-zero on failure."""
+request. `parameters NODE` calls NODE's parameter services as an
+rmw_cyclonedds client and lists the types announced on /clock. Prints one
+JSON line with the results; exits non-zero on failure."""
 
 import json
 import math
 import os
 import sys
 import time
+import types
 from dataclasses import dataclass
 
 os.environ.setdefault("CYCLONEDDS_URI", "file://" + os.path.join(os.path.dirname(__file__), "cyclonedds.xml"))
 
+from cyclonedds.builtin import BuiltinDataReader, BuiltinTopicDcpsPublication, BuiltinTopicDcpsSubscription  # noqa: E402
 from cyclonedds.core import Qos, Policy  # noqa: E402
 from cyclonedds.domain import DomainParticipant  # noqa: E402
 from cyclonedds.idl import IdlStruct  # noqa: E402
@@ -99,6 +103,73 @@ class ParameterValue(IdlStruct, typename="rcl_interfaces::msg::dds_::ParameterVa
 @dataclass
 class GetParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_::GetParameters_Response_"):
     values: sequence[ParameterValue]
+
+
+# The rcl_interfaces messages of the parameter services; their requests and
+# replies in the Cyclone mapping are built by `cyclone_service` below.
+@dataclass
+class Parameter(IdlStruct, typename="rcl_interfaces::msg::dds_::Parameter_"):
+    name: str
+    value: ParameterValue
+
+
+@dataclass
+class SetParametersResult(IdlStruct, typename="rcl_interfaces::msg::dds_::SetParametersResult_"):
+    successful: bool
+    reason: str
+
+
+@dataclass
+class FloatingPointRange(IdlStruct, typename="rcl_interfaces::msg::dds_::FloatingPointRange_"):
+    from_value: float64
+    to_value: float64
+    step: float64
+
+
+@dataclass
+class IntegerRange(IdlStruct, typename="rcl_interfaces::msg::dds_::IntegerRange_"):
+    from_value: int64
+    to_value: int64
+    step: uint64
+
+
+@dataclass
+class ParameterDescriptor(IdlStruct, typename="rcl_interfaces::msg::dds_::ParameterDescriptor_"):
+    name: str
+    type: uint8
+    description: str
+    additional_constraints: str
+    read_only: bool
+    dynamic_typing: bool
+    floating_point_range: sequence[FloatingPointRange]
+    integer_range: sequence[IntegerRange]
+
+
+@dataclass
+class ListParametersResult(IdlStruct, typename="rcl_interfaces::msg::dds_::ListParametersResult_"):
+    names: sequence[str]
+    prefixes: sequence[str]
+
+
+def cyclone_service(srv, request, response):
+    """The request and reply types of rcl_interfaces/srv/`srv` in the Cyclone
+    mapping: the client's guid and the sequence number, then the fields."""
+    def part(which, fields):
+        ann = {"client_guid": uint64, "seq": int64, **fields}
+        cls = types.new_class(f"{srv}{which}", (IdlStruct,),
+                              {"typename": f"rcl_interfaces::srv::dds_::{srv}_{which}_"},
+                              lambda ns: ns.update(__annotations__=ann, __module__=__name__))
+        return dataclass(cls)
+    return part("Request", request), part("Response", response)
+
+
+LIST_PARAMETERS = cyclone_service("ListParameters", {"prefixes": sequence[str], "depth": uint64},
+                                  {"result": ListParametersResult})
+DESCRIBE_PARAMETERS = cyclone_service("DescribeParameters", {"names": sequence[str]},
+                                      {"descriptors": sequence[ParameterDescriptor]})
+GET_PARAMETERS = cyclone_service("GetParameters", {"names": sequence[str]}, {"values": sequence[ParameterValue]})
+SET_PARAMETERS = cyclone_service("SetParameters", {"parameters": sequence[Parameter]},
+                                 {"results": sequence[SetParametersResult]})
 
 
 @dataclass
@@ -253,10 +324,88 @@ def late_reader(dp, req, reply_topic, sqos, result, n=20, lateness_s=1.0):
                              "last_reply_after_reader_s": max(answers.values())}
 
 
+def double(x):
+    """A DOUBLE ParameterValue."""
+    return ParameterValue(type=3, bool_value=False, integer_value=0, double_value=x, string_value="",
+                          byte_array_value=[], bool_array_value=[], integer_array_value=[],
+                          double_array_value=[], string_array_value=[])
+
+
+def parameters(domain, node):
+    """Call `node`'s parameter services as an rmw_cyclonedds client would
+    (list, describe, get, set in and out of range, get again), and collect
+    the type names every participant announces on rt/clock."""
+    sqos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(10))
+    dp = DomainParticipant(domain)
+    endpoints = [BuiltinDataReader(dp, BuiltinTopicDcpsPublication), BuiltinDataReader(dp, BuiltinTopicDcpsSubscription)]
+    clock_types = set()
+
+    def see_clock():
+        for r in endpoints:
+            for e in r.take(N=1000):
+                if e.topic_name == "rt/clock":
+                    clock_types.add(e.type_name)
+
+    services = {}
+    for name, (req_t, rep_t) in [("list_parameters", LIST_PARAMETERS), ("describe_parameters", DESCRIBE_PARAMETERS),
+                                 ("get_parameters", GET_PARAMETERS), ("set_parameters", SET_PARAMETERS)]:
+        w = DataWriter(dp, Topic(dp, f"rq{node}/{name}Request", req_t, qos=sqos), qos=sqos)
+        r = DataReader(dp, Topic(dp, f"rr{node}/{name}Reply", rep_t, qos=sqos), qos=sqos)
+        services[name] = (req_t, w, r)
+    end = time.time() + 20
+    while not all(w.get_matched_subscriptions() and r.get_matched_publications() for _, w, r in services.values()):
+        see_clock()
+        if time.time() > end:
+            fail("the parameter services did not match within 20 s", node=node,
+                 clock_types=sorted(clock_types))
+        time.sleep(0.05)
+    guid, seq = 0x9A4A, [0]
+
+    def call(name, **fields):
+        req_t, w, r = services[name]
+        seq[0] += 1
+        k = seq[0]
+        t0 = time.time()
+        w.write(req_t(client_guid=guid, seq=k, **fields))
+        rep = wait_for(r, lambda s: s.client_guid == guid and s.seq == k, 10)
+        see_clock()
+        if rep is None:
+            fail(f"no reply to {name} in the Cyclone mapping within 10 s", node=node,
+                 clock_types=sorted(clock_types))
+        return rep, time.time() - t0
+
+    listed, list_s = call("list_parameters", prefixes=[], depth=0)
+    names = list(listed.result.names)
+    if "wavelength_m" not in names or "polarization" not in names:
+        fail("list_parameters lacks the laser's settings", names=names)
+    described, _ = call("describe_parameters", names=["wavelength_m", "polarization"])
+    w, pol = described.descriptors
+    if not w.description or "not implemented" in w.description or len(w.floating_point_range) != 1:
+        fail("wavelength_m is not described with a range", descriptor=str(w))
+    got, _ = call("get_parameters", names=["wavelength_m"])
+    before = got.values[0].double_value
+    was_set, _ = call("set_parameters", parameters=[Parameter("wavelength_m", double(8.1e-7)),
+                                                    Parameter("wavelength_m", double(1.064e-6))])
+    ok, refused = was_set.results
+    got, _ = call("get_parameters", names=["wavelength_m"])
+    time.sleep(1.0)
+    see_clock()
+    r = w.floating_point_range[0]
+    print(json.dumps({"ok": True, "node": node, "names": names, "list_reply_s": list_s,
+                      "description": w.description, "range": [r.from_value, r.to_value],
+                      "polarization_constraints": pol.additional_constraints, "polarization_type": pol.type,
+                      "before": before, "in_range": [ok.successful, ok.reason],
+                      "out_of_range": [refused.successful, refused.reason],
+                      "after": got.values[0].double_value, "clock_types": sorted(clock_types)}))
+
+
 def main():
     domain = int(os.environ.get("ROS_DOMAIN_ID", "0"))
     if len(sys.argv) > 1 and sys.argv[1] == "malformed_request":
         malformed_request(domain)
+        return
+    if len(sys.argv) > 2 and sys.argv[1] == "parameters":
+        parameters(domain, sys.argv[2])
         return
     qos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(10))
     dp = DomainParticipant(domain)
@@ -361,22 +510,24 @@ def main():
     # 3. What `ros2 node list` reads: ros_discovery_info (transient local).
     # Topic and type names are already proven: the samples above only
     # arrive when both match (rt/rig/laser/pulse, droplet_rig_msgs::msg::dds_::LaserPulse_, ...).
-    # The topic is keyless: keep more than one sample, or the last-arriving
-    # participant's announcement would hide the others' (standalone nodes).
-    tl = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(64))
+    # The topic is keyless, and each participant announces its nodes again
+    # whenever one of them adds an endpoint (RustDDS sends a late reader every
+    # announcement): keep them all, and read each participant's latest, as
+    # ROS 2's graph cache does, until every wanted node is in one.
+    tl = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(1000))
     info = DataReader(dp, Topic(dp, "ros_discovery_info", ParticipantEntitiesInfo, qos=tl), qos=tl)
-    nodes = set()
-    end = time.time() + 10
-    while time.time() < end and len({(ns, n) for ns, n, _ in nodes}) < 5:
-        for s in info.take(N=20):
-            for n in s.node_entities_info_seq:
-                nodes.add((n.node_namespace, n.node_name, len(n.writer_gid_seq)))
-        time.sleep(0.05)
-    names = {(ns, n) for ns, n, _ in nodes}
     want = {("/rig", "laser"), ("/rig", "droplet_generator"), ("/rig", "target"), ("/rig", "clock"), ("/rig", "cameras")}
+    latest, names = {}, set()
+    end = time.time() + 10
+    while time.time() < end and not want <= names:
+        for s in info.take(N=200):
+            latest[bytes(s.gid.data)] = [(n.node_namespace, n.node_name, len(n.writer_gid_seq))
+                                         for n in s.node_entities_info_seq]
+        names = {(ns, n) for nodes in latest.values() for ns, n, _ in nodes}
+        time.sleep(0.05)
     if not want <= names:
         fail("nodes not seen in ros_discovery_info", seen=sorted(names))
-    result["nodes"] = sorted(nodes)
+    result["nodes"] = sorted(n for nodes in latest.values() for n in nodes)
     # The laser's settings are ROS 2 parameters: its get_parameters service answers on this topic.
     params = DataReader(dp, Topic(dp, "rr/rig/laser/get_parametersReply", GetParametersResponse, qos=sqos), qos=sqos)
     end = time.time() + 10
