@@ -3,7 +3,8 @@
 //! stderr as `droplet-rig: <message>`, the rig's own lines only (the DDS
 //! and viewer crates log through the same facade and stay quiet).
 //! `DROPLET_RIG_LOG` = `off`, `error`, `warn`, `info` (default) or `debug`
-//! sets the level.
+//! sets the level. A running rig or node also publishes each line on
+//! `/rosout` (`droplet_rig::ros::rosout`).
 
 use log::{LevelFilter, Metadata, Record};
 
@@ -16,6 +17,8 @@ impl log::Log for Stderr {
     fn log(&self, r: &Record) {
         if self.enabled(r.metadata()) {
             eprintln!("droplet-rig: {}", r.args());
+            // And on /rosout once a ROS node is up (`ros::rosout`).
+            droplet_rig::ros::rosout::publish(r);
         }
     }
     fn flush(&self) {}

@@ -8,6 +8,7 @@ pub mod droplet_generator;
 pub mod laser;
 pub mod sequencer;
 pub mod shots;
+pub mod spec;
 pub mod target;
 
 pub use crate::field_error::{FieldError, in_range};

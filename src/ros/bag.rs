@@ -65,9 +65,6 @@ macro_rules! known_types {
                     _ => Err("message decoded for another topic's type".into()),
                 }
             }
-            fn subscriptions(&self, node: &Node) -> usize {
-                match self { $(AnyPublisher::$t(p) => p.get_subscription_count(node),)* }
-            }
         }
 
         impl AnySubscription {
@@ -314,13 +311,13 @@ pub fn replay(
     } else {
         None
     };
-    spin(&mut node)?;
-    let deadline = Instant::now() + Duration::from_secs_f64(o.wait_for_subscribers_s.max(0.0));
-    while Instant::now() < deadline
-        && !stop.load(Ordering::Relaxed)
-        && pubs.values().any(|p| p.subscriptions(&node) == 0)
-    {
-        std::thread::sleep(Duration::from_millis(20));
+    // A first message written before a running subscriber has matched the
+    // writer is lost to it: wait (bounded) until each topic's readers have
+    // been known long enough (`matching`).
+    let topics: Vec<String> = pubs.keys().map(|t| format!("rt{t}")).collect();
+    let limit = Duration::from_secs_f64(o.wait_for_subscribers_s.clamp(0.0, 3600.0));
+    if !super::matching::wait_for_readers(&ctx.domain_participant(), &topics, limit, stop) {
+        log::info!("replay: not every topic has a subscriber after {limit:?}; playing anyway");
     }
     report.priority = if o.raise_priority {
         raise_priority()

@@ -14,11 +14,12 @@
 //! `/clock`. Topic names, types and QoS are those of the one-process rig
 //! (`rig.rs`), so a peer cannot tell the two apart.
 
-use super::parameters::live_parameters;
+use super::parameter_services::RigNode;
+use super::parameters::{LiveParameters, live_parameters};
 use super::replies::FireService;
 use super::rig::{RigOptions, fire_response};
 use super::target::*;
-use super::wire::{Tapped, Wiring, context, drain, fire_client, publisher, spin, subscription};
+use super::wire::{Tapped, Wiring, context, drain, fire_client, publisher, subscription};
 use crate::interface::convert::*;
 use crate::interface::msgs::*;
 use crate::rig::camera::CameraTimings;
@@ -27,8 +28,7 @@ use crate::rig::laser::{Laser, LaserSettings, PulseEvent};
 use crate::rig::sequencer::Sequencer;
 use crate::rig::shots::{Ending, NO_SHOT, ShotBook, is_busy};
 use anyhow::{Result, bail};
-use ros2_client::dds::{Context, Node, Subscription};
-use ros2_client::{NodeName, NodeOptions};
+use ros2_client::dds::{Context, Subscription};
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{TrySendError, sync_channel};
@@ -70,18 +70,22 @@ impl NodeKind {
 /// One node's context: its ROS node, namespace and options.
 struct Standalone {
     ctx: Context,
-    node: Node,
+    node: RigNode,
     opts: RigOptions,
     wiring: Wiring,
 }
 
 impl Standalone {
-    fn new(kind: NodeKind, opts: RigOptions, node_options: NodeOptions) -> Result<Self> {
+    fn new(kind: NodeKind, opts: RigOptions, params: LiveParameters) -> Result<Self> {
         let ctx = context(opts.domain_id, opts.loopback_only)?;
-        let node = ctx.new_node(
-            NodeName::new(&opts.namespace, kind.node_name())?,
-            node_options,
+        let node = super::parameter_services::node(
+            &ctx,
+            &opts.namespace,
+            kind.node_name(),
+            opts.service_mapping,
+            params,
         )?;
+        super::rosout::forward_to(node.logging_handle(), &node.fully_qualified_name());
         Ok(Standalone {
             ctx,
             node,
@@ -163,7 +167,6 @@ fn droplet_generator(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         opts.seed,
     )?));
     let params = live_parameters(
-        &opts.droplet_generator,
         &state,
         |g| g.settings(),
         |g, s| g.set_settings(s),
@@ -171,7 +174,6 @@ fn droplet_generator(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     );
     let mut n = Standalone::new(NodeKind::DropletGenerator, opts, params)?;
     let droplets: Tapped<Droplet> = n.publisher("droplet_generator", "droplet")?;
-    spin(&mut n.node)?;
     let start = Instant::now();
     while !stop.load(Ordering::Relaxed) {
         let d = state.lock().expect("generator").next_droplet();
@@ -245,7 +247,6 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         pending: VecDeque::new(),
     }));
     let params = live_parameters(
-        &opts.laser,
         &state,
         |s| s.laser.settings(),
         |s, new| s.laser.set_settings(new),
@@ -258,7 +259,6 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let pulses: Tapped<LaserPulse> = n.publisher("laser", "pulse")?;
     let status: Tapped<TargetStatus> = n.publisher("target", "status")?;
     let mut fire = n.fire_service()?;
-    spin(&mut n.node)?;
     // The laser's time: the last droplet's arrival (wall time of the generator).
     let mut t_s = 0.0;
     let accepted = |t_s: f64, id: u64, energy_j: f64| {
@@ -330,14 +330,13 @@ const DROPLET_WAIT: Duration = Duration::from_secs(2);
 /// worker thread. Every pulse ends in exactly one `done` or `failed` on
 /// the status topic (the laser counts its open shots by them).
 fn target(opts: RigOptions, stop: &Arc<AtomicBool>) -> Result<()> {
-    let mut n = Standalone::new(NodeKind::Target, opts, NodeOptions::new())?;
+    let mut n = Standalone::new(NodeKind::Target, opts, LiveParameters::none())?;
     let droplets = n.droplets()?;
     let pulses: Subscription<LaserPulse> = n.subscription("laser", "pulse")?;
     let shells = n.publisher("target", "shells")?;
     let profile = n.publisher("target", "axial_profile")?;
     let particles = n.publisher("target", "particles")?;
     let status: Arc<Tapped<TargetStatus>> = Arc::new(n.publisher("target", "status")?);
-    spin(&mut n.node)?;
     let shot = n.opts.target_shot();
     // The shots this node has taken and not ended; whoever removes one
     // publishes its ending.
@@ -450,7 +449,6 @@ const STOP_GRACE: Duration = Duration::from_secs(2);
 fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let state = Arc::new(Mutex::new(opts.cameras.clone()));
     let params = live_parameters(
-        &opts.cameras,
         &state,
         |t| t,
         |t, new| {
@@ -466,7 +464,6 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let shells: Subscription<ShellVelocities> = n.subscription("target", "shells")?;
     let ns = n.opts.namespace.clone();
     let publishers = camera_publishers(&n.wiring, &mut n.node, &ns)?;
-    spin(&mut n.node)?;
     let mut diameters: BTreeMap<u64, f64> = BTreeMap::new();
     let mut shots: BTreeMap<u64, (f64, u64)> = BTreeMap::new();
     while !stop.load(Ordering::Relaxed) {
@@ -506,10 +503,9 @@ fn cameras(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
 
 /// The clock node: `/clock` at each droplet's arrival.
 fn clock(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
-    let mut n = Standalone::new(NodeKind::Clock, opts, NodeOptions::new())?;
+    let mut n = Standalone::new(NodeKind::Clock, opts, LiveParameters::none())?;
     let droplets = n.droplets()?;
     let clock: Tapped<Clock> = publisher(&n.wiring, &mut n.node, "/", "clock")?;
-    spin(&mut n.node)?;
     while !stop.load(Ordering::Relaxed) {
         for d in drain(&droplets, "Droplet") {
             clock.publish(Clock {
@@ -535,12 +531,11 @@ fn sequencer(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         );
     };
     let mut seq = Sequencer::new(plan.clone())?;
-    let mut n = Standalone::new(NodeKind::Sequencer, opts, NodeOptions::new())?;
+    let mut n = Standalone::new(NodeKind::Sequencer, opts, LiveParameters::none())?;
     let shells: Subscription<ShellVelocities> = n.subscription("target", "shells")?;
     let statuses: Subscription<TargetStatus> = n.subscription("target", "status")?;
     let statistics: Tapped<SettingStatistics> = n.publisher("sequencer", "statistics")?;
     let client = n.fire_client()?;
-    spin(&mut n.node)?;
     log::info!("sequencer: the scan starts now: {}", plan.describe());
     for shot in plan.shots() {
         let Some(shot_id) = fire(&client, shot.energy_j, stop)? else {

@@ -22,11 +22,12 @@
 
 use super::launch_config::{ClockMode, LaunchConfig, Mapping};
 use super::matching::wait_for_readers;
-use super::parameters::live_parameters;
+use super::parameter_services::RigNode;
+use super::parameters::{LiveParameters, live_parameters};
 use super::replies::FireService;
 use super::target::*;
 pub use super::wire::Remaps;
-use super::wire::{Tapped, Wiring, context, publisher, spin, subscription};
+use super::wire::{Tapped, Wiring, context, publisher, subscription};
 use crate::droplet::shot::Fidelity;
 use crate::interface::convert::*;
 use crate::interface::msgs::*;
@@ -37,7 +38,6 @@ use crate::rig::sequencer::{ScanPlan, ScanShot, Sequencer};
 use crate::rig::shots::{Ending, NO_SHOT, RunId, ShotBook, is_busy};
 use anyhow::Result;
 use ros2_client::dds::ServiceMapping;
-use ros2_client::{NodeName, NodeOptions};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Sender, channel};
 use std::sync::{Arc, Mutex};
@@ -331,9 +331,8 @@ fn process(
 }
 
 /// The live parameters of the laser node.
-fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+fn laser_parameters(bench: &Arc<Mutex<Bench>>) -> LiveParameters {
     live_parameters(
-        &opts.laser,
         bench,
         |b| b.laser.settings(),
         |b, s| b.laser.set_settings(s),
@@ -342,9 +341,8 @@ fn laser_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions
 }
 
 /// The live parameters of the droplet generator node.
-fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+fn generator_parameters(bench: &Arc<Mutex<Bench>>) -> LiveParameters {
     live_parameters(
-        &opts.droplet_generator,
         bench,
         |b| b.generator.settings(),
         |b, s| b.generator.set_settings(s),
@@ -353,9 +351,8 @@ fn generator_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOpt
 }
 
 /// The live parameters of the cameras node.
-fn camera_parameters(opts: &RigOptions, bench: &Arc<Mutex<Bench>>) -> NodeOptions {
+fn camera_parameters(bench: &Arc<Mutex<Bench>>) -> LiveParameters {
     live_parameters(
-        &opts.cameras,
         bench,
         |b| &b.cameras,
         |b, s| {
@@ -581,15 +578,21 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         cameras: opts.cameras.clone(),
         time_s: 0.0,
     }));
-    let new_node = |name: &str, o: NodeOptions| -> Result<ros2_client::dds::Node> {
-        Ok(ctx.new_node(NodeName::new(ns, name)?, o)?)
+    let new_node = |name: &str, p: LiveParameters| -> Result<RigNode> {
+        super::parameter_services::node(&ctx, ns, name, opts.service_mapping, p)
     };
-    let mut laser_node = new_node("laser", laser_parameters(&opts, &bench))?;
-    let mut generator_node = new_node("droplet_generator", generator_parameters(&opts, &bench))?;
-    let mut target_node = new_node("target", NodeOptions::new())?;
-    let mut clock_node = new_node("clock", NodeOptions::new())?;
-    let mut sequencer_node = new_node("sequencer", NodeOptions::new())?;
-    let mut cameras_node = new_node("cameras", camera_parameters(&opts, &bench))?;
+    let mut laser_node = new_node("laser", laser_parameters(&bench))?;
+    // The rig's log lines go to /rosout as the laser's (the node that
+    // takes the triggers).
+    super::rosout::forward_to(
+        laser_node.logging_handle(),
+        &laser_node.fully_qualified_name(),
+    );
+    let mut generator_node = new_node("droplet_generator", generator_parameters(&bench))?;
+    let mut target_node = new_node("target", LiveParameters::none())?;
+    let mut clock_node = new_node("clock", LiveParameters::none())?;
+    let mut sequencer_node = new_node("sequencer", LiveParameters::none())?;
+    let mut cameras_node = new_node("cameras", camera_parameters(&bench))?;
     let wiring = wiring(&opts)?;
     let r = &wiring;
     let out = Outputs {
@@ -619,16 +622,6 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
         &r.remaps,
         &sub("laser"),
     )?;
-    for n in [
-        &mut laser_node,
-        &mut generator_node,
-        &mut target_node,
-        &mut clock_node,
-        &mut sequencer_node,
-        &mut cameras_node,
-    ] {
-        spin(n)?;
-    }
     let (queue, jobs) = channel::<Job>();
     let mut sequencer = match &opts.sequencer {
         Some(plan) => Some(Sequencer::new(plan.clone())?),
@@ -726,6 +719,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     fail_open_shots(&bench, &status);
     // Let the last reliable samples be acknowledged before the participant goes.
     std::thread::sleep(Duration::from_millis(300));
+    super::rosout::stop_forwarding();
     finish_recording(&wiring)
 }
 
