@@ -38,7 +38,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     .unwrap();
     // Domain 42 keeps the test apart from anything on the default domain.
     let script = format!(
-        "ROS_DOMAIN_ID=42 {rig} launch {cfg} --service-mapping cyclone --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
+        "ROS_DOMAIN_ID=42 {rig} launch {cfg} --service-mapping cyclone --run-id 0 --duration-s 120 --end-t-star 0.5 > {log} 2>&1 & RIG=$!; \
          ROS_DOMAIN_ID=42 timeout 60 python3 {peer} leave || exit 3; \
          ROS_DOMAIN_ID=42 timeout 110 python3 {peer}; S=$?; \
          [ $S -eq 0 ] && {{ ROS_DOMAIN_ID=42 timeout 110 python3 {peer} burst; S=$?; }}; \
@@ -106,8 +106,9 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     assert!(hwm_kb < 500_000, "rig peak memory {hwm_kb} kB");
     let v = &results[1];
     assert_eq!(v["ok"], true);
-    // Shot 0 was the vanished peer's; then the topic and the service shots.
-    assert_eq!(v["topic_shot"]["shot_id"], 1);
+    // Run 0 (`--run-id 0`) counts 1, 2, …: shot 1 was the vanished
+    // peer's; then the topic and the service shots.
+    assert_eq!(v["topic_shot"]["shot_id"], 2);
     let shot = &v["topic_shot"];
     assert_eq!(shot["polarization"], 1, "POLARIZATION_LINEAR: {shot}");
     let half_pi = std::f64::consts::FRAC_PI_2;
@@ -117,7 +118,7 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
     }
     let c = shot["front_azimuthal_contrast"].as_f64().unwrap();
     assert!((-1.0..=1.0).contains(&c), "contrast {c}");
-    assert_eq!(v["service_shot"]["shot_id"], 2);
+    assert_eq!(v["service_shot"]["shot_id"], 3);
     assert!(v["refusal"].as_str().unwrap().contains("[8e-5, 1.66e-3] J"));
     assert!(
         v["topic_refusal"].as_str().unwrap().contains("got -1e0"),
@@ -183,6 +184,10 @@ fn launch_config_scan_publishes_setting_statistics() {
         serde_json::from_str(stdout.lines().rev().find(|l| l.starts_with('{')).unwrap()).unwrap();
     let stats = v["statistics"].as_array().unwrap();
     assert_eq!(stats.len(), 2, "{stdout}");
+    // The subscriber was running before the rig: the scan waited for it,
+    // so not even its first pulse was lost (issue 24 item 7).
+    let pulses = v["pulse_ids"].as_array().unwrap();
+    assert_eq!(pulses.len(), 6, "every pulse of the 6-shot scan: {stdout}");
     for (s, e) in stats.iter().zip([0.5e-3, 1.0e-3]) {
         assert_eq!(s["samples"], 3);
         assert_eq!(s["energy_j"].as_f64().unwrap(), e);
@@ -216,7 +221,7 @@ fn standalone_nodes_form_a_rig() {
     .unwrap();
     let node = |name: &str| {
         format!(
-            "{rig} node {name} --service-mapping cyclone --end-t-star 0.3 --duration-s 150 > {log} 2>&1 & PIDS=\"$PIDS $!\"; ",
+            "{rig} node {name} --service-mapping cyclone --run-id 0 --end-t-star 0.3 --duration-s 150 > {log} 2>&1 & PIDS=\"$PIDS $!\"; ",
             log = dir.join(format!("{name}.log")).display()
         )
     };
@@ -262,8 +267,8 @@ fn standalone_nodes_form_a_rig() {
     // Every node was still running when the peers finished.
     assert!(!stdout.contains("died"), "{stdout}\n{logs}");
     assert_eq!(check["ok"], true);
-    assert_eq!(check["topic_shot"]["shot_id"], 0);
-    assert_eq!(check["service_shot"]["shot_id"], 1);
+    assert_eq!(check["topic_shot"]["shot_id"], 1);
+    assert_eq!(check["service_shot"]["shot_id"], 2);
     assert!(
         check["refusal"]
             .as_str()

@@ -695,7 +695,9 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
                 }
                 Ok(None) => break,
                 Err(e) => {
-                    log::warn!("a malformed FireTrigger on {trigger_topic} was skipped: {e:?}")
+                    log::warn!(
+                        "a malformed FireTrigger message was skipped: {e:?} (on {trigger_topic})"
+                    )
                 }
             }
         }

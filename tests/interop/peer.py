@@ -263,7 +263,7 @@ def burst(req, rep, result, n=1000):
                 latency.append(time.time() - sent[s.seq])
                 if s.accepted:
                     accepted += 1
-                elif "queue is full" in s.message:
+                elif s.message.startswith("the rig is busy"):
                     refused += 1
         time.sleep(0.005)
     if len(answers) < n:
@@ -443,14 +443,17 @@ def main():
         # A launch config with a sequencer: collect its per-setting statistics.
         topic = sys.argv[3] if len(sys.argv) > 3 else "rt/rig/sequencer/statistics"
         stats = DataReader(dp, Topic(dp, topic, SettingStatistics, qos=qos), qos=qos)
-        got = []
+        got, pulse_ids = [], []
         end = time.time() + 90
         while len(got) < int(sys.argv[2]) and time.time() < end:
             got += [{"energy_j": s.energy_j, "delay_s": s.delay_s, "samples": s.samples,
                      "front_mean": s.front_transverse_mean_m_s, "front_std": s.front_transverse_std_m_s,
                      "rear_mean": s.rear_longitudinal_mean_m_s} for s in stats.take(N=10)]
+            pulse_ids += [p.shot_id for p in pulses.take(N=100)]
             time.sleep(0.05)
-        print(json.dumps({"ok": len(got) == int(sys.argv[2]), "statistics": got}))
+        time.sleep(0.2)
+        pulse_ids += [p.shot_id for p in pulses.take(N=100)]
+        print(json.dumps({"ok": len(got) == int(sys.argv[2]), "statistics": got, "pulse_ids": pulse_ids}))
         return
     if mode == "burst":
         burst(req, rep, result)
