@@ -11,6 +11,18 @@
 mod common;
 use common::{ensure_cyclonedds, one_at_a_time, run_isolated};
 
+/// The stdout of a script that must have succeeded; else a failure with
+/// its stdout, stderr and `context`.
+fn succeeded(out: &std::process::Output, context: &str) -> String {
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(
+        out.status.success(),
+        "peer failed:\n{stdout}\n{}\n{context}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    stdout
+}
+
 /// The JSON lines a peer printed.
 fn json_lines(stdout: &str) -> Vec<serde_json::Value> {
     stdout
@@ -50,13 +62,8 @@ fn cyclone_dds_peer_triggers_shots_and_reads_the_rig() {
         cfg = cfg.display()
     );
     let out = run_isolated(&script);
-    let stdout = String::from_utf8_lossy(&out.stdout);
     let rig_log = std::fs::read_to_string(&log).unwrap_or_default();
-    assert!(
-        out.status.success(),
-        "peer failed:\n{stdout}\n{}\nrig log:\n{rig_log}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = succeeded(&out, &format!("rig log:\n{rig_log}"));
     let results = json_lines(&stdout);
     assert_eq!(
         results.len(),
@@ -357,4 +364,28 @@ fn parameters_answer_in_the_cyclone_mapping_and_clock_has_one_type() {
         assert_eq!(r["after"], 8.1e-7, "the refused value was not applied");
         assert_eq!(r["clock_types"], serde_json::json!(clock));
     }
+}
+
+/// `replay --clock` publishes `rosgraph_msgs/msg/Clock` and its node
+/// announces no other type on `/clock` (before, ros2-client's spinner added
+/// a `builtin_interfaces/msg/Time` reader there).
+#[test]
+fn replay_announces_one_type_on_clock() {
+    let _serial = one_at_a_time();
+    ensure_cyclonedds();
+    let root = common::package_root();
+    let script = format!(
+        "export ROS_DOMAIN_ID=47; timeout 30 python3 {peer} clock_types 6 & P=$!; sleep 1; \
+         {rig} replay {rec} --clock --rate 10 --wait-for-subscribers-s 1 > /dev/null || exit 3; wait $P",
+        peer = root.join("tests/interop/peer.py").display(),
+        rig = common::rig(),
+        rec = root.join("recordings/example-shot-preview.mcap").display(),
+    );
+    let stdout = succeeded(&run_isolated(&script), "");
+    let lines = json_lines(&stdout);
+    assert_eq!(
+        lines.last().map(|l| &l["clock_types"]),
+        Some(&serde_json::json!(["rosgraph_msgs::msg::dds_::Clock_"])),
+        "{stdout}"
+    );
 }

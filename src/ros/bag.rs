@@ -4,7 +4,7 @@
 //! mirrors of `msgs` (CDR in, CDR out: the mirrors are field-exact, so the
 //! bytes are those the rig sent).
 
-use super::wire::{message_type_name, qos, spin};
+use super::wire::{message_type_name, qos};
 use crate::interface::cdr::decode_cdr;
 use crate::interface::msgs::*;
 use crate::record::writer::{cdr_bytes, now_ns};
@@ -64,9 +64,6 @@ macro_rules! known_types {
                     $((AnyPublisher::$t(p), AnyMessage::$t(m)) => p.publish(m).map_err(|e| format!("{e:?}")),)*
                     _ => Err("message decoded for another topic's type".into()),
                 }
-            }
-            fn subscriptions(&self, node: &Node) -> usize {
-                match self { $(AnyPublisher::$t(p) => p.get_subscription_count(node),)* }
             }
         }
 
@@ -161,7 +158,6 @@ pub fn record(
             None => anyhow::bail!("topic {topic}: type {ty} is not a rig message type"),
         }
     }
-    spin(&mut node)?;
     let (tx, rx) = std::sync::mpsc::channel::<(usize, Vec<u8>, u64, Option<u64>)>();
     let names: Vec<(String, String)> = subs
         .iter()
@@ -314,14 +310,17 @@ pub fn replay(
     } else {
         None
     };
-    spin(&mut node)?;
+    // The node runs no spinner (it would add a second type on /clock), so
+    // subscribers are counted in the participant's discovery database, which
+    // lists a reader a moment before this side's writer has matched it.
     let deadline = Instant::now() + Duration::from_secs_f64(o.wait_for_subscribers_s.max(0.0));
     while Instant::now() < deadline
         && !stop.load(Ordering::Relaxed)
-        && pubs.values().any(|p| p.subscriptions(&node) == 0)
+        && pubs.keys().any(|topic| node.subscription_count(topic) == 0)
     {
         std::thread::sleep(Duration::from_millis(20));
     }
+    std::thread::sleep(super::replies::MATCH_GRACE);
     report.priority = if o.raise_priority {
         raise_priority()
     } else {

@@ -16,5 +16,5 @@ pub mod parameters;
 /// Service servers whose replies are held until the client's reader is matched.
 pub mod replies;
 pub mod rig;
-/// Participant, QoS, names, spinner.
+/// Participant, QoS, names.
 pub mod wire;

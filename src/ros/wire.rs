@@ -1,5 +1,5 @@
 //! What every node shares on the wire: the DDS participant (loopback only by
-//! default), QoS, ROS names with remaps, headers, and the node spinner.
+//! default), QoS, ROS names with remaps, headers.
 
 use crate::interface::msgs::{FireRequest, FireResponse, RosType};
 use crate::record::SharedRecorder;
@@ -193,13 +193,4 @@ pub fn fire_client(
 ) -> Result<Client<FireRequest, FireResponse>> {
     let (name, ty) = fire_service(remaps, laser_ns)?;
     Ok(node.create_client(mapping, &name, &ty, service_qos(), service_qos())?)
-}
-
-/// Run the node's spinner (parameter services, discovery info) on its own thread.
-pub fn spin(node: &mut Node) -> Result<()> {
-    let spinner = node.spinner()?;
-    std::thread::spawn(move || {
-        let _ = futures::executor::block_on(spinner.spin());
-    });
-    Ok(())
 }

@@ -3,7 +3,8 @@ loopback only. Triggers shots by topic and by service (Cyclone service
 mapping), receives LaserPulse and ShellVelocities, checks their values, reads
 the topic and type names a ROS 2 tool would see, and sends an out-of-range
 request. `parameters NODE` calls NODE's parameter services as an
-rmw_cyclonedds client and lists the types announced on /clock. Prints one
+rmw_cyclonedds client and lists the types announced on /clock;
+`clock_types SECONDS` only lists those. Prints one
 JSON line with the results; exits non-zero on failure."""
 
 import json
@@ -331,20 +332,40 @@ def double(x):
                           double_array_value=[], string_array_value=[])
 
 
+class ClockTypes:
+    """The type names that endpoints on rt/clock announce (DDS built-in topics)."""
+
+    def __init__(self, dp):
+        self.dp = dp  # the readers live as long as their participant
+        self.readers = [BuiltinDataReader(dp, BuiltinTopicDcpsPublication),
+                        BuiltinDataReader(dp, BuiltinTopicDcpsSubscription)]
+        self.seen = set()
+
+    def look(self):
+        for r in self.readers:
+            for e in r.take(N=1000):
+                if e.topic_name == "rt/clock":
+                    self.seen.add(e.type_name)
+
+
+def clock_types(domain, seconds):
+    """Print the types announced on rt/clock within `seconds`."""
+    clock = ClockTypes(DomainParticipant(domain))
+    end = time.time() + seconds
+    while time.time() < end:
+        clock.look()
+        time.sleep(0.05)
+    print(json.dumps({"ok": True, "clock_types": sorted(clock.seen)}))
+
+
 def parameters(domain, node):
     """Call `node`'s parameter services as an rmw_cyclonedds client would
     (list, describe, get, set in and out of range, get again), and collect
     the type names every participant announces on rt/clock."""
     sqos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(10))
     dp = DomainParticipant(domain)
-    endpoints = [BuiltinDataReader(dp, BuiltinTopicDcpsPublication), BuiltinDataReader(dp, BuiltinTopicDcpsSubscription)]
-    clock_types = set()
-
-    def see_clock():
-        for r in endpoints:
-            for e in r.take(N=1000):
-                if e.topic_name == "rt/clock":
-                    clock_types.add(e.type_name)
+    clock = ClockTypes(dp)
+    see_clock, clock_types = clock.look, clock.seen
 
     services = {}
     for name, (req_t, rep_t) in [("list_parameters", LIST_PARAMETERS), ("describe_parameters", DESCRIBE_PARAMETERS),
@@ -403,6 +424,9 @@ def main():
     domain = int(os.environ.get("ROS_DOMAIN_ID", "0"))
     if len(sys.argv) > 1 and sys.argv[1] == "malformed_request":
         malformed_request(domain)
+        return
+    if len(sys.argv) > 2 and sys.argv[1] == "clock_types":
+        clock_types(domain, float(sys.argv[2]))
         return
     if len(sys.argv) > 2 and sys.argv[1] == "parameters":
         parameters(domain, sys.argv[2])
