@@ -409,7 +409,8 @@ impl Drop for Serving {
 /// A ROS 2 node whose parameter services run on their own thread for as
 /// long as it lives; used as the ros2-client `Node` it holds.
 pub struct RigNode {
-    serving: Serving,
+    /// Dropped first: the thread stops before the node goes.
+    _serving: Serving,
     node: Node,
 }
 
@@ -423,16 +424,6 @@ impl std::ops::Deref for RigNode {
 impl std::ops::DerefMut for RigNode {
     fn deref_mut(&mut self) -> &mut Node {
         &mut self.node
-    }
-}
-
-impl RigNode {
-    /// Whether the parameter services are still running.
-    pub fn serving(&self) -> bool {
-        self.serving
-            .thread
-            .as_ref()
-            .is_some_and(|t| !t.is_finished())
     }
 }
 
@@ -462,7 +453,7 @@ pub fn node(
             }
         })?;
     Ok(RigNode {
-        serving: Serving {
+        _serving: Serving {
             stop,
             thread: Some(thread),
         },
