@@ -4,7 +4,7 @@
 //! mirrors of `msgs` (CDR in, CDR out: the mirrors are field-exact, so the
 //! bytes are those the rig sent).
 
-use super::wire::{message_type_name, qos, spin};
+use super::wire::{message_type_name, qos};
 use crate::interface::cdr::decode_cdr;
 use crate::interface::msgs::*;
 use crate::record::writer::{cdr_bytes, now_ns};
@@ -158,7 +158,6 @@ pub fn record(
             None => anyhow::bail!("topic {topic}: type {ty} is not a rig message type"),
         }
     }
-    spin(&mut node)?;
     let (tx, rx) = std::sync::mpsc::channel::<(usize, Vec<u8>, u64, Option<u64>)>();
     let names: Vec<(String, String)> = subs
         .iter()

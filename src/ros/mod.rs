@@ -22,5 +22,5 @@ pub mod rig;
 pub mod rosout;
 /// The target's side of a shot, shared by both modes.
 pub mod target;
-/// Participant, QoS, names, spinner.
+/// Participant, QoS, names.
 pub mod wire;
