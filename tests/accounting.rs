@@ -165,7 +165,7 @@ fn launch_accounts_for_every_accepted_shot_across_a_stop_and_a_restart() {
     let cfg = dir.join("rig.yaml");
     std::fs::write(
         &cfg,
-        "launch: {fidelity: preview, end_t_star: 0.3, service_mapping: cyclone}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.5e-3], delays_s: [1.0e-6], repetitions: 3}\n",
+        "launch: {fidelity: preview, end_t_star: 3, service_mapping: cyclone}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.5e-3], delays_s: [1.0e-6], repetitions: 3}\n",
     )
     .unwrap();
     let marker = dir.join("fired.json");
@@ -222,11 +222,11 @@ fn standalone_nodes_account_for_every_accepted_shot() {
     let dir = tmp_dir("accounting", "nodes");
     let peer = common::package_root().join("tests/interop/accounting.py");
     let params = dir.join("params.yaml");
-    // Two droplets a second: the shot above the lowered head energy is
+    // One droplet a second: the shot above the lowered head energy is
     // still waiting for its droplet when the parameter changes.
     std::fs::write(
         &params,
-        "/rig/droplet_generator:\n  ros__parameters: {frequency_hz: 2.0}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.5e-3], delays_s: [1.0e-6], repetitions: 2}\n",
+        "/rig/droplet_generator:\n  ros__parameters: {frequency_hz: 1.0}\n/rig/sequencer:\n  ros__parameters: {energies_j: [0.5e-3], delays_s: [1.0e-6], repetitions: 2}\n",
     )
     .unwrap();
     let node = |name: &str| {
@@ -239,17 +239,12 @@ fn standalone_nodes_account_for_every_accepted_shot() {
     };
     let script = format!(
         "export ROS_DOMAIN_ID=54; PIDS=; {nodes} timeout 200 python3 {peer} account; S=$?; \
-         for p in $PIDS; do kill -0 $p 2>/dev/null || echo \"node $p died\"; done; kill $PIDS 2>/dev/null; wait; exit $S",
-        nodes = [
-            "droplet_generator",
-            "laser",
-            "target",
-            "cameras",
-            "clock",
-            "sequencer"
-        ]
-        .map(node)
-        .concat(),
+         for p in $PIDS; do kill -0 $p 2>/dev/null || echo \"node $p died\"; done; kill $PIDS $SEQ 2>/dev/null; wait; exit $S",
+        // The sequencer ends when its scan is done: not checked as alive.
+        nodes = ["droplet_generator", "laser", "target", "cameras", "clock"]
+            .map(node)
+            .concat()
+            + &node("sequencer").replace("PIDS=\"$PIDS $!\"", "SEQ=$!"),
         peer = peer.display(),
     );
     let stdout = run_script(&script);

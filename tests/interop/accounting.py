@@ -54,6 +54,12 @@ class SetParametersResponse(IdlStruct, typename="rcl_interfaces::srv::dds_::SetP
     results: sequence[SetParametersResult]
 
 
+def valid(sample):
+    """A sample with data (a writer that leaves sends one without)."""
+    info = getattr(sample, "sample_info", None)
+    return info is None or info.valid_data
+
+
 def out(**kw):
     print(json.dumps(kw))
     sys.stdout.flush()
@@ -75,6 +81,8 @@ class Client:
         self.preq = DataWriter(dp, Topic(dp, "rq/rig/laser/set_parametersRequest", SetParametersRequest, qos=sqos), qos=sqos)
         self.prep = DataReader(dp, Topic(dp, "rr/rig/laser/set_parametersReply", SetParametersResponse, qos=sqos), qos=sqos)
         self.seq = 0
+        self.t0 = time.time()
+        self.pulse_times = {}
         self.replies = {}
         self.statuses = []
         self.pulse_ids = []
@@ -91,15 +99,18 @@ class Client:
         time.sleep(0.5)
 
     def poll(self):
-        for r in self.rep.take(N=1000):
+        now = time.time() - self.t0
+        for p in [x for x in self.pulses.read(N=1000) if valid(x)]:
+            self.pulse_times.setdefault(p.shot_id, now)
+        for r in filter(valid, self.rep.take(N=1000)):
             if r.client_guid == 0xACC:
                 self.replies[r.seq] = r
-        for p in self.prep.take(N=100):
+        for p in filter(valid, self.prep.take(N=100)):
             if p.client_guid == 0xACC:
                 self.param_replies[p.seq] = p
-        self.statuses += [(s.shot_id, s.state, s.message) for s in self.status.take(N=1000)]
-        self.pulse_ids += [p.shot_id for p in self.pulses.take(N=1000)]
-        self.shell_ids += [s.shot_id for s in self.shells.take(N=1000)]
+        self.statuses += [(s.shot_id, s.state, s.message) for s in filter(valid, self.status.take(N=1000))]
+        self.pulse_ids += [p.shot_id for p in filter(valid, self.pulses.take(N=1000))]
+        self.shell_ids += [s.shot_id for s in filter(valid, self.shells.take(N=1000))]
 
     def fire(self, energy_j):
         """Send a Fire request; its sequence number."""
@@ -173,12 +184,20 @@ def account(c):
     replies["first"] = [c.reply(s) for s in seqs]
     replies["high"] = c.reply(high)
     lowered = c.set_head_energy(1.0e-3)
+    t_lowered = time.time() - c.t0
     # Refused now with the live range, by service and by topic.
     replies["above_live"] = c.reply(c.fire(1.5e-3))
     c.trig.write(FireTrigger(energy_j=1.5e-3))
     replies["out_of_range"] = c.reply(c.fire(5.0e-3))
     c.trig.write(FireTrigger(energy_j=-1.0))
     c.trig.write(FireTrigger(energy_j=0.9e-3))
+    # The head energy goes back up only once the high shot has ended (it
+    # must have been tried with the lowered one).
+    high_id = replies["high"].shot_id if replies["high"] else None
+    end = time.time() + 60
+    while time.time() < end and not any(i == high_id and st in ENDINGS for i, st, _ in c.statuses):
+        c.poll()
+        time.sleep(0.02)
     raised = c.set_head_energy(1.66e-3)
     # A burst: some accepted, the rest refused busy, none lost.
     burst = [c.fire(1.0e-3) for _ in range(20)]
@@ -189,7 +208,7 @@ def account(c):
     def rep(r):
         return None if r is None else {"accepted": r.accepted, "shot_id": r.shot_id, "message": r.message}
 
-    out(ok=ok, lowered=lowered, raised=raised,
+    out(ok=ok, lowered=lowered, raised=raised, t_lowered=t_lowered, pulse_times=c.pulse_times,
         replies={k: ([rep(r) for r in x] if isinstance(x, list) else rep(x)) for k, x in replies.items()}, **v)
 
 
