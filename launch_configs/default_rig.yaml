@@ -8,7 +8,8 @@ launch:
   service_mapping: enhanced
   fidelity: preview
   end_t_star: 3.0
-  queue_capacity: 8
+  queue_capacity: 8   # accepted shots open at once (waiting or running)
+  # run_id: 7         # shot ids 7000001, 7000002, ...; default: the start time in Unix ms
   seed: 1
   record: [/rig/laser/pulse, /rig/target/shells, /rig/target/status, /clock]
 /rig/laser:

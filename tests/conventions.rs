@@ -27,7 +27,7 @@ fn a_replay_loses_no_first_message_to_a_running_subscriber() {
         let script = format!(
             "export ROS_DOMAIN_ID=55; python3 {peer} count 12 > {out} & P=$!; \
              for i in $(seq 100); do [ -s {out} ] && break; sleep 0.1; done; \
-             {rig} replay {example} --wait-for-subscribers-s 10 || exit 3; wait $P; cat {out}",
+             {rig} replay {example} --topics /rig/laser/pulse,/rig/target/shells --wait-for-subscribers-s 10 || exit 3; wait $P; cat {out}",
             peer = peer.display(),
             out = out.display(),
             rig = rig(),

@@ -230,6 +230,26 @@ impl LaunchConfig {
 mod tests {
     use super::*;
 
+    /// The run id of every shot id: set by the config, bounded so that
+    /// `run_id × 10⁶ + n` fits a uint64.
+    #[test]
+    fn the_run_id_is_read_and_bounded() {
+        let c = LaunchConfig::from_yaml("launch: {run_id: 7}\n").unwrap();
+        assert_eq!(c.launch.run_id, Some(7));
+        assert_eq!(
+            LaunchConfig::from_yaml("launch: {}\n")
+                .unwrap()
+                .launch
+                .run_id,
+            None
+        );
+        let e = LaunchConfig::from_yaml("launch: {run_id: 18446744073709}\n").unwrap_err();
+        assert!(
+            e.contains("launch.run_id") && e.contains("18446744073708"),
+            "{e}"
+        );
+    }
+
     #[test]
     fn shipped_configs_parse() {
         for (name, text) in [
