@@ -73,7 +73,7 @@ fn referenced(text: &str) -> BTreeSet<String> {
             } else if !name.is_empty() {
                 out.insert(name);
             }
-            rest = &after[..];
+            rest = after;
         }
     }
     out
