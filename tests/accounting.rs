@@ -8,18 +8,9 @@
 //! refusals carry NO_SHOT (0).
 
 mod common;
-use common::{ensure_cyclonedds, one_at_a_time, rig, run_isolated, tmp_dir};
+use common::{ensure_cyclonedds, json_lines, one_at_a_time, rig, run_isolated, tmp_dir};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
-
-/// The JSON lines of a script's output, in order.
-fn json_lines(stdout: &str) -> Vec<Value> {
-    stdout
-        .lines()
-        .filter(|l| l.starts_with('{'))
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
-}
 
 fn ids(v: &Value) -> Vec<u64> {
     v.as_array()

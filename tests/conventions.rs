@@ -9,7 +9,7 @@ use common::{ensure_cyclonedds, one_at_a_time, package_root, rig, run_isolated, 
 use serde_json::Value;
 
 fn last_json(stdout: &str) -> Value {
-    serde_json::from_str(stdout.lines().rev().find(|l| l.starts_with('{')).unwrap()).unwrap()
+    common::json_lines(stdout).pop().expect("a JSON line")
 }
 
 /// The example shot recording's pulse is its first message (t = 0): a

@@ -9,7 +9,7 @@
 //! DDS packet can leave the host.
 
 mod common;
-use common::{ensure_cyclonedds, one_at_a_time, run_isolated};
+use common::{ensure_cyclonedds, json_lines, one_at_a_time, run_isolated};
 
 /// The stdout of a script that must have succeeded; else a failure with
 /// its stdout, stderr and `context`.
@@ -21,15 +21,6 @@ fn succeeded(out: &std::process::Output, context: &str) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     stdout
-}
-
-/// The JSON lines a peer printed.
-fn json_lines(stdout: &str) -> Vec<serde_json::Value> {
-    stdout
-        .lines()
-        .filter(|l| l.starts_with('{'))
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
 }
 
 #[test]

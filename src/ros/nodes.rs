@@ -215,12 +215,7 @@ impl LaserState {
                 .ok_or((id, "the laser did not fire".into())),
             Err(e) => {
                 self.book.end(id);
-                Err((
-                    id,
-                    format!(
-                        "the laser could not fire it with its settings of now (changed since the trigger was accepted): {e}"
-                    ),
-                ))
+                Err((id, unfireable(e)))
             }
         })
     }
@@ -261,9 +256,6 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
     let mut fire = n.fire_service()?;
     // The laser's time: the last droplet's arrival (wall time of the generator).
     let mut t_s = 0.0;
-    let accepted = |t_s: f64, id: u64, energy_j: f64| {
-        target_status(t_s, id, "accepted", 0.0, format!("energy_j {energy_j:e} J"))
-    };
     while !stop.load(Ordering::Relaxed) {
         let mut s = state.lock().expect("laser");
         for st in drain(&statuses, "TargetStatus") {
@@ -271,26 +263,14 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
         }
         for t in drain(&triggers, "FireTrigger") {
             match s.accept(t.energy_j) {
-                Ok(id) => status.publish(accepted(t_s, id, t.energy_j)),
-                Err(m) => {
-                    log::warn!(
-                        "a FireTrigger of energy_j {:e} J was refused: {m}",
-                        t.energy_j
-                    );
-                    status.publish(target_status(
-                        t_s,
-                        NO_SHOT,
-                        "refused",
-                        0.0,
-                        format!("FireTrigger energy_j {:e} J refused: {m}", t.energy_j),
-                    ))
-                }
+                Ok(id) => status.publish(accepted_status(t_s, id, t.energy_j)),
+                Err(m) => status.publish(refused_trigger_status(t_s, t.energy_j, &m)),
             }
         }
         fire.serve(|req| {
             let r = s.accept(req.energy_j);
             if let Ok(id) = r {
-                status.publish(accepted(t_s, id, req.energy_j));
+                status.publish(accepted_status(t_s, id, req.energy_j));
             }
             fire_response(r)
         });
@@ -299,8 +279,7 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
             match s.fire(&droplet_event(&d)) {
                 Some(Ok(p)) => pulses.publish(pulse_msg(&p, s.laser.settings())),
                 Some(Err((id, why))) => {
-                    log::warn!("shot {id} failed: {why}");
-                    status.publish(ending_status(t_s, id, &Ending::Failed(why)));
+                    status.publish(ending_status(t_s, id, &Ending::Failed(why)))
                 }
                 None => {}
             }
@@ -345,9 +324,6 @@ fn target(opts: RigOptions, stop: &Arc<AtomicBool>) -> Result<()> {
         let (open, status) = (open.clone(), status.clone());
         move |t_s: f64, id: u64, ending: Ending| {
             if open.lock().is_ok_and(|mut o| o.remove(&id)) {
-                if let Ending::Failed(why) = &ending {
-                    log::warn!("shot {id} failed: {why}");
-                }
                 status.publish(ending_status(t_s, id, &ending));
             }
         }
@@ -380,6 +356,8 @@ fn target(opts: RigOptions, stop: &Arc<AtomicBool>) -> Result<()> {
     }
     let mut known: BTreeMap<u64, DropletEvent> = BTreeMap::new();
     let mut waiting: Vec<(PulseEvent, Instant)> = Vec::new();
+    // The target's time: the last pulse's stamp (stops are stamped there).
+    let mut last_t = 0.0;
     while !stop.load(Ordering::Relaxed) {
         for d in drain(&droplets, "Droplet") {
             known.insert(d.droplet_id, droplet_event(&d));
@@ -389,6 +367,7 @@ fn target(opts: RigOptions, stop: &Arc<AtomicBool>) -> Result<()> {
         }
         for p in drain(&pulses, "LaserPulse") {
             let t = p.header.stamp.as_secs_f64();
+            last_t = t;
             if p.shot_id != NO_SHOT && !open.lock().is_ok_and(|mut o| o.insert(p.shot_id)) {
                 log::warn!("a second LaserPulse of shot {} was skipped", p.shot_id);
                 continue;
@@ -430,7 +409,7 @@ fn target(opts: RigOptions, stop: &Arc<AtomicBool>) -> Result<()> {
         .unwrap_or_default();
     for id in still {
         end(
-            0.0,
+            last_t,
             id,
             Ending::Failed("the target stopped before the shot ended".into()),
         );

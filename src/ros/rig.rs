@@ -232,9 +232,6 @@ fn end_shot(
         .map(|mut b| b.book.end(shot_id))
         .unwrap_or(false);
     if ended {
-        if let Ending::Failed(why) = &ending {
-            log::warn!("shot {shot_id} failed: {why}");
-        }
         status.publish(ending_status(t_s, shot_id, &ending));
     }
 }
@@ -250,9 +247,7 @@ fn fire(
         .map_err(|_| "the rig's state is poisoned".to_string())?;
     let t = b.time_s;
     let d = b.generator.next_droplet_after(t);
-    b.laser.arm(job.shot_id, job.energy_j).map_err(|e| {
-        format!("the laser could not fire it with its settings of now (changed since the trigger was accepted): {e}")
-    })?;
+    b.laser.arm(job.shot_id, job.energy_j).map_err(unfireable)?;
     let p = b.laser.fire_on(&d).ok_or("the laser did not fire")?;
     b.time_s = d.arrival_time_s;
     Ok((d, p, b.laser.settings().clone()))
@@ -410,13 +405,7 @@ impl Desk {
             let b = &mut *b;
             (b.book.accept(energy_j, &b.laser)?, b.time_s)
         };
-        self.status.publish(target_status(
-            t,
-            shot_id,
-            "accepted",
-            0.0,
-            format!("energy_j {energy_j:e} J"),
-        ));
+        self.status.publish(accepted_status(t, shot_id, energy_j));
         let job = Job {
             shot_id,
             energy_j,
@@ -433,14 +422,8 @@ impl Desk {
     /// topic, with [`NO_SHOT`], the rig's time and the energy asked for.
     fn refuse_topic_trigger(&self, energy_j: f64, why: &str) {
         let t = self.bench.lock().map(|b| b.time_s).unwrap_or(0.0);
-        log::warn!("a FireTrigger of energy_j {energy_j:e} J was refused: {why}");
-        self.status.publish(target_status(
-            t,
-            NO_SHOT,
-            "refused",
-            0.0,
-            format!("FireTrigger energy_j {energy_j:e} J refused: {why}"),
-        ));
+        self.status
+            .publish(refused_trigger_status(t, energy_j, why));
     }
 }
 
@@ -452,7 +435,6 @@ fn fail_open_shots(bench: &Mutex<Bench>, status: &Tapped<TargetStatus>) {
     };
     for shot_id in open {
         let why = "the rig stopped before the shot ended".to_string();
-        log::warn!("shot {shot_id} failed: {why}");
         status.publish(ending_status(t, shot_id, &Ending::Failed(why)));
     }
 }

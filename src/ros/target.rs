@@ -37,12 +37,44 @@ pub(crate) fn target_status(
 }
 
 /// The status that ends shot `shot_id`: `done` (progress 1) or `failed`
-/// with the reason.
+/// with the reason (a failure is also logged).
 pub(crate) fn ending_status(t_s: f64, shot_id: u64, ending: &Ending) -> TargetStatus {
     match ending {
         Ending::Done => target_status(t_s, shot_id, "done", 1.0, String::new()),
-        Ending::Failed(why) => target_status(t_s, shot_id, "failed", 0.0, why.clone()),
+        Ending::Failed(why) => {
+            log::warn!("shot {shot_id} failed: {why}");
+            target_status(t_s, shot_id, "failed", 0.0, why.clone())
+        }
     }
+}
+
+/// The laser's `accepted` for shot `shot_id` at `energy_j`.
+pub(crate) fn accepted_status(t_s: f64, shot_id: u64, energy_j: f64) -> TargetStatus {
+    target_status(
+        t_s,
+        shot_id,
+        "accepted",
+        0.0,
+        format!("energy_j {energy_j:e} J"),
+    )
+}
+
+/// A topic trigger's refusal (it has no reply): [`NO_SHOT`], the energy
+/// asked for and the reason; also logged.
+///
+/// [`NO_SHOT`]: crate::rig::shots::NO_SHOT
+pub(crate) fn refused_trigger_status(t_s: f64, energy_j: f64, why: &str) -> TargetStatus {
+    let message = format!("FireTrigger energy_j {energy_j:e} J refused: {why}");
+    log::warn!("{message}");
+    target_status(t_s, crate::rig::shots::NO_SHOT, "refused", 0.0, message)
+}
+
+/// Why an accepted shot could not be fired: the laser's settings changed
+/// after it was accepted (`Laser::arm`'s error).
+pub(crate) fn unfireable(e: impl std::fmt::Display) -> String {
+    format!(
+        "the laser could not fire it with its settings of now (changed since the trigger was accepted): {e}"
+    )
 }
 
 /// Run the shot of `pulse` on `droplet`, reporting progress on `status`

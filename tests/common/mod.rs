@@ -152,3 +152,12 @@ pub fn wait_for_shots(log: &std::path::Path, n: u32) -> String {
         log = log.display()
     )
 }
+
+/// The JSON lines a peer printed, in order.
+pub fn json_lines(stdout: &str) -> Vec<serde_json::Value> {
+    stdout
+        .lines()
+        .filter(|l| l.starts_with('{'))
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
