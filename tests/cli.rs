@@ -860,6 +860,38 @@ fn contact_sheet_keeps_the_lasers_range() {
 /// (not `magnification`); `late-time` takes a negative velocity in either
 /// form and refuses it with its range instead of an "unexpected argument"
 /// or a silent 0; a bad `--heating-depth` lists the word `--help` gives.
+/// `--run-id` beyond what a uint64 shot id can hold is refused by name,
+/// with the range, before any DDS participant is made; `launch.run_id`
+/// likewise.
+#[test]
+fn a_run_id_out_of_range_is_refused_by_name() {
+    for cmd in [&["launch"][..], &["node", "laser"][..]] {
+        let o = bin()
+            .args(cmd)
+            .args(["--run-id", "18446744073709", "--duration-s", "1"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            !o.status.success() && err.contains("--run-id") && err.contains("[0, 18446744073708]"),
+            "{cmd:?}: {err}"
+        );
+        assert!(
+            !err.contains("rig up"),
+            "refused before the rig starts: {err}"
+        );
+    }
+    let dir = tmp("run_id");
+    let cfg = dir.join("rig.yaml");
+    std::fs::write(&cfg, "launch: {run_id: 18446744073709}\n").unwrap();
+    let o = bin().arg("launch").arg(&cfg).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("launch.run_id"),
+        "{err}"
+    );
+}
+
 #[test]
 fn refusals_name_the_option_the_user_gave() {
     let dir = tmp("named_refusals");
