@@ -134,6 +134,7 @@ pub fn measure(n: usize, repeats: usize, clock: &dyn Fn() -> f64) -> BenchResult
                 loading_rate: 0.0,
                 release_impedance: particles.density[i] * eos.c0,
                 cavitated: particles.density[i] < eos.spinodal_density(),
+                holds_tension: true,
             }
         })
         .collect();

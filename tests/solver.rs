@@ -358,3 +358,88 @@ fn planar_noh_post_shock_state_with_summation_density() {
         "continuity density is known to under-compress here (got {rho_c})"
     );
 }
+
+/// A tin slab at rest with free faces, default numerics
+/// (`InteriorSummation`): the interior takes summation density, the layer
+/// within the kernel of each face stays on continuity, and after 200 steps
+/// every density is still ρ0 to 1e-9 (summation at the faces would sit up
+/// to 50 % low there and pull the faces inward).
+#[test]
+fn a_slab_at_rest_keeps_its_density_with_summation_inside_and_continuity_at_the_faces() {
+    let tin = MieGruneisen::tin();
+    let (dx, n) = (1e-8, 200);
+    let rho0 = tin.rho0;
+    let mut p = Particles::default();
+    for k in 0..n {
+        let x = (k as f64 + 0.5) * dx;
+        p.push(
+            DVec3::new(x, 0.0, 0.0),
+            DVec3::ZERO,
+            rho0,
+            0.0,
+            rho0 * dx,
+            1.2 * dx,
+            0,
+        );
+    }
+    let mut sim = Simulation::new(
+        config(Dimension::One, vec![], Material::MieGruneisen(tin)),
+        p,
+    )
+    .unwrap();
+    let inside = sim.summation_particles();
+    assert!(
+        (n - 8..n - 1).contains(&inside),
+        "{inside} of {n} particles on summation: the face layers should be 1–4 particles each"
+    );
+    for _ in 0..200 {
+        sim.step(f64::INFINITY).unwrap();
+    }
+    let worst = sim
+        .particles
+        .density
+        .iter()
+        .map(|r| (r - rho0).abs() / rho0)
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-9, "density moved by {worst:e} of rho0 at rest");
+    assert_eq!(sim.summation_particles(), inside);
+}
+
+/// Two gas particles flying apart: the acoustic pair pressure would be
+/// negative (a gas pulling on itself); a gas holds no tension, so the pair
+/// opens a vacuum and exerts no force, and the particles coast.
+#[test]
+fn gas_particles_flying_apart_exert_no_tension() {
+    let mut p = Particles::default();
+    p.push(
+        DVec3::ZERO,
+        DVec3::new(-5.0, 0.0, 0.0),
+        1.0,
+        0.1,
+        0.01,
+        0.012,
+        0,
+    );
+    p.push(
+        DVec3::new(0.01, 0.0, 0.0),
+        DVec3::new(5.0, 0.0, 0.0),
+        1.0,
+        0.1,
+        0.01,
+        0.012,
+        0,
+    );
+    let mut sim = Simulation::new(
+        config(
+            Dimension::One,
+            vec![],
+            Material::IdealGas(IdealGas { gamma: 1.4 }),
+        ),
+        p,
+    )
+    .unwrap();
+    sim.step(1e-5).unwrap();
+    let v = &sim.particles.velocity;
+    // P = 0.04 pushes them apart a little; tension would slow them down.
+    assert!(v[0].x <= -5.0 && v[1].x >= 5.0, "{:?}", v);
+}

@@ -79,6 +79,10 @@ pub struct PairParticle {
     /// Expanded past its material's spinodal (ρ < ρ_sp): it holds no
     /// tension, so a pair with it breaks as soon as P* < 0.
     pub cavitated: bool,
+    /// Its material can carry tension (a liquid; not a gas). A pair with a
+    /// particle that cannot and P* < 0 opens a vacuum between them: each side
+    /// releases to P = 0 as at a crack face, without breaking the pair.
+    pub holds_tension: bool,
 }
 
 /// Local particles followed by ghosts, as the pair loop reads them.
@@ -585,9 +589,12 @@ impl PairLoop {
             b.store(true, Ordering::Relaxed);
         }
         let is_broken = was_broken || breaks_now;
-        if is_broken && c.pressure < 0.0 {
-            // No tension across a crack: each side sees a free surface,
-            // P* = 0, U*_i = u_i + P_i/Z_i, U*_j = u_j − P_j/Z_j (docs/physics.md §1.8),
+        let vacuum = !(pi.holds_tension && pj.holds_tension);
+        if (is_broken || vacuum) && c.pressure < 0.0 {
+            // No tension across a crack, nor in a gas whose pair would pull
+            // (the exact Riemann solution opens a vacuum where the acoustic
+            // one goes negative): each side sees a free surface, P* = 0,
+            // U*_i = u_i + P_i/Z_i, U*_j = u_j − P_j/Z_j (docs/physics.md §1.8),
             // with the release impedance Z = ρ max(c, c_ref).
             return Some(PairFlux {
                 e,
@@ -596,7 +603,7 @@ impl PairLoop {
                 rel_i: -pi.pressure / pi.release_impedance,
                 rel_j: -pj.pressure / pj.release_impedance,
                 w,
-                broken: true,
+                broken: is_broken,
             });
         }
         Some(PairFlux {
@@ -747,6 +754,7 @@ mod tests {
                         loading_rate: 0.0,
                         release_impedance: 1.0,
                         cavitated: false,
+                        holds_tension: true,
                     });
                 }
             }

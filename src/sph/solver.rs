@@ -50,7 +50,7 @@ pub struct Numerics {
     pub impedance: Impedance,
     /// Kernel-gradient correction: `none` or `pair_line`.
     pub gradient_correction: GradientCorrection,
-    /// How density is obtained: `continuity` or `summation`.
+    /// How density is obtained: `interior_summation`, `continuity` or `summation`.
     pub density: DensityModel,
     /// Verlet skin of the neighbour list, in units of h_max ([0, 1]): the
     /// list is rebuilt only when particles have moved (or h grown) by more
@@ -62,13 +62,14 @@ pub struct Numerics {
     pub cfl: f64,
     /// The run stops if dt falls below this (s).
     pub dt_floor_s: f64,
-    /// h is capped at this multiple of its initial value (≥ 1; cavitated material).
+    /// h is capped at this multiple of its initial value (≥ 1) in materials
+    /// that hold tension (cavitated liquid); a gas's h is not capped.
     pub smoothing_length_cap: f64,
 }
 
 impl Default for Numerics {
     /// Cubic spline, h = 1.2 dx, MUSCL, acoustic impedance, pair-line
-    /// correction, continuity density, skin 0.3, C = 0.3, h cap 2 h0.
+    /// correction, interior-summation density, skin 0.3, C = 0.3, h cap 2 h0.
     fn default() -> Self {
         Numerics {
             kernel: KernelKind::CubicSpline,
@@ -76,7 +77,7 @@ impl Default for Numerics {
             reconstruction: Reconstruction::Muscl,
             impedance: Impedance::Acoustic,
             gradient_correction: GradientCorrection::PairLine,
-            density: DensityModel::Continuity,
+            density: DensityModel::InteriorSummation,
             neighbour_skin: 0.3,
             strong_compression_fallback: false,
             cfl: 0.3,
@@ -137,7 +138,25 @@ pub enum DensityModel {
     /// where the continuity form under-compresses (Noh: 3.25 instead of 4 in
     /// 1D), but it has a kernel deficit at free surfaces. For gases.
     Summation,
+    /// Summation density where the kernel support is whole, continuity where
+    /// it is not (docs/numerics.md, "Density"). A particle whose support is
+    /// complete at t = 0 (ρ^sum_i within [`WHOLE_SUPPORT`] of ρ_i) takes
+    /// ρ_i = c_i ρ^sum_i with c_i = ρ_i(0)/ρ^sum_i(0) (which removes the
+    /// lattice's partition-of-unity error), so shocks inside the material
+    /// compress to the volumes the particles occupy. A particle switches to
+    /// continuity for good, from its current density, when its support
+    /// touches a free surface that was not there at t = 0: a broken pair,
+    /// a particle past the spinodal, or a removed particle within its
+    /// support or its neighbours'.
+    InteriorSummation,
 }
+
+/// How far ρ^sum_i(0)/ρ_i(0) may lie from 1 for particle i's support to count
+/// as whole (`DensityModel::InteriorSummation`). The cubic-spline lattices
+/// at h = 1.2 dx sum to 1 within 1.8e-3 (1D), 2.4e-4 (2D) and 8.1e-4 (3D);
+/// a particle 1.5 h below a free surface misses 2.6e-3 of its kernel (1D),
+/// one at 1.0 h misses 4.2e-2.
+pub const WHOLE_SUPPORT: f64 = 5e-3;
 
 /// Why a run stopped. Each names the particle, the step and the quantity.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -271,6 +290,38 @@ impl Scratch {
         }
     }
 
+    /// Locals within two supports of a seed: the seeds, their neighbours
+    /// and those neighbours' neighbours in the current list (a ghost counts
+    /// as its source).
+    fn within_two_supports(&self, seeds: &[bool], n: usize) -> Vec<bool> {
+        let nl = &self.neighbours;
+        let source = |j: u32| {
+            let j = j as usize;
+            if j < n {
+                j
+            } else {
+                self.ghosts.source[j - n] as usize
+            }
+        };
+        let hop = |marked: &[bool]| {
+            let mut out = marked.to_vec();
+            for i in 0..n.min(nl.offsets.len().saturating_sub(1)) {
+                for &j in nl.of(i) {
+                    let j = source(j);
+                    if marked[i] || marked[j] {
+                        out[i] = true;
+                        out[j] = true;
+                    }
+                }
+            }
+            out
+        };
+        if !seeds.iter().any(|&s| s) {
+            return vec![false; n];
+        }
+        hop(&hop(seeds))
+    }
+
     /// Move the flags of the current list into the persistent set.
     fn harvest_broken(&mut self, n: usize) {
         if !self.broken_flags.iter().any(|b| b.load(Ordering::Relaxed)) {
@@ -360,6 +411,9 @@ pub struct Simulation {
     pair_loop: PairLoop,
     /// Per-material constants the pair loop reads, by material index.
     constants: Vec<MaterialConstants>,
+    /// `DensityModel::InteriorSummation`: c_i of each particle that takes
+    /// ρ_i = c_i ρ^sum_i, None for those on continuity (empty otherwise).
+    summation_scale: Vec<Option<f64>>,
     scratch: Scratch,
 }
 
@@ -372,6 +426,8 @@ struct MaterialConstants {
     release_speed: f64,
     /// Density below which it holds no tension (kg/m³).
     spinodal_density: f64,
+    /// Carries tension at all (a liquid, not a gas).
+    holds_tension: bool,
 }
 
 impl MaterialConstants {
@@ -383,6 +439,7 @@ impl MaterialConstants {
                 Material::IdealGas(_) => 0.0,
             },
             spinodal_density: m.spinodal_density(),
+            holds_tension: matches!(m, Material::MieGruneisen(_)),
         }
     }
 }
@@ -466,6 +523,7 @@ impl Simulation {
             config,
             pair_loop,
             constants,
+            summation_scale: Vec::new(),
             scratch: Scratch::default(),
         };
         sim.check_state()?;
@@ -474,10 +532,27 @@ impl Simulation {
             &sim.pair_loop,
             &sim.constants,
             &StateView::of(&sim.particles),
+            &[],
             &mut sim.scratch,
         );
+        if sim.config.numerics.density == DensityModel::InteriorSummation {
+            sim.summation_scale = initial_summation_scale(&sim.particles.density, &ev);
+        }
         sim.absorb(ev);
         Ok(sim)
+    }
+
+    /// Particles that take their density from summation
+    /// (`DensityModel::InteriorSummation`; all with `Summation`, none with
+    /// `Continuity`).
+    pub fn summation_particles(&self) -> usize {
+        match self.config.numerics.density {
+            DensityModel::Continuity => 0,
+            DensityModel::Summation => self.particles.len(),
+            DensityModel::InteriorSummation => {
+                self.summation_scale.iter().filter(|c| c.is_some()).count()
+            }
+        }
     }
 
     /// Keep an evaluation's rates, guard count and (summation) densities.
@@ -487,8 +562,19 @@ impl Simulation {
         if ev.guard_hits > 0 && self.eos_guard_first_step.is_none() {
             self.eos_guard_first_step = Some(self.steps);
         }
-        if let Some(d) = ev.density {
-            self.particles.density = d;
+        match (self.config.numerics.density, ev.density) {
+            (DensityModel::Summation, Some(d)) => self.particles.density = d,
+            (DensityModel::InteriorSummation, Some(d)) => {
+                for (k, c) in self.summation_scale.iter_mut().enumerate() {
+                    if ev.continuity_needed[k] {
+                        *c = None;
+                    }
+                    if let Some(c) = c {
+                        self.particles.density[k] = *c * d[k];
+                    }
+                }
+            }
+            _ => {}
         }
     }
 
@@ -531,6 +617,16 @@ impl Simulation {
         }
         if next as usize == p.len() {
             return (0.0, 0.0);
+        }
+        if !self.summation_scale.is_empty() {
+            let removed: Vec<bool> = keep.iter().map(|k| !k).collect();
+            let near = self.scratch.within_two_supports(&removed, p.len());
+            for (c, near) in self.summation_scale.iter_mut().zip(near) {
+                if near {
+                    *c = None;
+                }
+            }
+            super::particles::retain_by(&mut self.summation_scale, keep);
         }
         self.scratch
             .harvest_broken(self.scratch.list_position.len());
@@ -653,13 +749,14 @@ impl Simulation {
         // Predicted state for the evaluation at the new positions.
         let mut predicted = p.clone();
         kick(&mut predicted, &old, half, !summation);
-        set_smoothing_lengths(&mut predicted, &self.config);
+        set_smoothing_lengths(&mut predicted, &self.config, &self.constants);
         p.smoothing_length.clone_from(&predicted.smoothing_length);
         let ev = evaluate(
             &self.config,
             &self.pair_loop,
             &self.constants,
             &StateView::of(&predicted),
+            &self.summation_scale,
             &mut self.scratch,
         );
         // Final kick with the new rates; loading rates for the fracture strength.
@@ -677,7 +774,7 @@ impl Simulation {
                 )
             });
         self.absorb(ev);
-        set_smoothing_lengths(&mut self.particles, &self.config);
+        set_smoothing_lengths(&mut self.particles, &self.config, &self.constants);
         self.steps += 1;
         self.time_s += dt;
         self.check_state()?;
@@ -802,8 +899,12 @@ fn negative_energy_tolerance(m: &Material) -> f64 {
 }
 
 /// h_i = η_h V_i^(1/d) (V = m/ρ in Cartesian space, [`Geometry`]), capped
-/// at `smoothing_length_cap` · h_i(0) (docs/physics.md §1.5).
-fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig) {
+/// at `smoothing_length_cap` · h_i(0) in materials that hold tension
+/// (docs/physics.md §1.5): a cavitated liquid expands without bound inside
+/// a droplet, while a gas's h follows its density into a near-vacuum, where
+/// a capped h would lose its neighbours and freeze ρ at the kernel's self
+/// term.
+fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig, constants: &[MaterialConstants]) {
     let (eta, cap, geometry) = (
         cfg.numerics.smoothing_length_factor,
         cfg.numerics.smoothing_length_cap,
@@ -814,8 +915,14 @@ fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig) {
         .zip(&p.initial_smoothing_length)
         .zip(&p.mass)
         .zip(&p.density)
-        .for_each(|(((h, h0), m), rho)| {
-            *h = geometry.smoothing_length(eta, *m, *rho).min(cap * h0)
+        .zip(&p.material)
+        .for_each(|((((h, h0), m), rho), mat)| {
+            let free = geometry.smoothing_length(eta, *m, *rho);
+            *h = if constants[*mat as usize].holds_tension {
+                free.min(cap * h0)
+            } else {
+                free
+            };
         });
 }
 
@@ -823,8 +930,11 @@ fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig) {
 struct Evaluation {
     rates: Vec<ParticleRates>,
     guard_hits: u64,
-    /// Summation densities of the locals (with `DensityModel::Summation`).
+    /// Summation densities ρ^sum of the locals (the summation models).
     density: Option<Vec<f64>>,
+    /// `InteriorSummation`: locals whose support (or a neighbour's) holds a
+    /// broken pair or a particle past the spinodal (empty otherwise).
+    continuity_needed: Vec<bool>,
     /// Pressures of the locals at the evaluated state (Pa).
     pressure: Vec<f64>,
 }
@@ -837,6 +947,7 @@ fn evaluate(
     pair_loop: &PairLoop,
     constants: &[MaterialConstants],
     s: &StateView,
+    summation_scale: &[Option<f64>],
     scratch: &mut Scratch,
 ) -> Evaluation {
     let n = s.position.len();
@@ -869,8 +980,9 @@ fn evaluate(
     };
     let images: Vec<PairParticle> = (0..g.len()).map(|k| ghost_image(&records, k)).collect();
     records.extend(images);
-    // Stage 3: density (summation model only).
-    let summed = (cfg.numerics.density == DensityModel::Summation).then(|| {
+    // Stage 3: density (summation models only).
+    let model = cfg.numerics.density;
+    let summed = (model != DensityModel::Continuity).then(|| {
         summation_density(
             &pair_loop.kernel,
             &PairFields {
@@ -886,7 +998,14 @@ fn evaluate(
         .enumerate()
         .map(|(i, r)| {
             if let Some(d) = &summed {
-                r.density = d[i];
+                match model {
+                    DensityModel::InteriorSummation => {
+                        if let Some(Some(c)) = summation_scale.get(i) {
+                            r.density = c * d[i];
+                        }
+                    }
+                    _ => r.density = d[i],
+                }
             }
             r.inv_density = 1.0 / r.density;
             let st = cfg.materials[s.material[i] as usize].state(r.density, s.energy[i]);
@@ -895,6 +1014,7 @@ fn evaluate(
             let k = &constants[s.material[i] as usize];
             r.release_impedance = r.density * st.sound_speed.max(k.release_speed);
             r.cavitated = r.density < k.spinodal_density;
+            r.holds_tension = k.holds_tension;
             st.guarded as u64
         })
         .sum();
@@ -924,10 +1044,34 @@ fn evaluate(
         Vec::new()
     };
     // Stage 8: pair rates.
+    let rates = pair_loop.rates(&fields, &scratch.neighbours, &grads, &scratch.broken_flags);
+    let continuity_needed = if model == DensityModel::InteriorSummation {
+        let seeds: Vec<bool> = (0..n)
+            .map(|i| rates[i].broken > 0 || records[i].cavitated)
+            .collect();
+        scratch.within_two_supports(&seeds, n)
+    } else {
+        Vec::new()
+    };
     Evaluation {
-        rates: pair_loop.rates(&fields, &scratch.neighbours, &grads, &scratch.broken_flags),
+        rates,
         pressure: records[..n].iter().map(|r| r.pressure).collect(),
         guard_hits,
         density: summed,
+        continuity_needed,
     }
+}
+
+/// c_i = ρ_i(0)/ρ^sum_i(0) where the support is whole (within
+/// [`WHOLE_SUPPORT`]), None elsewhere (`DensityModel::InteriorSummation`).
+fn initial_summation_scale(density: &[f64], ev: &Evaluation) -> Vec<Option<f64>> {
+    let summed = ev.density.as_deref().unwrap_or_default();
+    density
+        .iter()
+        .zip(summed)
+        .map(|(rho, sum)| {
+            let ratio = sum / rho;
+            ((ratio - 1.0).abs() <= WHOLE_SUPPORT).then(|| 1.0 / ratio)
+        })
+        .collect()
 }

@@ -18,6 +18,8 @@ const NOH_2D: &str = include_str!("../../tests/verification/noh_2d/scene.yaml");
 const NOH_3D: &str = include_str!("../../tests/verification/noh_3d/scene.yaml");
 const TWO_RAREFACTION: &str = include_str!("../../tests/verification/two_rarefaction/scene.yaml");
 const FRACTURE_STRETCH: &str = include_str!("../../tests/verification/fracture_stretch/scene.yaml");
+const STRONG_SHOCK: &str = include_str!("../../tests/verification/strong_shock/scene.yaml");
+const NEAR_VACUUM: &str = include_str!("../../tests/verification/near_vacuum/scene.yaml");
 
 /// Parse a shipped scene and scale its lattice spacing.
 fn scene(text: &str, spacing_scale: f64) -> Result<Scene> {
@@ -84,6 +86,168 @@ pub fn sod(size: Size) -> Result<Vec<Row>> {
         tolerance: Some(Tolerance::OrderAtLeast(0.6)),
         pass: order >= 0.6,
     });
+    Ok(rows)
+}
+
+/// One run of an ideal-gas (γ = 1.4) Riemann problem scored against
+/// Toro's exact solution: the particles' (x, ρ) at t, the energy drift and
+/// the L1 density error over |x| < `window` (normalised by max ρ_exact there).
+struct GasRun {
+    n: usize,
+    x_over_t: Vec<f64>,
+    density: Vec<f64>,
+    l1: f64,
+    energy_drift: f64,
+}
+
+fn gas_run(text: &str, scale: f64, exact: &IdealGasRiemann, window: f64) -> Result<GasRun> {
+    let s = scene(text, scale)?;
+    let mut sim = simulation(&s)?;
+    let start = sim.totals();
+    sim.advance_to(s.end_time_s)?;
+    let t = sim.time_s;
+    let p = &sim.particles;
+    let sel: Vec<usize> = (0..p.len())
+        .filter(|&i| p.position[i].x.abs() < window)
+        .collect();
+    anyhow::ensure!(!sel.is_empty(), "no particles in |x| < {window}");
+    let exact_rho = |i: usize| exact.sample(p.position[i].x / t).rho;
+    let max_exact = sel.iter().map(|&i| exact_rho(i)).fold(0.0, f64::max);
+    let l1 = sel
+        .iter()
+        .map(|&i| (p.density[i] - exact_rho(i)).abs())
+        .sum::<f64>()
+        / (sel.len() as f64 * max_exact);
+    let (_, _, energy_drift) = drifts(&start, &sim.totals());
+    Ok(GasRun {
+        n: p.len(),
+        x_over_t: p.position.iter().map(|x| x.x / t).collect(),
+        density: p.density.clone(),
+        l1,
+        energy_drift,
+    })
+}
+
+/// The L1 rows of a resolution study and its observed-order row (≥ 0.6,
+/// the criterion of the Sod case).
+fn convergence_rows(name: &str, runs: &[GasRun]) -> Vec<Row> {
+    let mut rows = Vec::new();
+    for r in runs {
+        rows.push(Row::info(format!("{name} L1(rho)"), r.n, r.l1, None));
+        rows.push(Row::error_at_most(
+            format!("{name} energy drift"),
+            r.n,
+            r.energy_drift,
+            1e-3,
+        ));
+    }
+    let ns: Vec<f64> = runs.iter().map(|r| r.n as f64).collect();
+    let errs: Vec<f64> = runs.iter().map(|r| r.l1).collect();
+    let order = observed_order(&ns, &errs);
+    rows.push(Row {
+        case: format!("{name} L1(rho) convergence"),
+        particles: *ns.last().unwrap() as usize,
+        error: *errs.last().unwrap(),
+        order: Some(order),
+        tolerance: Some(Tolerance::OrderAtLeast(0.6)),
+        pass: order >= 0.6,
+    });
+    rows
+}
+
+/// Spacing scales of the 1D gas studies: three resolutions, doubling.
+fn gas_scales(size: Size) -> &'static [f64] {
+    match size {
+        Size::Quick => &[2.0, 1.0, 0.5],
+        Size::Full => &[1.0, 0.5, 0.25],
+    }
+}
+
+/// Toro's test 3 (pressure ratio 1e5): the shock compresses the gas 6×, the
+/// strong-shock limit (γ+1)/(γ−1). L1(ρ) at three resolutions with order
+/// ≥ 0.6, and the mean density of the shocked shell (the middle 60 % between
+/// contact and shock) within 1 % of ρ*_R = 5.99924 at the finest.
+pub fn strong_shock(size: Size) -> Result<Vec<Row>> {
+    let exact = IdealGasRiemann::solve(
+        1.4,
+        Primitive {
+            rho: 1.0,
+            u: 0.0,
+            p: 1000.0,
+        },
+        Primitive {
+            rho: 1.0,
+            u: 0.0,
+            p: 0.01,
+        },
+    )
+    .map_err(anyhow::Error::msg)?;
+    let runs = gas_scales(size)
+        .iter()
+        .map(|&k| gas_run(STRONG_SHOCK, k, &exact, 1.0))
+        .collect::<Result<Vec<_>>>()?;
+    let mut rows = convergence_rows("strong_shock", &runs);
+    let ws = exact.wave_speeds();
+    let (contact, shock) = (ws.contact, ws.right_head);
+    let finest = runs.last().unwrap();
+    let shell: Vec<f64> = (0..finest.n)
+        .filter(|&i| {
+            let f = (finest.x_over_t[i] - contact) / (shock - contact);
+            f > 0.2 && f < 0.8
+        })
+        .map(|i| finest.density[i])
+        .collect();
+    anyhow::ensure!(!shell.is_empty(), "no particles in the shocked shell");
+    let mean = shell.iter().sum::<f64>() / shell.len() as f64;
+    let want = exact.rho_star_right;
+    rows.push(Row::error_at_most(
+        format!("strong_shock shocked rho ({want:.5})"),
+        finest.n,
+        (mean - want).abs() / want,
+        1e-2,
+    ));
+    Ok(rows)
+}
+
+/// Toro's test 2 (the "123" problem): two rarefactions leave a near-vacuum
+/// (ρ = 0.0219) at the centre. L1(ρ) over |x| < 0.5 at three resolutions
+/// with order ≥ 0.6; the run must keep e > 0 throughout (the solver stops
+/// on a negative internal energy). The density of the two particles nearest
+/// the centre is reported beside the exact 0.02185.
+pub fn near_vacuum(size: Size) -> Result<Vec<Row>> {
+    let exact = IdealGasRiemann::solve(
+        1.4,
+        Primitive {
+            rho: 1.0,
+            u: -2.0,
+            p: 0.4,
+        },
+        Primitive {
+            rho: 1.0,
+            u: 2.0,
+            p: 0.4,
+        },
+    )
+    .map_err(anyhow::Error::msg)?;
+    let runs = gas_scales(size)
+        .iter()
+        .map(|&k| gas_run(NEAR_VACUUM, k, &exact, 0.5))
+        .collect::<Result<Vec<_>>>()?;
+    let mut rows = convergence_rows("near_vacuum", &runs);
+    let want = exact.rho_star_left;
+    for r in &runs {
+        // The two particles nearest the centre (the star region |x/t| < 0.35
+        // holds only a few: the gas there is 46× sparser than at t = 0).
+        let mut by_distance: Vec<usize> = (0..r.n).collect();
+        by_distance.sort_by(|&a, &b| r.x_over_t[a].abs().total_cmp(&r.x_over_t[b].abs()));
+        let mean = by_distance[..2].iter().map(|&i| r.density[i]).sum::<f64>() / 2.0;
+        rows.push(Row::info(
+            format!("near_vacuum centre rho ({want:.5})"),
+            r.n,
+            (mean - want).abs() / want,
+            None,
+        ));
+    }
     Ok(rows)
 }
 

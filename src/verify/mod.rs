@@ -10,7 +10,9 @@ mod cases;
 
 use serde::Serialize;
 
-pub use cases::{fracture_stretch, noh, sod, tin_impact, two_rarefaction};
+pub use cases::{
+    fracture_stretch, near_vacuum, noh, sod, strong_shock, tin_impact, two_rarefaction,
+};
 
 /// One line of the verification table.
 #[derive(Clone, Debug, Serialize)]
@@ -76,6 +78,8 @@ pub enum Size {
 /// Names of all cases, in table order.
 pub const CASES: &[&str] = &[
     "sod",
+    "strong_shock",
+    "near_vacuum",
     "tin_impact",
     "noh_2d",
     "noh_3d",
@@ -87,6 +91,8 @@ pub const CASES: &[&str] = &[
 pub fn run_case(name: &str, size: Size) -> anyhow::Result<Vec<Row>> {
     match name {
         "sod" => sod(size),
+        "strong_shock" => strong_shock(size),
+        "near_vacuum" => near_vacuum(size),
         "tin_impact" => tin_impact(size),
         "noh_2d" => noh(2, size),
         "noh_3d" => noh(3, size),
