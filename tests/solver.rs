@@ -6,6 +6,7 @@ use droplet_rig::sph::boundary::{Axis, Boundary};
 use droplet_rig::sph::kernel::Dimension;
 use droplet_rig::sph::lattice::{Shape, fill};
 use droplet_rig::sph::particles::Particles;
+use droplet_rig::sph::solver::DensityModel;
 use droplet_rig::sph::{Simulation, SolverConfig, SolverError};
 use glam::DVec3;
 
@@ -359,8 +360,7 @@ fn planar_noh_post_shock_state_with_summation_density() {
     );
 }
 
-/// A tin slab at rest with free faces, default numerics
-/// (`InteriorSummation`): the interior takes summation density, the layer
+/// A tin slab at rest with free faces, `density: interior_summation`: the interior takes summation density, the layer
 /// within the kernel of each face stays on continuity, and after 200 steps
 /// every density is still ρ0 to 1e-9 (summation at the faces would sit up
 /// to 50 % low there and pull the faces inward).
@@ -382,11 +382,9 @@ fn a_slab_at_rest_keeps_its_density_with_summation_inside_and_continuity_at_the_
             0,
         );
     }
-    let mut sim = Simulation::new(
-        config(Dimension::One, vec![], Material::MieGruneisen(tin)),
-        p,
-    )
-    .unwrap();
+    let mut cfg = config(Dimension::One, vec![], Material::MieGruneisen(tin));
+    cfg.numerics.density = DensityModel::InteriorSummation;
+    let mut sim = Simulation::new(cfg, p).unwrap();
     let inside = sim.summation_particles();
     assert!(
         (n - 8..n - 1).contains(&inside),

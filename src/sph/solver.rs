@@ -69,7 +69,7 @@ pub struct Numerics {
 
 impl Default for Numerics {
     /// Cubic spline, h = 1.2 dx, MUSCL, acoustic impedance, pair-line
-    /// correction, interior-summation density, skin 0.3, C = 0.3, h cap 2 h0.
+    /// correction, continuity density, skin 0.3, C = 0.3, h cap 2 h0.
     fn default() -> Self {
         Numerics {
             kernel: KernelKind::CubicSpline,
@@ -77,7 +77,7 @@ impl Default for Numerics {
             reconstruction: Reconstruction::Muscl,
             impedance: Impedance::Acoustic,
             gradient_correction: GradientCorrection::PairLine,
-            density: DensityModel::InteriorSummation,
+            density: DensityModel::Continuity,
             neighbour_skin: 0.3,
             strong_compression_fallback: false,
             cfl: 0.3,
@@ -139,7 +139,9 @@ pub enum DensityModel {
     /// 1D), but it has a kernel deficit at free surfaces. For gases.
     Summation,
     /// Summation density where the kernel support is whole, continuity where
-    /// it is not (docs/numerics.md, "Density"). A particle whose support is
+    /// it is not (docs/numerics.md, "Density"); what the strong-shock and
+    /// near-vacuum verification cases use (not yet the default: at R/dx = 12
+    /// it widens the droplet's front-velocity spread over replicas to 5.3 %). A particle whose support is
     /// complete at t = 0 (ρ^sum_i within [`WHOLE_SUPPORT`] of ρ_i) takes
     /// ρ_i = c_i ρ^sum_i with c_i = ρ_i(0)/ρ^sum_i(0) (which removes the
     /// lattice's partition-of-unity error), so shocks inside the material
