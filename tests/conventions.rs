@@ -48,9 +48,12 @@ fn a_replay_loses_no_first_message_to_a_running_subscriber() {
     }
 }
 
-/// Two FireTrigger samples too short to decode: `launch` and `node laser`
-/// each log both (naming the message) on stderr and on `/rosout` under the
-/// laser's logger name, and keep running.
+/// Malformed triggers the peer sends back to back (tests/interop/conventions.py).
+const MALFORMED: usize = 20;
+
+/// A burst of FireTrigger samples too short to decode: `launch` and `node
+/// laser` each log every one (naming the message) on stderr and on
+/// `/rosout` under the laser's logger name, lose none, and keep running.
 #[test]
 fn malformed_topic_triggers_are_logged_on_stderr_and_rosout_in_both_modes() {
     let _serial = one_at_a_time();
@@ -74,7 +77,7 @@ fn malformed_topic_triggers_are_logged_on_stderr_and_rosout_in_both_modes() {
             rig_log
                 .matches("a malformed FireTrigger message was skipped")
                 .count(),
-            2,
+            MALFORMED,
             "{mode}: {rig_log}"
         );
         let v = last_json(&stdout);
@@ -84,7 +87,7 @@ fn malformed_topic_triggers_are_logged_on_stderr_and_rosout_in_both_modes() {
             .iter()
             .filter(|l| l[2].as_str().unwrap().contains("malformed FireTrigger"))
             .collect();
-        assert_eq!(lines.len(), 2, "{mode}: /rosout {v}");
+        assert_eq!(lines.len(), MALFORMED, "{mode}: /rosout {v}");
         for l in lines {
             assert_eq!(l[0], "rig.laser", "{mode}: logger name");
             assert_eq!(l[1], 30, "{mode}: WARN");

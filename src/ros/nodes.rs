@@ -78,14 +78,15 @@ struct Standalone {
 impl Standalone {
     fn new(kind: NodeKind, opts: RigOptions, params: LiveParameters) -> Result<Self> {
         let ctx = context(opts.domain_id, opts.loopback_only)?;
-        let node = super::parameter_services::node(
+        let mut node = super::parameter_services::node(
             &ctx,
             &opts.namespace,
             kind.node_name(),
             opts.service_mapping,
             params,
         )?;
-        super::rosout::forward_to(node.logging_handle(), &node.fully_qualified_name());
+        let fqn = node.fully_qualified_name();
+        super::rosout::forward_to(&ctx, &mut node, &fqn)?;
         Ok(Standalone {
             ctx,
             node,

@@ -437,7 +437,10 @@ pub fn node(
 ) -> Result<RigNode> {
     let mut node = ctx.new_node(
         NodeName::new(ns, name)?,
-        NodeOptions::new().start_parameter_services(false),
+        // The project's own /rosout writer replaces ros2-client's (`rosout`).
+        NodeOptions::new()
+            .start_parameter_services(false)
+            .enable_rosout(false),
     )?;
     let mut servers = Servers::new(ctx, &mut node, mapping)?;
     let mut params = NodeParameters::new(live);

@@ -566,10 +566,8 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     let mut laser_node = new_node("laser", laser_parameters(&bench))?;
     // The rig's log lines go to /rosout as the laser's (the node that
     // takes the triggers).
-    super::rosout::forward_to(
-        laser_node.logging_handle(),
-        &laser_node.fully_qualified_name(),
-    );
+    let laser_fqn = laser_node.fully_qualified_name();
+    super::rosout::forward_to(&ctx, &mut laser_node, &laser_fqn)?;
     let mut generator_node = new_node("droplet_generator", generator_parameters(&bench))?;
     let mut target_node = new_node("target", LiveParameters::none())?;
     let mut clock_node = new_node("clock", LiveParameters::none())?;

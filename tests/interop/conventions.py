@@ -50,17 +50,25 @@ def wait_matched(pred, what, timeout_s=30):
         time.sleep(0.05)
 
 
+MALFORMED = 20
+
+
 def malformed_trigger(dp):
-    rosout_qos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(1000))
+    # rcl's /rosout profile (transient local, keep last 1000), as a ROS tool
+    # subscribes: lines written before the writer has matched this reader
+    # still arrive.
+    rosout_qos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(1000))
     rosout = DataReader(dp, Topic(dp, "rt/rosout", Log, qos=rosout_qos), qos=rosout_qos)
     w = DataWriter(dp, Topic(dp, "rt/rig/laser/trigger", TruncatedTrigger, qos=QOS), qos=QOS)
     wait_matched(lambda: w.get_matched_subscriptions() and rosout.get_matched_publications(), "trigger and /rosout")
     time.sleep(0.5)
-    for _ in range(2):
+    # A burst, back to back: a /rosout writer that keeps fewer lines than
+    # this replaces some before the reader has them.
+    for _ in range(MALFORMED):
         w.write(TruncatedTrigger(energy=7))
     lines = []
     end = time.time() + 10
-    while time.time() < end and sum("malformed FireTrigger" in m for _, _, m in lines) < 2:
+    while time.time() < end and sum("malformed FireTrigger" in m for _, _, m in lines) < MALFORMED:
         lines += [(s.name, s.level, s.msg) for s in rosout.take(N=100)]
         time.sleep(0.05)
     print(json.dumps({"ok": True, "rosout": lines}))
