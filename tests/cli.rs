@@ -150,7 +150,12 @@ fn bad_scenes_are_rejected_naming_field_and_range() {
         (
             "dimension: 1",
             "dimension: 4".into(),
-            vec!["dimension", "1, 2 or 3"],
+            vec!["dimension", "1, 2, 3 or axisymmetric"],
+        ),
+        (
+            "dimension: 1",
+            "dimension: axisymmetric\nboundaries: [{mirror: {axis: x, position_m: 0}}]".into(),
+            vec!["boundaries[0]", "the axis r = 0 is a mirror"],
         ),
         (
             "material: tin\n    shape: {box: {min_m: [0.0",

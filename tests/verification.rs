@@ -30,6 +30,16 @@ fn near_vacuum_rarefactions_converge_with_positive_energy() {
     assert_case_passes("near_vacuum");
 }
 
+/// The axisymmetric (r–z) geometry: a uniform gas at rest stays at rest to
+/// round-off (axis rows included), Sod along z matches the planar solver,
+/// and spherical Noh reaches its post-shock density 64.
+#[test]
+fn the_r_z_geometry_holds_rest_matches_planar_sod_and_spherical_noh() {
+    assert_case_passes("rest_rz");
+    assert_case_passes("sod_rz");
+    assert_case_passes("noh_rz");
+}
+
 #[test]
 fn tin_impact_matches_the_hugoniot() {
     assert_case_passes("tin_impact");

@@ -138,6 +138,17 @@ impl Scene {
                     *axis
                 }
             };
+            if self.dimension.is_axisymmetric() && axis.index() == 0 {
+                let at_axis =
+                    matches!(b, BoundarySpec::Mirror { position_m, .. } if *position_m <= 0.0);
+                if at_axis || matches!(b, BoundarySpec::Periodic { .. }) {
+                    return Err(err(
+                        format!("{f}"),
+                        "in an axisymmetric scene x is the radius r: the axis r = 0 is a mirror \
+                         already, and r is not periodic; a mirror along x must stand at r > 0",
+                    ));
+                }
+            }
             if axis.index() >= self.dimension.count() {
                 return Err(err(
                     format!("{f}.axis"),
@@ -262,7 +273,8 @@ impl Scene {
             particles.extend(&region);
         }
         let config = SolverConfig {
-            dimension: self.dimension,
+            dimension: self.dimension.kernel(),
+            axisymmetric: self.dimension.is_axisymmetric(),
             numerics: self.numerics.clone(),
             fracture: self.fracture.as_ref().map(|f| f.tensile_strength.clone()),
             boundaries: self.boundaries.iter().map(build_boundary).collect(),
@@ -275,7 +287,8 @@ impl Scene {
     }
 
     fn build_region(&self, r: &Region, mat: u16, material: &Material) -> Particles {
-        let d = self.dimension;
+        let d = self.dimension.kernel();
+        let axisymmetric = self.dimension.is_axisymmetric();
         let shape = match r.shape {
             ShapeSpec::Box { min_m, max_m } => Shape::Box {
                 min: min_m.into(),
@@ -288,13 +301,22 @@ impl Scene {
         };
         let clip = r.clip.unwrap_or_default();
         let keep = |p: DVec3| {
-            (0..d.count()).all(|a| {
-                clip.min_m[a].is_none_or(|lo| p[a] >= lo)
-                    && clip.max_m[a].is_none_or(|hi| p[a] <= hi)
-            })
+            (!axisymmetric || p.x > 0.0)
+                && (0..d.count()).all(|a| {
+                    clip.min_m[a].is_none_or(|lo| p[a] >= lo)
+                        && clip.max_m[a].is_none_or(|hi| p[a] <= hi)
+                })
         };
         let points = lattice::fill(shape, r.spacing_m, d, keep);
-        let mass = r.density_kg_m3 * d.power(r.spacing_m);
+        // In r–z a lattice point is a ring of true mass 2π r ρ dx².
+        let cell_mass = r.density_kg_m3 * d.power(r.spacing_m);
+        let ring = |x: DVec3| {
+            if axisymmetric {
+                std::f64::consts::TAU * x.x
+            } else {
+                1.0
+            }
+        };
         let h = self.numerics.smoothing_length_factor * r.spacing_m;
         let mut out = Particles::default();
         for x in points {
@@ -308,7 +330,7 @@ impl Scene {
                 velocity_at(&r.velocity, x, d),
                 r.density_kg_m3,
                 e,
-                mass,
+                cell_mass * ring(x),
                 h,
                 mat,
             );

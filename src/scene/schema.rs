@@ -8,6 +8,66 @@ use crate::sph::kernel::Dimension;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
+/// The space of a scene: Cartesian in 1, 2 or 3 dimensions, or r–z.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "DimensionSpec", into = "DimensionSpec")]
+pub enum SceneDimension {
+    /// Planar 1D, 2D or 3D.
+    Cartesian(Dimension),
+    /// Rotational symmetry about the y axis.
+    Axisymmetric,
+}
+
+/// How a dimension is written: a count or the word `axisymmetric`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum DimensionSpec {
+    /// 1, 2 or 3.
+    Count(u8),
+    /// `axisymmetric`.
+    Name(String),
+}
+
+impl TryFrom<DimensionSpec> for SceneDimension {
+    type Error = String;
+    fn try_from(d: DimensionSpec) -> Result<Self, String> {
+        match d {
+            DimensionSpec::Count(n) => Dimension::try_from(n)
+                .map(SceneDimension::Cartesian)
+                .map_err(|_| format!("must be 1, 2, 3 or axisymmetric (got {n})")),
+            DimensionSpec::Name(s) if s == "axisymmetric" => Ok(SceneDimension::Axisymmetric),
+            DimensionSpec::Name(s) => Err(format!("must be 1, 2, 3 or axisymmetric (got {s})")),
+        }
+    }
+}
+
+impl From<SceneDimension> for DimensionSpec {
+    fn from(d: SceneDimension) -> DimensionSpec {
+        match d {
+            SceneDimension::Cartesian(d) => DimensionSpec::Count(d.count() as u8),
+            SceneDimension::Axisymmetric => DimensionSpec::Name("axisymmetric".into()),
+        }
+    }
+}
+
+impl SceneDimension {
+    /// The dimension of the kernel (2 in r–z).
+    pub fn kernel(self) -> Dimension {
+        match self {
+            SceneDimension::Cartesian(d) => d,
+            SceneDimension::Axisymmetric => Dimension::Two,
+        }
+    }
+    /// The number of coordinates in use (2 in r–z).
+    pub fn count(self) -> usize {
+        self.kernel().count()
+    }
+    /// Whether the scene is r–z.
+    pub fn is_axisymmetric(self) -> bool {
+        self == SceneDimension::Axisymmetric
+    }
+}
+
 /// A solver scene.
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -17,8 +77,9 @@ pub struct Scene {
     /// Free text.
     #[serde(default)]
     pub description: String,
-    /// 1, 2 or 3.
-    pub dimension: Dimension,
+    /// 1, 2, 3 or `axisymmetric` (r–z: x = r ≥ 0, y = z; each particle a
+    /// ring).
+    pub dimension: SceneDimension,
     /// Numerical options.
     #[serde(default)]
     pub numerics: Numerics,

@@ -1,26 +1,30 @@
 //! The geometry the particles live in: the seam where a reduced geometry
 //! plugs into the solver. It answers what the solver needs to know of the
 //! space: the dimension of the kernel, the volume a particle of mass m and
-//! density ρ stands for, and its smoothing length. (Ghosts across a
-//! symmetry axis come with the geometry that has one.)
+//! density ρ stands for, its smoothing length, and the ring factor that
+//! turns the pair sums of a meridian plane into those of rings.
 //!
-//! Today the one geometry is Cartesian in 1, 2 or 3 dimensions: V = m/ρ,
-//! h = η (m/ρ)^(1/d) (Monaghan 2005, Rep. Prog. Phys. 68, 1703, §2.5;
-//! docs/physics.md §1.5). An axisymmetric (r–z) geometry
-//! (docs/physics.md §5.1; García-Senz et al. 2009, MNRAS 392, 346) is a
-//! second variant: a 2D kernel, V = m/(2π r ρ), h = η (m/(2π r ρ))^(1/2),
-//! and reflected ghosts across r = 0. The solver calls these functions for
-//! h and the kernel; the pair loops read the volume as m/ρ from their
-//! particle records (`rates::PairParticle::inv_density`), which is where
-//! an r–z geometry's volume enters.
+//! - Cartesian in 1, 2 or 3 dimensions: V = m/ρ, h = η (m/ρ)^(1/d)
+//!   (Monaghan 2005, Rep. Prog. Phys. 68, 1703, §2.5; docs/physics.md §1.5).
+//! - Axisymmetric (r–z): a particle at (x, y) = (r, z) is a ring of true
+//!   mass m; it occupies the area A = m/(2π r ρ) of the meridian plane, the
+//!   kernel is the 2D one and h = η √A (García-Senz, Relaño, Cabezón &
+//!   Bravo 2009, MNRAS 392, 346, §2; docs/numerics.md "Axisymmetric").
+//!   The pair loop sums over the plane with the areal density η = 2π r ρ
+//!   in place of ρ, weighs each pair's P* by the mean ring circumference
+//!   2π r̄_ij, and the solver adds the hoop terms of each ring.
 
 use super::kernel::Dimension;
+use glam::DVec3;
 
 /// The geometry of a simulation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Geometry {
     /// Planar 1D, 2D or full 3D space: each particle is a volume m/ρ.
     Cartesian(Dimension),
+    /// Rotational symmetry about the y axis: x = r ≥ 0, y = z; each
+    /// particle is a ring.
+    Axisymmetric,
 }
 
 impl Geometry {
@@ -28,21 +32,34 @@ impl Geometry {
     pub fn kernel_dimension(self) -> Dimension {
         match self {
             Geometry::Cartesian(d) => d,
+            Geometry::Axisymmetric => Dimension::Two,
         }
     }
 
-    /// The volume a particle of mass `m` and density `rho` stands for
-    /// (m³; per unit area in 1D, per unit length in 2D).
-    pub fn volume(self, m: f64, rho: f64) -> f64 {
+    /// The factor between a particle's SPH density and its physical one:
+    /// 1 in Cartesian space, the ring circumference 2π r in r–z
+    /// (η = 2π r ρ, García-Senz et al. 2009, Eq. 4).
+    pub fn ring(self, position: DVec3) -> f64 {
+        match self {
+            Geometry::Cartesian(_) => 1.0,
+            Geometry::Axisymmetric => std::f64::consts::TAU * position.x,
+        }
+    }
+
+    /// The volume a particle of mass `m` and density `rho` at `position`
+    /// stands for in the kernel's space (m³; per unit area in 1D, per unit
+    /// length in 2D; the meridian-plane area m/(2π r ρ) in r–z).
+    pub fn volume(self, m: f64, rho: f64, position: DVec3) -> f64 {
         match self {
             Geometry::Cartesian(_) => m / rho,
+            Geometry::Axisymmetric => m / (rho * self.ring(position)),
         }
     }
 
     /// The smoothing length h = η V^(1/d) of a particle (m), `eta` the
     /// smoothing-length factor (`SolverConfig::smoothing_length_factor`).
-    pub fn smoothing_length(self, eta: f64, m: f64, rho: f64) -> f64 {
-        eta * self.kernel_dimension().root(self.volume(m, rho))
+    pub fn smoothing_length(self, eta: f64, m: f64, rho: f64, position: DVec3) -> f64 {
+        eta * self.kernel_dimension().root(self.volume(m, rho, position))
     }
 }
 
@@ -62,13 +79,31 @@ mod tests {
         ] {
             let g = Geometry::Cartesian(d);
             assert_eq!(g.kernel_dimension(), d);
-            assert_eq!(g.volume(m, rho), v);
-            assert!((g.smoothing_length(eta, m, rho) - eta * root).abs() < 1e-15);
+            assert_eq!(g.volume(m, rho, DVec3::ONE), v);
+            assert!((g.smoothing_length(eta, m, rho, DVec3::ONE) - eta * root).abs() < 1e-15);
         }
         // 3D: a 2 mm cube of water-density matter has h = 1.2 × 2 mm.
         assert!(
-            (Geometry::Cartesian(Dimension::Three).smoothing_length(eta, m, rho) - 2.4e-2).abs()
+            (Geometry::Cartesian(Dimension::Three).smoothing_length(eta, m, rho, DVec3::ONE)
+                - 2.4e-2)
+                .abs()
                 < 1e-12
         );
+    }
+
+    /// A ring of a lattice with spacing dx at radius r has mass
+    /// 2π r ρ dx² and so area dx² and h = η dx, as the planar lattice.
+    #[test]
+    fn a_ring_of_the_r_z_lattice_occupies_its_cell() {
+        let (dx, rho, eta) = (1e-7, 6824.0, 1.2);
+        for r in [0.5 * dx, 7.5 * dx, 40.5 * dx] {
+            let at = DVec3::new(r, 3.0 * dx, 0.0);
+            let m = std::f64::consts::TAU * r * rho * dx * dx;
+            let g = Geometry::Axisymmetric;
+            assert_eq!(g.kernel_dimension(), Dimension::Two);
+            assert!((g.volume(m, rho, at) / (dx * dx) - 1.0).abs() < 1e-12);
+            assert!((g.smoothing_length(eta, m, rho, at) / (eta * dx) - 1.0).abs() < 1e-12);
+            assert!((g.ring(at) - std::f64::consts::TAU * r).abs() < 1e-20);
+        }
     }
 }

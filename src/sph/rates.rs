@@ -53,11 +53,18 @@ pub struct PairParticle {
     pub position: DVec3,
     /// Velocity (m/s).
     pub velocity: DVec3,
-    /// Density (kg/m³).
+    /// Density ρ (kg/m³), what the pair Riemann problem and the EOS see.
     pub density: f64,
-    /// 1/ρ (m³/kg), kept beside ρ so the pair loop multiplies instead of
-    /// dividing.
+    /// The density of the SPH sums: ρ in Cartesian space, the areal density
+    /// η = 2π r ρ in r–z (`Geometry::ring`); the particle's kernel-space
+    /// volume is m / `sph_density`.
+    pub sph_density: f64,
+    /// 1/`sph_density`, kept beside it so the pair loop multiplies instead
+    /// of dividing.
     pub inv_density: f64,
+    /// `Geometry::ring` of the particle: 1 in Cartesian space, 2π r in r–z,
+    /// where each pair's P* acts over the mean circumference 2π r̄_ij.
+    pub ring: f64,
     /// Pressure (Pa).
     pub pressure: f64,
     /// Sound speed (m/s).
@@ -371,7 +378,7 @@ pub fn gradients(
     let (ps, n) = (f.particles, f.n_local);
     let sums = accumulate(nl, n, GradientSums::add, |i, out| {
         let pi = &ps[i];
-        let vol_i = pi.mass / pi.density;
+        let vol_i = pi.mass / pi.sph_density;
         let start = nl.offsets[i];
         for (k, &j) in nl.of(i).iter().enumerate() {
             if broken
@@ -385,7 +392,7 @@ pub fn gradients(
             let Some((gp, gv, gm)) = gradient_terms(kernel, pi, pj) else {
                 continue;
             };
-            let vol_j = pj.mass / pj.density;
+            let vol_j = pj.mass / pj.sph_density;
             out[i].add(&GradientSums {
                 pressure: gp * vol_j,
                 velocity: gv * vol_j,
@@ -419,7 +426,7 @@ pub fn gradients_gather(
             for &j in nl.of(i) {
                 let pj = &ps[j as usize];
                 if let Some((gp, gv, gm)) = gradient_terms(kernel, &ps[i], pj) {
-                    let vol = pj.mass / pj.density;
+                    let vol = pj.mass / pj.sph_density;
                     s.add(&GradientSums {
                         pressure: gp * vol,
                         velocity: gv * vol,
@@ -506,7 +513,11 @@ impl ParticleRates {
         } else {
             (c.e, c.rel_i)
         };
-        let pair = 2.0 * c.pressure * c.dw * (me.inv_density * other.inv_density);
+        let pair = 2.0
+            * c.pressure
+            * c.dw
+            * (me.inv_density * other.inv_density)
+            * (0.5 * (me.ring + other.ring));
         self.acceleration -= e * (other.mass * pair);
         self.energy_rate += other.mass * pair * rel;
         self.density_rate += 2.0 * me.density * (other.mass * other.inv_density) * rel * c.dw;
@@ -755,6 +766,8 @@ mod tests {
                         release_impedance: 1.0,
                         cavitated: false,
                         holds_tension: true,
+                        sph_density: density,
+                        ring: 1.0,
                     });
                 }
             }

@@ -101,6 +101,9 @@ pub struct SolverConfig {
     pub boundaries: Vec<Boundary>,
     /// Particles outside [min, max] stop the run.
     pub domain: Option<(DVec3, DVec3)>,
+    /// Rotational symmetry about the y axis (`dimension` must be 2): x = r,
+    /// y = z, each particle a ring of true mass ([`Geometry::Axisymmetric`]).
+    pub axisymmetric: bool,
     /// Material table indexed by `Particles::material`.
     pub materials: Vec<Material>,
 }
@@ -115,6 +118,7 @@ impl SolverConfig {
             fracture: None,
             boundaries: Vec::new(),
             domain: None,
+            axisymmetric: false,
             materials,
         }
     }
@@ -122,7 +126,25 @@ impl SolverConfig {
     /// The geometry the particles live in (Cartesian in `dimension`; the
     /// seam where a reduced geometry will plug in, [`Geometry`]).
     pub fn geometry(&self) -> Geometry {
-        Geometry::Cartesian(self.dimension)
+        if self.axisymmetric {
+            Geometry::Axisymmetric
+        } else {
+            Geometry::Cartesian(self.dimension)
+        }
+    }
+
+    /// The boundaries the ghosts are made for: the configured ones, and in
+    /// r–z the axis r = 0 as a mirror (a ring's image across the axis is
+    /// itself: v_r → −v_r, same ρ, P, A; García-Senz et al. 2009, §3).
+    pub fn ghost_boundaries(&self) -> Vec<Boundary> {
+        let mut b = self.boundaries.clone();
+        if self.axisymmetric {
+            b.push(Boundary::Mirror {
+                axis: super::boundary::Axis::X,
+                position: 0.0,
+            });
+        }
+        b
     }
 }
 
@@ -345,7 +367,11 @@ impl Scratch {
         self.harvest_broken(self.list_position.len());
         let h_max = h.iter().cloned().fold(0.0, f64::max);
         self.skin = cfg.numerics.neighbour_skin * h_max;
-        self.ghosts = build_ghosts(position, &cfg.boundaries, SUPPORT * h_max + self.skin);
+        self.ghosts = build_ghosts(
+            position,
+            &cfg.ghost_boundaries(),
+            SUPPORT * h_max + self.skin,
+        );
         let g = &self.ghosts;
         let mut all_position = position.to_vec();
         all_position.extend_from_slice(&g.position);
@@ -748,6 +774,9 @@ impl Simulation {
             .zip(&p.velocity)
             .for_each(|(x, v)| *x += *v * dt);
         wrap_periodic(&mut p.position, &self.config.boundaries);
+        if self.config.axisymmetric {
+            reflect_across_the_axis(p);
+        }
         // Predicted state for the evaluation at the new positions.
         let mut predicted = p.clone();
         kick(&mut predicted, &old, half, !summation);
@@ -918,8 +947,9 @@ fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig, constants: &[Mat
         .zip(&p.mass)
         .zip(&p.density)
         .zip(&p.material)
-        .for_each(|((((h, h0), m), rho), mat)| {
-            let free = geometry.smoothing_length(eta, *m, *rho);
+        .zip(&p.position)
+        .for_each(|(((((h, h0), m), rho), mat), x)| {
+            let free = geometry.smoothing_length(eta, *m, *rho, *x);
             *h = if constants[*mat as usize].holds_tension {
                 free.min(cap * h0)
             } else {
@@ -959,9 +989,11 @@ fn evaluate(
         scratch.rebuild(cfg, s.position, s.smoothing_length);
     }
     let g = &scratch.ghosts;
+    let geometry = cfg.geometry();
     let mut records: Vec<PairParticle> = (0..n)
         .into_par_iter()
         .map(|i| PairParticle {
+            ring: geometry.ring(s.position[i]),
             position: s.position[i],
             velocity: s.velocity[i],
             density: s.density[i],
@@ -972,11 +1004,18 @@ fn evaluate(
             ..Default::default()
         })
         .collect();
+    // A ghost carries its source's state. Its `ring` is that of where it
+    // stands: across the r–z axis 2π x < 0, so that the pair weight r̄_ij
+    // (odd in x, as r is across the axis) keeps the pair sum
+    // 2 Σ_j A_j r̄_ij ∇_i W_ij = ê_r up to the axis, and a uniform P at rest
+    // stays at rest (with |x| the first rows were pushed out, ρ 15 % low).
     let ghost_image = |records: &[PairParticle], k: usize| {
         let (t, src) = (g.transform[k], records[g.source[k] as usize]);
+        let position = t.position(src.position);
         PairParticle {
-            position: t.position(src.position),
+            position,
             velocity: t.vector(src.velocity),
+            ring: geometry.ring(position),
             ..src
         }
     };
@@ -985,14 +1024,19 @@ fn evaluate(
     // Stage 3: density (summation models only).
     let model = cfg.numerics.density;
     let summed = (model != DensityModel::Continuity).then(|| {
-        summation_density(
+        let mut d = summation_density(
             &pair_loop.kernel,
             &PairFields {
                 n_local: n,
                 particles: &records,
             },
             &scratch.neighbours,
-        )
+        );
+        if geometry == Geometry::Axisymmetric {
+            // Σ m W is the areal density η = 2π r ρ.
+            d.iter_mut().zip(&records).for_each(|(d, r)| *d /= r.ring);
+        }
+        d
     });
     // Stage 4: EOS on locals.
     let guard_hits: u64 = records[..n]
@@ -1009,7 +1053,8 @@ fn evaluate(
                     _ => r.density = d[i],
                 }
             }
-            r.inv_density = 1.0 / r.density;
+            r.sph_density = r.density * r.ring;
+            r.inv_density = 1.0 / r.sph_density;
             let st = cfg.materials[s.material[i] as usize].state(r.density, s.energy[i]);
             r.pressure = st.pressure;
             r.sound_speed = st.sound_speed;
@@ -1046,7 +1091,10 @@ fn evaluate(
         Vec::new()
     };
     // Stage 8: pair rates.
-    let rates = pair_loop.rates(&fields, &scratch.neighbours, &grads, &scratch.broken_flags);
+    let mut rates = pair_loop.rates(&fields, &scratch.neighbours, &grads, &scratch.broken_flags);
+    if geometry == Geometry::Axisymmetric {
+        add_hoop_terms(&mut rates, &records[..n]);
+    }
     let continuity_needed = if model == DensityModel::InteriorSummation {
         let seeds: Vec<bool> = (0..n)
             .map(|i| rates[i].broken > 0 || records[i].cavitated)
@@ -1062,6 +1110,43 @@ fn evaluate(
         density: summed,
         continuity_needed,
     }
+}
+
+/// A ring that drifted past the axis (x < 0) is put back at −x with its
+/// radial velocity reversed, as Spheral's r–z hydro does; the axis ghosts
+/// make this rare.
+fn reflect_across_the_axis(p: &mut Particles) {
+    p.position
+        .par_iter_mut()
+        .zip(&mut p.velocity)
+        .filter(|(x, _)| x.x < 0.0)
+        .for_each(|(x, v)| {
+            x.x = -x.x;
+            v.x = -v.x;
+        });
+}
+
+/// The hoop terms of each ring in r–z (after García-Senz et al. 2009,
+/// Eqs. 7, 9 and 12, with the pair averages replaced by P*, U*;
+/// docs/numerics.md "Axisymmetric"). The pair sums over the meridian plane
+/// give the meridian divergence and pressure force; the ring's own
+/// stretching adds
+///
+/// ```text
+/// dρ/dt −= ρ v_r / r,   dv_r/dt += P / (ρ r),   de/dt −= P v_r / (ρ r)
+/// ```
+///
+/// The last two cancel in the total energy. Under a uniform P the hoop
+/// force balances the pair sum (2 Σ_j A_j r̄_ij ∇_i W_ij = ê_r, with the
+/// axis ghosts' r̄ signed).
+fn add_hoop_terms(rates: &mut [ParticleRates], locals: &[PairParticle]) {
+    rates.par_iter_mut().zip(locals).for_each(|(r, p)| {
+        let (radius, v_r) = (p.position.x, p.velocity.x);
+        r.density_rate -= p.density * v_r / radius;
+        let hoop = p.pressure / (p.density * radius);
+        r.acceleration.x += hoop;
+        r.energy_rate -= hoop * v_r;
+    });
 }
 
 /// c_i = ρ_i(0)/ρ^sum_i(0) where the support is whole (within

@@ -20,6 +20,9 @@ const TWO_RAREFACTION: &str = include_str!("../../tests/verification/two_rarefac
 const FRACTURE_STRETCH: &str = include_str!("../../tests/verification/fracture_stretch/scene.yaml");
 const STRONG_SHOCK: &str = include_str!("../../tests/verification/strong_shock/scene.yaml");
 const NEAR_VACUUM: &str = include_str!("../../tests/verification/near_vacuum/scene.yaml");
+const NOH_RZ: &str = include_str!("../../tests/verification/noh_rz/scene.yaml");
+const REST_RZ: &str = include_str!("../../tests/verification/rest_rz/scene.yaml");
+const SOD_RZ: &str = include_str!("../../tests/verification/sod_rz/scene.yaml");
 
 /// Parse a shipped scene and scale its lattice spacing.
 fn scene(text: &str, spacing_scale: f64) -> Result<Scene> {
@@ -35,15 +38,9 @@ fn simulation(s: &Scene) -> Result<Simulation> {
     Ok(Simulation::new(config, particles)?)
 }
 
-/// Sod shock tube (docs/physics.md §4.1): L1 density error against Toro's exact
-/// solver at three resolutions and the observed order. Tolerance: order ≥ 0.6,
-/// the lower end of what shock-capturing SPH shows for ρ (docs/physics.md §4).
-pub fn sod(size: Size) -> Result<Vec<Row>> {
-    let scales: &[f64] = match size {
-        Size::Quick => &[2.0, 1.0, 0.5],
-        Size::Full => &[1.0, 0.5, 0.25],
-    };
-    let exact = IdealGasRiemann::solve(
+/// Toro's exact solution of the Sod problem (γ = 1.4, (1, 0, 1) | (0.125, 0, 0.1)).
+fn sod_exact() -> Result<IdealGasRiemann> {
+    IdealGasRiemann::solve(
         1.4,
         Primitive {
             rho: 1.0,
@@ -56,7 +53,18 @@ pub fn sod(size: Size) -> Result<Vec<Row>> {
             p: 0.1,
         },
     )
-    .map_err(anyhow::Error::msg)?;
+    .map_err(anyhow::Error::msg)
+}
+
+/// Sod shock tube (docs/physics.md §4.1): L1 density error against Toro's exact
+/// solver at three resolutions and the observed order. Tolerance: order ≥ 0.6,
+/// the lower end of what shock-capturing SPH shows for ρ (docs/physics.md §4).
+pub fn sod(size: Size) -> Result<Vec<Row>> {
+    let scales: &[f64] = match size {
+        Size::Quick => &[2.0, 1.0, 0.5],
+        Size::Full => &[1.0, 0.5, 0.25],
+    };
+    let exact = sod_exact()?;
     let mut rows = Vec::new();
     let (mut ns, mut errs) = (Vec::new(), Vec::new());
     for &k in scales {
@@ -359,10 +367,30 @@ pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
         (_, Size::Quick) => 1.6,
         _ => 1.0,
     };
+    let (rows, _) = noh_rows(&format!("noh_{dim}d"), text, dim, tol, scale)?;
+    Ok(rows)
+}
+
+/// Spherical Noh in r–z (`dimension: axisymmetric`, the quarter meridian):
+/// scored as `noh_3d` (post-shock ρ within 5 % of 64, as in 2D), with the
+/// energy drift within 1e-3.
+pub fn noh_rz(size: Size) -> Result<Vec<Row>> {
+    let scale = if size == Size::Quick { 2.0 } else { 1.0 };
+    let (mut rows, drift) = noh_rows("noh_rz", NOH_RZ, 3, 0.05, scale)?;
+    let n = rows[0].particles;
+    rows.push(Row::error_at_most("noh_rz energy drift", n, drift, 1e-3));
+    Ok(rows)
+}
+
+/// Run a Noh scene and score it against the `dim`-dimensional solution
+/// (r = |x|): the rows and the energy drift.
+fn noh_rows(name: &str, text: &str, dim: usize, tol: f64, scale: f64) -> Result<(Vec<Row>, f64)> {
     let s = scene(text, scale)?;
     let gamma = 5.0 / 3.0;
     let mut sim = simulation(&s)?;
+    let start = sim.totals();
     sim.advance_to(s.end_time_s)?;
+    let (_, _, drift) = drifts(&start, &sim.totals());
     let t = sim.time_s;
     let rs = noh_shock_radius(gamma, t);
     let p = &sim.particles;
@@ -393,9 +421,8 @@ pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
             .sum::<f64>()
             / (sel.len() as f64 * max_exact)
     };
-    let name = format!("noh_{dim}d");
     let n = p.len();
-    Ok(vec![
+    let rows = vec![
         Row::error_at_most(
             format!("{name} post-shock rho ({post:.0})"),
             n,
@@ -409,6 +436,64 @@ pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
             l1(3.0 * h_post),
             None,
         ),
+    ];
+    Ok((rows, drift))
+}
+
+/// A uniform gas at rest in r–z (periodic in z, a wall at r = 1): after
+/// t = 0.5, max |v|/c and max |ρ − 1| within 1e-10 (the hoop force balances
+/// the pair sums on every ring, the axis rows included).
+pub fn rest_rz(_size: Size) -> Result<Vec<Row>> {
+    let s = scene(REST_RZ, 1.0)?;
+    let mut sim = simulation(&s)?;
+    sim.advance_to(s.end_time_s)?;
+    let p = &sim.particles;
+    let c = (1.4f64 * 1.0 / 1.0).sqrt();
+    let speed = p.velocity.iter().map(|v| v.length()).fold(0.0, f64::max) / c;
+    let density = p
+        .density
+        .iter()
+        .map(|r| (r - 1.0).abs())
+        .fold(0.0, f64::max);
+    let n = p.len();
+    Ok(vec![
+        Row::error_at_most("rest_rz max |v|/c", n, speed, 1e-10),
+        Row::error_at_most("rest_rz max |rho - 1|", n, density, 1e-10),
+    ])
+}
+
+/// Sod along z in r–z: L1(ρ) (all particles, sampled at z/t) within 1.5× the
+/// L1 of the 1D solver at the same spacings, energy drift within 1e-3, and
+/// the largest radial speed for information (exactly 0 would be planar).
+pub fn sod_rz(_size: Size) -> Result<Vec<Row>> {
+    let exact = sod_exact()?;
+    let s = scene(SOD_RZ, 1.0)?;
+    let mut sim = simulation(&s)?;
+    let start = sim.totals();
+    sim.advance_to(s.end_time_s)?;
+    let (_, _, drift) = drifts(&start, &sim.totals());
+    let t = sim.time_s;
+    let p = &sim.particles;
+    let l1 = (0..p.len())
+        .map(|i| (p.density[i] - exact.sample(p.position[i].y / t).rho).abs())
+        .sum::<f64>()
+        / p.len() as f64;
+    let v_r = p.velocity.iter().map(|v| v.x.abs()).fold(0.0, f64::max);
+    // The planar solver at the same spacings (the 1D Sod scene at scale 2).
+    let planar = scene(SOD, 2.0)?;
+    let mut sim1 = simulation(&planar)?;
+    sim1.advance_to(planar.end_time_s)?;
+    let q = &sim1.particles;
+    let l1_planar = (0..q.len())
+        .map(|i| (q.density[i] - exact.sample(q.position[i].x / sim1.time_s).rho).abs())
+        .sum::<f64>()
+        / q.len() as f64;
+    let n = p.len();
+    Ok(vec![
+        Row::info("sod_rz L1(rho), the 1D solver", q.len(), l1_planar, None),
+        Row::error_at_most("sod_rz L1(rho) / 1D L1", n, l1 / l1_planar, 1.5),
+        Row::error_at_most("sod_rz energy drift", n, drift, 1e-3),
+        Row::info("sod_rz max |v_r| / u*", n, v_r / exact.u_star, None),
     ])
 }
 

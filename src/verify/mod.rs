@@ -11,7 +11,8 @@ mod cases;
 use serde::Serialize;
 
 pub use cases::{
-    fracture_stretch, near_vacuum, noh, sod, strong_shock, tin_impact, two_rarefaction,
+    fracture_stretch, near_vacuum, noh, noh_rz, rest_rz, sod, sod_rz, strong_shock, tin_impact,
+    two_rarefaction,
 };
 
 /// One line of the verification table.
@@ -85,6 +86,9 @@ pub const CASES: &[&str] = &[
     "noh_3d",
     "two_rarefaction",
     "fracture_stretch",
+    "rest_rz",
+    "sod_rz",
+    "noh_rz",
 ];
 
 /// Run one case by name.
@@ -98,6 +102,9 @@ pub fn run_case(name: &str, size: Size) -> anyhow::Result<Vec<Row>> {
         "noh_3d" => noh(3, size),
         "two_rarefaction" => two_rarefaction(size),
         "fracture_stretch" => fracture_stretch(size),
+        "rest_rz" => rest_rz(size),
+        "sod_rz" => sod_rz(size),
+        "noh_rz" => noh_rz(size),
         _ => anyhow::bail!(
             "unknown verification case `{name}` (known: {})",
             CASES.join(", ")
