@@ -184,3 +184,49 @@ fn removing_particles_keeps_the_cracks_of_the_rest() {
         "broken pairs {before} -> {after}"
     );
 }
+
+/// A tin ring (a torus of cross-section radius 0.25 µm at r = 1 µm, in r–z)
+/// flying outward at 3000 m/s: its hoop stretches at 3e9 1/s. Without
+/// fracture the hoop tension (mean P −2.3 GPa at 60 ps) decelerates it;
+/// with fracture its rings break in hoop tension, carry none after, and
+/// the ring coasts. (In r–z the hoop is not a pair of the meridian plane:
+/// without the hoop break the ring could not fail.)
+#[test]
+fn an_expanding_ring_breaks_in_hoop_tension_and_coasts() {
+    let yaml = |fracture: &str| {
+        format!(
+            "name: ring\ndimension: axisymmetric\nmaterials:\n  tin: {{mie_gruneisen: {{}}}}\n{fracture}\
+             regions:\n  - material: tin\n    shape: {{sphere: {{centre_m: [1.0e-6, 0, 0], radius_m: 2.5e-7}}}}\n    \
+             spacing_m: 2.5e-8\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    \
+             velocity: {{uniform: [3000.0, 0, 0]}}\nend_time_s: 6.0e-11\n"
+        )
+    };
+    let run = |fracture: &str| {
+        let scene = droplet_rig::scene::Scene::from_yaml(&yaml(fracture)).unwrap();
+        let (config, particles) = scene.build().unwrap();
+        let mut sim = Simulation::new(config, particles).unwrap();
+        sim.advance_to(scene.end_time_s).unwrap();
+        let p = &sim.particles;
+        let m: f64 = p.mass.iter().sum();
+        let v_r = p
+            .mass
+            .iter()
+            .zip(&p.velocity)
+            .map(|(m, v)| m * v.x)
+            .sum::<f64>()
+            / m;
+        (sim.broken_hoops(), v_r, p.len())
+    };
+    let (broken, coasting, n) = run("fracture: {}\n");
+    let (intact, decelerated, _) = run("");
+    assert_eq!(intact, 0);
+    assert!(
+        broken > n / 2,
+        "{broken} of {n} rings broke in hoop tension"
+    );
+    assert!(coasting > 2999.0, "the broken ring coasts: {coasting} m/s");
+    assert!(
+        decelerated < 2995.0,
+        "the intact ring is held back: {decelerated} m/s"
+    );
+}

@@ -32,12 +32,14 @@ fn near_vacuum_rarefactions_converge_with_positive_energy() {
 
 /// The axisymmetric (r–z) geometry: a uniform gas at rest stays at rest to
 /// round-off (axis rows included), Sod along z matches the planar solver,
-/// and spherical Noh reaches its post-shock density 64.
+/// spherical Noh reaches its post-shock density 64, and a free tin sphere
+/// breathes with the period 2R/c.
 #[test]
-fn the_r_z_geometry_holds_rest_matches_planar_sod_and_spherical_noh() {
+fn the_r_z_geometry_holds_rest_matches_planar_sod_spherical_noh_and_the_breathing_sphere() {
     assert_case_passes("rest_rz");
     assert_case_passes("sod_rz");
     assert_case_passes("noh_rz");
+    assert_case_passes("breathing_rz");
 }
 
 #[test]

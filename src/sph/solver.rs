@@ -267,6 +267,9 @@ struct Scratch {
     list_builds: u64,
     /// One flag per list entry: the pair's tensile connection is broken.
     broken_flags: Vec<AtomicBool>,
+    /// r–z: rings whose hoop connection has broken (P ≤ −σ(ε̇), or any
+    /// tension past the spinodal); one per local, kept from step to step.
+    hoop_broken: Vec<bool>,
     /// Every broken pair so far (survives list rebuilds; broken is for good).
     broken_pairs: HashSet<PairKey>,
     /// Distinct ghost transforms seen, so a ghost pair has a stable key.
@@ -620,6 +623,11 @@ impl Simulation {
             .sum()
     }
 
+    /// r–z: rings whose hoop connection has broken (0 in Cartesian space).
+    pub fn broken_hoops(&self) -> usize {
+        self.scratch.hoop_broken.iter().filter(|&&b| b).count()
+    }
+
     /// Number of distinct particle pairs whose tensile connection has broken.
     pub fn broken_pairs(&self) -> usize {
         self.scratch.broken_pair_count()
@@ -655,6 +663,9 @@ impl Simulation {
                 }
             }
             super::particles::retain_by(&mut self.summation_scale, keep);
+        }
+        if self.scratch.hoop_broken.len() == keep.len() {
+            super::particles::retain_by(&mut self.scratch.hoop_broken, keep);
         }
         self.scratch
             .harvest_broken(self.scratch.list_position.len());
@@ -1093,7 +1104,13 @@ fn evaluate(
     // Stage 8: pair rates.
     let mut rates = pair_loop.rates(&fields, &scratch.neighbours, &grads, &scratch.broken_flags);
     if geometry == Geometry::Axisymmetric {
-        add_hoop_terms(&mut rates, &records[..n]);
+        if scratch.hoop_broken.len() != n {
+            scratch.hoop_broken = vec![false; n];
+        }
+        if let Some(sigma) = &cfg.fracture {
+            break_hoops(sigma, &records[..n], &mut scratch.hoop_broken);
+        }
+        add_hoop_terms(&mut rates, &records[..n], &scratch.hoop_broken);
     }
     let continuity_needed = if model == DensityModel::InteriorSummation {
         let seeds: Vec<bool> = (0..n)
@@ -1110,6 +1127,24 @@ fn evaluate(
         density: summed,
         continuity_needed,
     }
+}
+
+/// A ring in hoop tension breaks as a pair does (docs/physics.md §1.8): at
+/// P ≤ −σ(ε̇) with its own loading rate, or at any tension once past the
+/// spinodal. In r–z the hoop is not a pair of the meridian plane, so this
+/// is the only way a ring stretched around its circumference can fail
+/// (an expanding shell's rings); from then on its hoop term carries no
+/// tension (`add_hoop_terms`).
+fn break_hoops(sigma: &TensileStrength, locals: &[PairParticle], broken: &mut [bool]) {
+    broken.par_iter_mut().zip(locals).for_each(|(b, p)| {
+        if !*b && p.pressure < 0.0 {
+            let strength = sigma.at(super::fracture::pair_strain_rate(
+                p.loading_rate,
+                p.loading_rate,
+            ));
+            *b = p.cavitated || p.pressure <= -strength;
+        }
+    });
 }
 
 /// A ring that drifted past the axis (x < 0) is put back at −x with its
@@ -1139,14 +1174,24 @@ fn reflect_across_the_axis(p: &mut Particles) {
 /// The last two cancel in the total energy. Under a uniform P the hoop
 /// force balances the pair sum (2 Σ_j A_j r̄_ij ∇_i W_ij = ê_r, with the
 /// axis ghosts' r̄ signed).
-fn add_hoop_terms(rates: &mut [ParticleRates], locals: &[PairParticle]) {
-    rates.par_iter_mut().zip(locals).for_each(|(r, p)| {
-        let (radius, v_r) = (p.position.x, p.velocity.x);
-        r.density_rate -= p.density * v_r / radius;
-        let hoop = p.pressure / (p.density * radius);
-        r.acceleration.x += hoop;
-        r.energy_rate -= hoop * v_r;
-    });
+fn add_hoop_terms(rates: &mut [ParticleRates], locals: &[PairParticle], broken: &[bool]) {
+    rates
+        .par_iter_mut()
+        .zip(locals)
+        .zip(broken)
+        .for_each(|((r, p), &broken)| {
+            let (radius, v_r) = (p.position.x, p.velocity.x);
+            r.density_rate -= p.density * v_r / radius;
+            // A ring whose hoop has broken carries no hoop tension (P^h = max(P, 0)).
+            let hoop_pressure = if broken {
+                p.pressure.max(0.0)
+            } else {
+                p.pressure
+            };
+            let hoop = hoop_pressure / (p.density * radius);
+            r.acceleration.x += hoop;
+            r.energy_rate -= hoop * v_r;
+        });
 }
 
 /// c_i = ρ_i(0)/ρ^sum_i(0) where the support is whole (within

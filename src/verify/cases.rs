@@ -23,6 +23,7 @@ const NEAR_VACUUM: &str = include_str!("../../tests/verification/near_vacuum/sce
 const NOH_RZ: &str = include_str!("../../tests/verification/noh_rz/scene.yaml");
 const REST_RZ: &str = include_str!("../../tests/verification/rest_rz/scene.yaml");
 const SOD_RZ: &str = include_str!("../../tests/verification/sod_rz/scene.yaml");
+const BREATHING_RZ: &str = include_str!("../../tests/verification/breathing_rz/scene.yaml");
 
 /// Parse a shipped scene and scale its lattice spacing.
 fn scene(text: &str, spacing_scale: f64) -> Result<Scene> {
@@ -460,6 +461,74 @@ pub fn rest_rz(_size: Size) -> Result<Vec<Row>> {
         Row::error_at_most("rest_rz max |v|/c", n, speed, 1e-10),
         Row::error_at_most("rest_rz max |rho - 1|", n, density, 1e-10),
     ])
+}
+
+/// The breathing mode of a free tin sphere in r–z: from P = A j0(πr/R) at
+/// rest (A = 10 MPa), the pressure at the centre swings to its first
+/// minimum at half the period 2R/c (Lamb; the n = 1 radial mode of a
+/// sphere with P(R) = 0, kR = π). The measured period (twice the time of
+/// that minimum, a parabola through the three samples around it) within
+/// 2 % of 2R/c, c the sound speed at (ρ0, P = 0); the energy drift within
+/// 1e-3.
+pub fn breathing_rz(_size: Size) -> Result<Vec<Row>> {
+    use crate::materials::eos::EquationOfState;
+    let s = scene(BREATHING_RZ, 1.0)?;
+    let (config, mut particles) = s.build()?;
+    let radius = 1.0e-6;
+    let amplitude = 1.0e7;
+    let material = config.materials[0].clone();
+    let rho0 = particles.density[0];
+    for (x, e) in particles
+        .position
+        .iter()
+        .zip(&mut particles.specific_energy)
+    {
+        let k = std::f64::consts::PI * x.length() / radius;
+        let j0 = if k > 0.0 { k.sin() / k } else { 1.0 };
+        *e = material.specific_energy(rho0, amplitude * j0);
+    }
+    let c = material
+        .state(rho0, material.specific_energy(rho0, 0.0))
+        .sound_speed;
+    let period = 2.0 * radius / c;
+    let mut sim = Simulation::new(config, particles)?;
+    let start = sim.totals();
+    let centre = |sim: &Simulation| {
+        let p = sim.pressures();
+        let near: Vec<f64> = (0..p.len())
+            .filter(|&i| sim.particles.position[i].length() < 0.2 * radius)
+            .map(|i| p[i])
+            .collect();
+        near.iter().sum::<f64>() / near.len().max(1) as f64
+    };
+    let mut samples = vec![(0.0, centre(&sim))];
+    while sim.time_s < 0.75 * period {
+        sim.step(period / 400.0)?;
+        samples.push((sim.time_s, centre(&sim)));
+    }
+    let (_, _, drift) = drifts(&start, &sim.totals());
+    let k = (1..samples.len() - 1)
+        .min_by(|&a, &b| samples[a].1.total_cmp(&samples[b].1))
+        .context("no samples")?;
+    let t_min = parabola_vertex(samples[k - 1], samples[k], samples[k + 1]);
+    let n = sim.particles.len();
+    Ok(vec![
+        Row::error_at_most(
+            format!("breathing_rz period (2R/c = {:.1} ps)", period * 1e12),
+            n,
+            (2.0 * t_min - period).abs() / period,
+            0.02,
+        ),
+        Row::error_at_most("breathing_rz energy drift", n, drift, 1e-3),
+    ])
+}
+
+/// The abscissa of the vertex of the parabola through three points.
+fn parabola_vertex(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
+    let d = (a.0 - b.0) * (a.0 - c.0) * (b.0 - c.0);
+    let p = (c.0 * (b.1 - a.1) + b.0 * (a.1 - c.1) + a.0 * (c.1 - b.1)) / d;
+    let q = (c.0 * c.0 * (a.1 - b.1) + b.0 * b.0 * (c.1 - a.1) + a.0 * a.0 * (b.1 - c.1)) / d;
+    -q / (2.0 * p)
 }
 
 /// Sod along z in r–z: L1(ρ) (all particles, sampled at z/t) within 1.5× the
