@@ -154,7 +154,7 @@ fn bad_scenes_are_rejected_naming_field_and_range() {
         ),
         (
             "dimension: 1",
-            "dimension: axisymmetric\nboundaries: [{mirror: {axis: x, position_m: 0}}]".into(),
+            "dimension: axisymmetric\nboundaries: [{mirror: {axis: y, position_m: 0}}]".into(),
             vec!["boundaries[0]", "the axis r = 0 is a mirror"],
         ),
         (

@@ -185,7 +185,8 @@ fn removing_particles_keeps_the_cracks_of_the_rest() {
     );
 }
 
-/// A tin ring (a torus of cross-section radius 0.25 µm at r = 1 µm, in r–z)
+/// A tin ring (a torus of cross-section radius 0.25 µm at r = 1 µm, in r–z
+/// about the x axis)
 /// flying outward at 3000 m/s: its hoop stretches at 3e9 1/s. Without
 /// fracture the hoop tension (mean P −2.3 GPa at 60 ps) decelerates it;
 /// with fracture its rings break in hoop tension, carry none after, and
@@ -196,9 +197,9 @@ fn an_expanding_ring_breaks_in_hoop_tension_and_coasts() {
     let yaml = |fracture: &str| {
         format!(
             "name: ring\ndimension: axisymmetric\nmaterials:\n  tin: {{mie_gruneisen: {{}}}}\n{fracture}\
-             regions:\n  - material: tin\n    shape: {{sphere: {{centre_m: [1.0e-6, 0, 0], radius_m: 2.5e-7}}}}\n    \
+             regions:\n  - material: tin\n    shape: {{sphere: {{centre_m: [0, 1.0e-6, 0], radius_m: 2.5e-7}}}}\n    \
              spacing_m: 2.5e-8\n    density_kg_m3: 6824.0\n    pressure_pa: 0.0\n    \
-             velocity: {{uniform: [3000.0, 0, 0]}}\nend_time_s: 6.0e-11\n"
+             velocity: {{uniform: [0, 3000.0, 0]}}\nend_time_s: 6.0e-11\n"
         )
     };
     let run = |fracture: &str| {
@@ -212,7 +213,7 @@ fn an_expanding_ring_breaks_in_hoop_tension_and_coasts() {
             .mass
             .iter()
             .zip(&p.velocity)
-            .map(|(m, v)| m * v.x)
+            .map(|(m, v)| m * v.y)
             .sum::<f64>()
             / m;
         (sim.broken_hoops(), v_r, p.len())

@@ -138,14 +138,14 @@ impl Scene {
                     *axis
                 }
             };
-            if self.dimension.is_axisymmetric() && axis.index() == 0 {
+            if self.dimension.is_axisymmetric() && axis.index() == 1 {
                 let at_axis =
                     matches!(b, BoundarySpec::Mirror { position_m, .. } if *position_m <= 0.0);
                 if at_axis || matches!(b, BoundarySpec::Periodic { .. }) {
                     return Err(err(
                         format!("{f}"),
-                        "in an axisymmetric scene x is the radius r: the axis r = 0 is a mirror \
-                         already, and r is not periodic; a mirror along x must stand at r > 0",
+                        "in an axisymmetric scene y is the radius r: the axis r = 0 is a mirror \
+                         already, and r is not periodic; a mirror along y must stand at r > 0",
                     ));
                 }
             }
@@ -301,7 +301,7 @@ impl Scene {
         };
         let clip = r.clip.unwrap_or_default();
         let keep = |p: DVec3| {
-            (!axisymmetric || p.x > 0.0)
+            (!axisymmetric || p.y > 0.0)
                 && (0..d.count()).all(|a| {
                     clip.min_m[a].is_none_or(|lo| p[a] >= lo)
                         && clip.max_m[a].is_none_or(|hi| p[a] <= hi)
@@ -312,7 +312,7 @@ impl Scene {
         let cell_mass = r.density_kg_m3 * d.power(r.spacing_m);
         let ring = |x: DVec3| {
             if axisymmetric {
-                std::f64::consts::TAU * x.x
+                std::f64::consts::TAU * x.y
             } else {
                 1.0
             }

@@ -14,7 +14,7 @@ use std::collections::BTreeMap;
 pub enum SceneDimension {
     /// Planar 1D, 2D or 3D.
     Cartesian(Dimension),
-    /// Rotational symmetry about the y axis.
+    /// Rotational symmetry about the x axis.
     Axisymmetric,
 }
 
@@ -77,8 +77,8 @@ pub struct Scene {
     /// Free text.
     #[serde(default)]
     pub description: String,
-    /// 1, 2, 3 or `axisymmetric` (r–z: x = r ≥ 0, y = z; each particle a
-    /// ring).
+    /// 1, 2, 3 or `axisymmetric` (r–z about the x axis: x = z, y = r ≥ 0;
+    /// each particle a ring).
     pub dimension: SceneDimension,
     /// Numerical options.
     #[serde(default)]

@@ -6,8 +6,8 @@
 //!
 //! - Cartesian in 1, 2 or 3 dimensions: V = m/ρ, h = η (m/ρ)^(1/d)
 //!   (Monaghan 2005, Rep. Prog. Phys. 68, 1703, §2.5; docs/physics.md §1.5).
-//! - Axisymmetric (r–z): a particle at (x, y) = (r, z) is a ring of true
-//!   mass m; it occupies the area A = m/(2π r ρ) of the meridian plane, the
+//! - Axisymmetric (r–z) about the x axis: a particle at (x, y) = (z, r) is
+//!   a ring of true mass m; it occupies the area A = m/(2π r ρ) of the meridian plane, the
 //!   kernel is the 2D one and h = η √A (García-Senz, Relaño, Cabezón &
 //!   Bravo 2009, MNRAS 392, 346, §2; docs/numerics.md "Axisymmetric").
 //!   The pair loop sums over the plane with the areal density η = 2π r ρ
@@ -22,8 +22,9 @@ use glam::DVec3;
 pub enum Geometry {
     /// Planar 1D, 2D or full 3D space: each particle is a volume m/ρ.
     Cartesian(Dimension),
-    /// Rotational symmetry about the y axis: x = r ≥ 0, y = z; each
-    /// particle is a ring.
+    /// Rotational symmetry about the x axis: x = z (axial), y = r ≥ 0;
+    /// each particle is a ring. The droplet's frame has the laser along x,
+    /// so an r–z state is the meridian plane z = 0 of the 3D frame.
     Axisymmetric,
 }
 
@@ -42,7 +43,7 @@ impl Geometry {
     pub fn ring(self, position: DVec3) -> f64 {
         match self {
             Geometry::Cartesian(_) => 1.0,
-            Geometry::Axisymmetric => std::f64::consts::TAU * position.x,
+            Geometry::Axisymmetric => std::f64::consts::TAU * position.y,
         }
     }
 
@@ -97,7 +98,7 @@ mod tests {
     fn a_ring_of_the_r_z_lattice_occupies_its_cell() {
         let (dx, rho, eta) = (1e-7, 6824.0, 1.2);
         for r in [0.5 * dx, 7.5 * dx, 40.5 * dx] {
-            let at = DVec3::new(r, 3.0 * dx, 0.0);
+            let at = DVec3::new(3.0 * dx, r, 0.0);
             let m = std::f64::consts::TAU * r * rho * dx * dx;
             let g = Geometry::Axisymmetric;
             assert_eq!(g.kernel_dimension(), Dimension::Two);

@@ -101,8 +101,8 @@ pub struct SolverConfig {
     pub boundaries: Vec<Boundary>,
     /// Particles outside [min, max] stop the run.
     pub domain: Option<(DVec3, DVec3)>,
-    /// Rotational symmetry about the y axis (`dimension` must be 2): x = r,
-    /// y = z, each particle a ring of true mass ([`Geometry::Axisymmetric`]).
+    /// Rotational symmetry about the x axis (`dimension` must be 2): x = z,
+    /// y = r, each particle a ring of true mass ([`Geometry::Axisymmetric`]).
     pub axisymmetric: bool,
     /// Material table indexed by `Particles::material`.
     pub materials: Vec<Material>,
@@ -140,7 +140,7 @@ impl SolverConfig {
         let mut b = self.boundaries.clone();
         if self.axisymmetric {
             b.push(Boundary::Mirror {
-                axis: super::boundary::Axis::X,
+                axis: super::boundary::Axis::Y,
                 position: 0.0,
             });
         }
@@ -1016,8 +1016,8 @@ fn evaluate(
         })
         .collect();
     // A ghost carries its source's state. Its `ring` is that of where it
-    // stands: across the r–z axis 2π x < 0, so that the pair weight r̄_ij
-    // (odd in x, as r is across the axis) keeps the pair sum
+    // stands: across the r–z axis 2π y < 0, so that the pair weight r̄_ij
+    // (odd in y, as r is across the axis) keeps the pair sum
     // 2 Σ_j A_j r̄_ij ∇_i W_ij = ê_r up to the axis, and a uniform P at rest
     // stays at rest (with |x| the first rows were pushed out, ρ 15 % low).
     let ghost_image = |records: &[PairParticle], k: usize| {
@@ -1147,17 +1147,17 @@ fn break_hoops(sigma: &TensileStrength, locals: &[PairParticle], broken: &mut [b
     });
 }
 
-/// A ring that drifted past the axis (x < 0) is put back at −x with its
+/// A ring that drifted past the axis (y < 0) is put back at −y with its
 /// radial velocity reversed, as Spheral's r–z hydro does; the axis ghosts
 /// make this rare.
 fn reflect_across_the_axis(p: &mut Particles) {
     p.position
         .par_iter_mut()
         .zip(&mut p.velocity)
-        .filter(|(x, _)| x.x < 0.0)
+        .filter(|(x, _)| x.y < 0.0)
         .for_each(|(x, v)| {
-            x.x = -x.x;
-            v.x = -v.x;
+            x.y = -x.y;
+            v.y = -v.y;
         });
 }
 
@@ -1180,7 +1180,7 @@ fn add_hoop_terms(rates: &mut [ParticleRates], locals: &[PairParticle], broken: 
         .zip(locals)
         .zip(broken)
         .for_each(|((r, p), &broken)| {
-            let (radius, v_r) = (p.position.x, p.velocity.x);
+            let (radius, v_r) = (p.position.y, p.velocity.y);
             r.density_rate -= p.density * v_r / radius;
             // A ring whose hoop has broken carries no hoop tension (P^h = max(P, 0)).
             let hoop_pressure = if broken {
@@ -1189,7 +1189,7 @@ fn add_hoop_terms(rates: &mut [ParticleRates], locals: &[PairParticle], broken: 
                 p.pressure
             };
             let hoop = hoop_pressure / (p.density * radius);
-            r.acceleration.x += hoop;
+            r.acceleration.y += hoop;
             r.energy_rate -= hoop * v_r;
         });
 }

@@ -441,7 +441,7 @@ fn noh_rows(name: &str, text: &str, dim: usize, tol: f64, scale: f64) -> Result<
     Ok((rows, drift))
 }
 
-/// A uniform gas at rest in r–z (periodic in z, a wall at r = 1): after
+/// A uniform gas at rest in r–z (periodic along the axis, a wall at r = 1): after
 /// t = 0.5, max |v|/c and max |ρ − 1| within 1e-10 (the hoop force balances
 /// the pair sums on every ring, the axis rows included).
 pub fn rest_rz(_size: Size) -> Result<Vec<Row>> {
@@ -531,7 +531,7 @@ fn parabola_vertex(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> f64 {
     -q / (2.0 * p)
 }
 
-/// Sod along z in r–z: L1(ρ) (all particles, sampled at z/t) within 1.5× the
+/// Sod along the axis in r–z: L1(ρ) (all particles, sampled at z/t) within 1.5× the
 /// L1 of the 1D solver at the same spacings, energy drift within 1e-3, and
 /// the largest radial speed for information (exactly 0 would be planar).
 pub fn sod_rz(_size: Size) -> Result<Vec<Row>> {
@@ -544,10 +544,10 @@ pub fn sod_rz(_size: Size) -> Result<Vec<Row>> {
     let t = sim.time_s;
     let p = &sim.particles;
     let l1 = (0..p.len())
-        .map(|i| (p.density[i] - exact.sample(p.position[i].y / t).rho).abs())
+        .map(|i| (p.density[i] - exact.sample(p.position[i].x / t).rho).abs())
         .sum::<f64>()
         / p.len() as f64;
-    let v_r = p.velocity.iter().map(|v| v.x.abs()).fold(0.0, f64::max);
+    let v_r = p.velocity.iter().map(|v| v.y.abs()).fold(0.0, f64::max);
     // The planar solver at the same spacings (the 1D Sod scene at scale 2).
     let planar = scene(SOD, 2.0)?;
     let mut sim1 = simulation(&planar)?;

@@ -1,12 +1,12 @@
 # The breathing (n = 1 radial) mode of a free liquid-tin sphere in r-z:
-# R = 1 um, R/dx = 20, the quarter meridian (mirror plane z = 0; the axis
-# is the geometry's own mirror). `verify` sets the initial pressure
+# R = 1 um, R/dx = 20, the quarter meridian (x is the axis z, y is r; a
+# mirror plane at z = 0; the axis is the geometry's own mirror). `verify` sets the initial pressure
 # P = A j0(pi r/R) (A = 10 MPa, linear) at rest; the mode's period is 2R/c.
 name: breathing_rz
 description: breathing mode of a free tin sphere in r-z, 1.25 periods
 dimension: axisymmetric
 boundaries:
-  - mirror: {axis: y, position_m: 0.0}
+  - mirror: {axis: x, position_m: 0.0}
 materials:
   tin: {mie_gruneisen: {}}
 regions:

@@ -1,7 +1,7 @@
 # Noh (1987) spherical implosion run in r-z (dimension: axisymmetric):
 # gamma = 5/3, rho0 = 1, inflow speed 1, p0 = 1e-12. The quarter meridian
-# r >= 0, z >= 0 of the unit sphere (the axis r = 0 is the geometry's own
-# mirror; a mirror plane at z = 0). Post-shock rho = 64, shock radius t/3.
+# z >= 0, r >= 0 of the unit sphere (x is the axis z, y is r; the axis
+# r = 0 is the geometry's own mirror; a mirror plane at z = 0). Post-shock rho = 64, shock radius t/3.
 name: noh_rz
 description: spherical Noh in r-z (quarter meridian), t = 0.6
 dimension: axisymmetric
@@ -13,7 +13,7 @@ numerics:
   density: interior_summation
   cfl: 0.3
 boundaries:
-  - mirror: {axis: y, position_m: 0.0}
+  - mirror: {axis: x, position_m: 0.0}
 materials:
   gas: {ideal_gas: {gamma: 1.6666666666666667}}
 regions:
