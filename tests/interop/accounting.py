@@ -146,11 +146,15 @@ class Client:
         ended = {i for i, st, _ in self.statuses if st in ENDINGS}
         return [i for i in self.accepted_ids() if i not in ended]
 
-    def wait_for_endings(self, timeout_s):
+    def wait_for_endings(self, timeout_s, expected=()):
+        """Until every accepted shot seen on the status topic, and every id in
+        `expected` (accepted by a Fire reply, whose statuses may still be on
+        their way), has ended."""
         end = time.time() + timeout_s
         while time.time() < end:
             self.poll()
-            if self.accepted_ids() and not self.open_ids():
+            ended = {i for i, st, _ in self.statuses if st in ENDINGS}
+            if self.accepted_ids() and not self.open_ids() and all(i in ended for i in expected):
                 time.sleep(0.5)
                 self.poll()
                 return True
@@ -217,7 +221,7 @@ def stop(c, marker):
     ids = [c.reply(s).shot_id for s in seqs]
     with open(marker, "w") as f:
         f.write(json.dumps(ids))
-    ok = c.wait_for_endings(40)
+    ok = c.wait_for_endings(40, expected=[i for i in ids if i])
     out(ok=ok, fired=ids, **c.verdict())
 
 
