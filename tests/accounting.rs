@@ -185,7 +185,11 @@ fn launch_accounts_for_every_accepted_shot_across_a_stop_and_a_restart() {
     // with the reason.
     let b = check_every_accepted_shot_ends_once(&lines[1]);
     for id in ids(&lines[1]["fired"]) {
-        assert!(b.contains_key(&id), "fired shot {id} not accounted for");
+        assert!(
+            b.contains_key(&id),
+            "fired shot {id} not accounted for: {}",
+            lines[1]
+        );
     }
     assert!(
         b.values()

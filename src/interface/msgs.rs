@@ -320,32 +320,63 @@ pub struct FireResponse {
 pub trait RosType: ros2_client::Message {
     /// `pkg/msg/Type`.
     const TYPE_NAME: &'static str;
+    /// Keep-last depth of the rig's writers and readers of this type. The
+    /// events a client counts (statuses, pulses, shells, droplets, triggers)
+    /// keep 1000: a reliable keep-last writer may overwrite a sample its
+    /// readers have not acknowledged yet, and with 10 a stopping rig's burst
+    /// of statuses lost an `accepted` one under load (tests/accounting.rs).
+    /// Streams where only the latest matters (images, clouds, profiles, the
+    /// clock) keep 10.
+    const HISTORY_DEPTH: usize = 10;
+    /// Whether the rig's writers keep their history for late and returning
+    /// readers (transient local): only the shot statuses, which a client
+    /// reconciles against its accepted shots. (Pulses and droplets are
+    /// commands to the instruments downstream, which must not act on old
+    /// ones after a restart.)
+    const TRANSIENT_LOCAL: bool = false;
 }
 
 macro_rules! ros_message {
-    ($($t:ty => $name:literal),* $(,)?) => { $(
+    ($($t:ty => $name:literal $(, depth $depth:expr)? $(, transient_local $tl:literal)?);* $(;)?) => { $(
         impl ros2_client::Message for $t {}
-        impl RosType for $t { const TYPE_NAME: &'static str = $name; }
-    )* };
+        impl RosType for $t {
+            const TYPE_NAME: &'static str = $name;
+            $(const HISTORY_DEPTH: usize = $depth;)?
+            $(const TRANSIENT_LOCAL: bool = $tl;)?
+        }
+    )*
+        /// The keep-last depth and durability (transient local or not) of
+        /// the rig's writers of `type_name` (`pkg/msg/Type`), as the
+        /// recorder writes them in `offered_qos_profiles`.
+        pub fn offered_qos_of(type_name: &str) -> Option<(usize, bool)> {
+            match type_name {
+                $($name => Some((<$t as RosType>::HISTORY_DEPTH, <$t as RosType>::TRANSIENT_LOCAL)),)*
+                _ => None,
+            }
+        }
+    };
 }
+
+/// The keep-last depth of an event stream ([`RosType::HISTORY_DEPTH`]).
+pub const EVENT_HISTORY_DEPTH: usize = 1000;
 ros_message!(
-    Image => "sensor_msgs/msg/Image",
-    CameraInfo => "sensor_msgs/msg/CameraInfo",
-    RegionOfInterest => "sensor_msgs/msg/RegionOfInterest",
-    PointField => "sensor_msgs/msg/PointField",
-    PointCloud2 => "sensor_msgs/msg/PointCloud2",
-    Time => "builtin_interfaces/msg/Time",
-    Header => "std_msgs/msg/Header",
-    Droplet => "droplet_rig_msgs/msg/Droplet",
-    LaserPulse => "droplet_rig_msgs/msg/LaserPulse",
-    ShellVelocities => "droplet_rig_msgs/msg/ShellVelocities",
-    AxialProfile => "droplet_rig_msgs/msg/AxialProfile",
-    TargetStatus => "droplet_rig_msgs/msg/TargetStatus",
-    SettingStatistics => "droplet_rig_msgs/msg/SettingStatistics",
-    FireTrigger => "droplet_rig_msgs/msg/FireTrigger",
-    Clock => "rosgraph_msgs/msg/Clock",
-    FireRequest => "droplet_rig_msgs/srv/Fire_Request",
-    FireResponse => "droplet_rig_msgs/srv/Fire_Response",
+    Image => "sensor_msgs/msg/Image";
+    CameraInfo => "sensor_msgs/msg/CameraInfo";
+    RegionOfInterest => "sensor_msgs/msg/RegionOfInterest";
+    PointField => "sensor_msgs/msg/PointField";
+    PointCloud2 => "sensor_msgs/msg/PointCloud2";
+    Time => "builtin_interfaces/msg/Time";
+    Header => "std_msgs/msg/Header";
+    Droplet => "droplet_rig_msgs/msg/Droplet", depth EVENT_HISTORY_DEPTH;
+    LaserPulse => "droplet_rig_msgs/msg/LaserPulse", depth EVENT_HISTORY_DEPTH;
+    ShellVelocities => "droplet_rig_msgs/msg/ShellVelocities", depth EVENT_HISTORY_DEPTH;
+    AxialProfile => "droplet_rig_msgs/msg/AxialProfile";
+    TargetStatus => "droplet_rig_msgs/msg/TargetStatus", depth EVENT_HISTORY_DEPTH, transient_local true;
+    SettingStatistics => "droplet_rig_msgs/msg/SettingStatistics", depth EVENT_HISTORY_DEPTH;
+    FireTrigger => "droplet_rig_msgs/msg/FireTrigger", depth EVENT_HISTORY_DEPTH;
+    Clock => "rosgraph_msgs/msg/Clock";
+    FireRequest => "droplet_rig_msgs/srv/Fire_Request";
+    FireResponse => "droplet_rig_msgs/srv/Fire_Response";
 );
 
 /// A header stamped `t_s` (simulated seconds) in `frame`.

@@ -28,6 +28,25 @@ pub const METADATA_NAME: &str = "droplet_rig";
 /// as rosbag2 (Jazzy) writes `offered_qos_profiles`.
 pub const OFFERED_QOS_YAML: &str = "- history: keep_last\n  depth: 10\n  reliability: reliable\n  durability: volatile\n  deadline:\n    sec: 9223372036\n    nsec: 854775807\n  lifespan:\n    sec: 9223372036\n    nsec: 854775807\n  liveliness: automatic\n  liveliness_lease_duration:\n    sec: 9223372036\n    nsec: 854775807\n  avoid_ros_namespace_conventions: false\n";
 
+/// [`OFFERED_QOS_YAML`] with the depth and durability the rig's writers of
+/// `type_name` use (`interface::msgs::offered_qos_of`; keep-last 10,
+/// volatile for a type it does not know).
+pub fn offered_qos_yaml(type_name: &str) -> String {
+    let (depth, transient_local) =
+        crate::interface::msgs::offered_qos_of(type_name).unwrap_or((10, false));
+    OFFERED_QOS_YAML
+        .replacen("depth: 10", &format!("depth: {depth}"), 1)
+        .replacen(
+            "durability: volatile",
+            if transient_local {
+                "durability: transient_local"
+            } else {
+                "durability: volatile"
+            },
+            1,
+        )
+}
+
 /// How a recording was made: stored in the `droplet_rig` metadata record.
 #[derive(Clone, Debug, Default)]
 pub struct Provenance {
@@ -244,7 +263,7 @@ impl Recorder {
             .add_schema(&schema_name, "ros2msg", text.as_bytes())?;
         let metadata = BTreeMap::from([(
             "offered_qos_profiles".to_string(),
-            OFFERED_QOS_YAML.to_string(),
+            offered_qos_yaml(type_name),
         )]);
         let id = self.writer.add_channel(schema, topic, "cdr", &metadata)?;
         self.channels.insert(topic.into(), id);
@@ -269,5 +288,22 @@ impl Recorder {
             messages: self.messages,
             payload_bytes: self.payload_bytes,
         })
+    }
+}
+
+#[cfg(test)]
+mod qos_tests {
+    use super::offered_qos_yaml;
+
+    /// The recorded QoS is the one the rig's writers offer: statuses keep
+    /// 1000 and are transient local, pulses keep 1000 volatile, images 10.
+    #[test]
+    fn offered_qos_profiles_follow_the_writers_of_each_type() {
+        let status = offered_qos_yaml("droplet_rig_msgs/msg/TargetStatus");
+        assert!(status.contains("depth: 1000") && status.contains("durability: transient_local"));
+        let pulse = offered_qos_yaml("droplet_rig_msgs/msg/LaserPulse");
+        assert!(pulse.contains("depth: 1000") && pulse.contains("durability: volatile"));
+        let image = offered_qos_yaml("sensor_msgs/msg/Image");
+        assert!(image.contains("depth: 10\n") && image.contains("durability: volatile"));
     }
 }

@@ -298,7 +298,7 @@ fn laser(opts: RigOptions, stop: &AtomicBool) -> Result<()> {
 
 /// Let the last reliable samples be acknowledged before the node goes.
 fn linger() {
-    std::thread::sleep(Duration::from_millis(300));
+    std::thread::sleep(super::wire::LINGER);
 }
 
 /// Droplets remembered by the target and the cameras, to match pulses.

@@ -700,7 +700,7 @@ pub fn run(opts: RigOptions, stop: Arc<AtomicBool>) -> Result<()> {
     let _ = worker_gone.recv_timeout(STOP_GRACE);
     fail_open_shots(&bench, &status);
     // Let the last reliable samples be acknowledged before the participant goes.
-    std::thread::sleep(Duration::from_millis(300));
+    std::thread::sleep(super::wire::LINGER);
     super::rosout::stop_forwarding();
     finish_recording(&wiring)
 }

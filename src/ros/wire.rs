@@ -25,7 +25,17 @@ pub fn context(domain_id: u16, loopback_only: bool) -> Result<Context> {
     )?)
 }
 
-/// Reliable, volatile, keep-last 10: every topic of the rig.
+/// How long a stopping node keeps its participant after its last samples
+/// (the endings of its open shots): a reliable sample lost on the way is
+/// repaired after the writer's next heartbeat (RustDDS sends one every
+/// 100 ms while samples are unacknowledged), and ros2-client's `Publisher`
+/// offers no wait for acknowledgments. With 300 ms a stopped rig's last
+/// `failed` status was lost about one run in five under the test suite's
+/// load (tests/accounting.rs); a second leaves room for several repairs.
+pub const LINGER: std::time::Duration = std::time::Duration::from_secs(1);
+
+/// Reliable, volatile, keep-last 10: every topic of the rig (event streams
+/// keep more, `RosType::HISTORY_DEPTH`).
 pub fn qos() -> ros2_client::QosProfile {
     use ros2_client::qos::{Durability, History, WhenFull};
     ros2_client::QosProfile::publisher_default()
@@ -104,10 +114,17 @@ fn topic<M: RosType>(
     ns: &str,
     name: &str,
 ) -> Result<ros2_client::dds::rustdds::Topic> {
+    use ros2_client::qos::{Durability, History};
+    let mut q = qos().history(History::KeepLast {
+        depth: M::HISTORY_DEPTH,
+    });
+    if M::TRANSIENT_LOCAL {
+        q = q.durability(Durability::TransientLocal);
+    }
     Ok(node.create_topic(
         &remapped(&w.remaps, ns, name)?,
         message_type_name::<M>(),
-        &qos(),
+        &q,
     )?)
 }
 
@@ -125,7 +142,13 @@ impl<M: RosType + serde::Serialize> Tapped<M> {
         if let Some(w) = &self.wiring {
             w.record(&self.topic, &msg);
         }
-        let _ = self.inner.publish(msg);
+        if let Err(e) = self.inner.publish(msg) {
+            log::warn!(
+                "a {} message on {} was not sent: {e}",
+                M::TYPE_NAME,
+                self.topic
+            );
+        }
     }
     /// The full topic name.
     pub fn topic(&self) -> &str {

@@ -73,7 +73,10 @@ class Client:
         sqos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.Volatile, Policy.History.KeepLast(1024))
         dp = DomainParticipant(domain)
         self.trig = DataWriter(dp, Topic(dp, "rt/rig/laser/trigger", FireTrigger, qos=qos), qos=qos)
-        self.status = DataReader(dp, Topic(dp, "rt/rig/target/status", TargetStatus, qos=qos), qos=qos)
+        # The rig keeps its shot statuses for late readers (transient local):
+        # a status written before this reader matched its writer still comes.
+        squos = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(1000))
+        self.status = DataReader(dp, Topic(dp, "rt/rig/target/status", TargetStatus, qos=squos), qos=squos)
         self.pulses = DataReader(dp, Topic(dp, "rt/rig/laser/pulse", LaserPulse, qos=qos), qos=qos)
         self.shells = DataReader(dp, Topic(dp, "rt/rig/target/shells", ShellVelocities, qos=qos), qos=qos)
         self.req = DataWriter(dp, Topic(dp, "rq/rig/laser/fireRequest", FireRequest, qos=sqos), qos=sqos)
@@ -96,7 +99,11 @@ class Client:
                 out(ok=False, error="rig endpoints did not match within 30 s")
                 sys.exit(1)
             time.sleep(0.05)
-        time.sleep(0.5)
+        # Matching is asymmetric: this reader can list a writer before the
+        # writer has matched it, and a volatile pulse sent in between is
+        # lost. Give the rig's writers time to match too (under the suite's
+        # load 0.5 s once lost the first pulse of the standalone nodes).
+        time.sleep(1.5)
 
     def poll(self):
         now = time.time() - self.t0
