@@ -260,7 +260,7 @@ fn truncated_and_killed_recordings_are_recovered() {
 /// log-time (receive) order, read by Foxglove's reader.
 fn timeline(file: &Path) -> Vec<(u64, String)> {
     let script = "import sys, json\nfrom mcap.reader import make_reader\nr = make_reader(open(sys.argv[1], 'rb'))\nprint(json.dumps([[m.publish_time, c.topic, m.data.hex()] for s, c, m in r.iter_messages(log_time_order=True)]))";
-    let o = Command::new("python3")
+    let o = Command::new(common::python())
         .args(["-c", script])
         .arg(file)
         .output()

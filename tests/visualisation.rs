@@ -17,7 +17,7 @@ fn ensure_rerun() {
     ensure_python("rerun.experimental", &["rerun-sdk[datafusion]==0.36.3"]);
     // The viewer CLI would otherwise offer to send usage data; nothing
     // leaves this machine.
-    let _ = Command::new("rerun")
+    let _ = Command::new(common::venv_bin("rerun"))
         .args(["analytics", "disable"])
         .output();
 }
@@ -37,7 +37,7 @@ fn read_rrd_on(rrd: &Path, index: &str) -> Value {
 }
 
 fn verify(rrd: &Path) {
-    let o = Command::new("rerun")
+    let o = Command::new(common::venv_bin("rerun"))
         .args(["rrd", "verify"])
         .arg(rrd)
         .output()

@@ -15,77 +15,26 @@
 //! The solver owns only scratch memory and its configuration; there is no
 //! global mutable state, no I/O and no clock.
 
+use super::axisymmetric::{add_hoop_terms, break_hoops, reflect_across_the_axis};
 use super::boundary::GhostTransform;
 use super::boundary::{Boundary, Ghosts, build_ghosts, wrap_periodic};
+use super::density::initial_summation_scale;
+pub use super::density::{DensityModel, WHOLE_SUPPORT};
+pub use super::error::SolverError;
 use super::fracture::{TensileStrength, updated_loading_rate};
 use super::geometry::Geometry;
-use super::kernel::{Dimension, Kernel, KernelKind, SUPPORT};
+use super::kernel::{Dimension, Kernel, SUPPORT};
 use super::neighbors::{ListKind, NeighbourList, build_neighbour_list};
+pub use super::numerics::Numerics;
 use super::particles::Particles;
 use super::rates::{
-    GradientCorrection, Gradients, PairFields, PairLoop, PairParticle, ParticleRates,
-    Reconstruction, gradients, summation_density,
+    Gradients, PairFields, PairLoop, PairParticle, ParticleRates, gradients, summation_density,
 };
-use super::riemann::Impedance;
 use crate::materials::eos::{EquationOfState, Material};
 use glam::DVec3;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
 use std::sync::atomic::{AtomicBool, Ordering};
-
-/// The numerical method of a run: every setting of the scheme, with the
-/// defaults every droplet shot uses (a scene's `numerics:` block, all
-/// fields optional; `SolverConfig::numerics`).
-#[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Numerics {
-    /// Kernel family.
-    pub kernel: KernelKind,
-    /// η_h in h = η_h (m/ρ)^(1/d) (0.8–3.0 in a scene).
-    pub smoothing_length_factor: f64,
-    /// Reconstruction order: `first_order` or `muscl`.
-    pub reconstruction: Reconstruction,
-    /// Pair impedance: `acoustic` or `shock`.
-    pub impedance: Impedance,
-    /// Kernel-gradient correction: `none` or `pair_line`.
-    pub gradient_correction: GradientCorrection,
-    /// How density is obtained: `interior_summation`, `continuity` or `summation`.
-    pub density: DensityModel,
-    /// Verlet skin of the neighbour list, in units of h_max ([0, 1]): the
-    /// list is rebuilt only when particles have moved (or h grown) by more
-    /// than it allows. 0 rebuilds every step.
-    pub neighbour_skin: f64,
-    /// MUSCL falls back to first order in strong compression (PySPH I02).
-    pub strong_compression_fallback: bool,
-    /// Courant number C in dt = C h / v_sig (0 < C ≤ 1).
-    pub cfl: f64,
-    /// The run stops if dt falls below this (s).
-    pub dt_floor_s: f64,
-    /// h is capped at this multiple of its initial value (≥ 1) in materials
-    /// that hold tension (cavitated liquid); a gas's h is not capped.
-    pub smoothing_length_cap: f64,
-}
-
-impl Default for Numerics {
-    /// Cubic spline, h = 1.2 dx, MUSCL, acoustic impedance, pair-line
-    /// correction, continuity density, skin 0.3, C = 0.3, h cap 2 h0.
-    fn default() -> Self {
-        Numerics {
-            kernel: KernelKind::CubicSpline,
-            smoothing_length_factor: 1.2,
-            reconstruction: Reconstruction::Muscl,
-            impedance: Impedance::Acoustic,
-            gradient_correction: GradientCorrection::PairLine,
-            density: DensityModel::Continuity,
-            neighbour_skin: 0.3,
-            strong_compression_fallback: false,
-            cfl: 0.3,
-            dt_floor_s: 1e-30,
-            smoothing_length_cap: 2.0,
-        }
-    }
-}
 
 /// Everything that defines a run: the space, the numerics, fracture, the
 /// boundaries and the materials.
@@ -146,110 +95,6 @@ impl SolverConfig {
         }
         b
     }
-}
-
-/// How particle densities are obtained.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum DensityModel {
-    /// dρ_i/dt = 2ρ_i Σ_j (m_j/ρ_j)(u_i − U*)|W'| (docs/physics.md §1.3). No mass
-    /// appears across free surfaces or cracks: the droplet's choice.
-    Continuity,
-    /// ρ_i = Σ_j m_j W(r_ij, h_ij) (self term included), from the particle
-    /// positions. Consistent with the particle volumes behind strong shocks,
-    /// where the continuity form under-compresses (Noh: 3.25 instead of 4 in
-    /// 1D), but it has a kernel deficit at free surfaces. For gases.
-    Summation,
-    /// Summation density where the kernel support is whole, continuity where
-    /// it is not (docs/numerics.md, "Density"); what the strong-shock and
-    /// near-vacuum verification cases use (not yet the default: at R/dx = 12
-    /// it widens the droplet's front-velocity spread over replicas to 5.3 %). A particle whose support is
-    /// complete at t = 0 (ρ^sum_i within [`WHOLE_SUPPORT`] of ρ_i) takes
-    /// ρ_i = c_i ρ^sum_i with c_i = ρ_i(0)/ρ^sum_i(0) (which removes the
-    /// lattice's partition-of-unity error), so shocks inside the material
-    /// compress to the volumes the particles occupy. A particle switches to
-    /// continuity for good, from its current density, when its support
-    /// touches a free surface that was not there at t = 0: a broken pair,
-    /// a particle past the spinodal, or a removed particle within its
-    /// support or its neighbours'.
-    InteriorSummation,
-}
-
-/// How far ρ^sum_i(0)/ρ_i(0) may lie from 1 for particle i's support to count
-/// as whole (`DensityModel::InteriorSummation`). The cubic-spline lattices
-/// at h = 1.2 dx sum to 1 within 1.8e-3 (1D), 2.4e-4 (2D) and 8.1e-4 (3D);
-/// a particle 1.5 h below a free surface misses 2.6e-3 of its kernel (1D),
-/// one at 1.0 h misses 4.2e-2.
-pub const WHOLE_SUPPORT: f64 = 5e-3;
-
-/// Why a run stopped. Each names the particle, the step and the quantity.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum SolverError {
-    /// A NaN or infinity appeared.
-    #[error("step {step}: particle {particle} has non-finite {quantity} ({value})")]
-    NonFinite {
-        /// Step number.
-        step: u64,
-        /// Particle index.
-        particle: usize,
-        /// Which quantity.
-        quantity: &'static str,
-        /// Its value.
-        value: f64,
-    },
-    /// ρ ≤ 0.
-    #[error("step {step}: particle {particle} has non-positive density {value} kg/m^3")]
-    NegativeDensity {
-        /// Step number.
-        step: u64,
-        /// Particle index.
-        particle: usize,
-        /// ρ (kg/m³).
-        value: f64,
-    },
-    /// e < 0 (beyond round-off).
-    #[error(
-        "step {step}: particle {particle} at ({:.4e}, {:.4e}, {:.4e}) m has negative specific internal energy {value} J/kg",
-        position_m[0], position_m[1], position_m[2]
-    )]
-    NegativeEnergy {
-        /// Step number.
-        step: u64,
-        /// Particle index.
-        particle: usize,
-        /// Its position (m).
-        position_m: [f64; 3],
-        /// e (J/kg).
-        value: f64,
-    },
-    /// dt below the floor.
-    #[error(
-        "step {step}: time step {dt_s:e} s fell below the floor {floor_s:e} s (limited by particle {particle})"
-    )]
-    TimeStepCollapse {
-        /// Step number.
-        step: u64,
-        /// The time step (s).
-        dt_s: f64,
-        /// The floor (s).
-        floor_s: f64,
-        /// The particle with the smallest limit.
-        particle: usize,
-    },
-    /// A particle left the domain box.
-    #[error("step {step}: particle {particle} left the domain at ({x}, {y}, {z}) m")]
-    LeftDomain {
-        /// Step number.
-        step: u64,
-        /// Particle index.
-        particle: usize,
-        /// x (m).
-        x: f64,
-        /// y (m).
-        y: f64,
-        /// z (m).
-        z: f64,
-    },
 }
 
 /// Scratch owned by the solver between evaluations.
@@ -567,7 +412,10 @@ impl Simulation {
             &mut sim.scratch,
         );
         if sim.config.numerics.density == DensityModel::InteriorSummation {
-            sim.summation_scale = initial_summation_scale(&sim.particles.density, &ev);
+            sim.summation_scale = initial_summation_scale(
+                &sim.particles.density,
+                ev.density.as_deref().unwrap_or_default(),
+            );
         }
         sim.absorb(ev);
         Ok(sim)
@@ -1127,83 +975,4 @@ fn evaluate(
         density: summed,
         continuity_needed,
     }
-}
-
-/// A ring in hoop tension breaks as a pair does (docs/physics.md §1.8): at
-/// P ≤ −σ(ε̇) with its own loading rate, or at any tension once past the
-/// spinodal. In r–z the hoop is not a pair of the meridian plane, so this
-/// is the only way a ring stretched around its circumference can fail
-/// (an expanding shell's rings); from then on its hoop term carries no
-/// tension (`add_hoop_terms`).
-fn break_hoops(sigma: &TensileStrength, locals: &[PairParticle], broken: &mut [bool]) {
-    broken.par_iter_mut().zip(locals).for_each(|(b, p)| {
-        if !*b && p.pressure < 0.0 {
-            let strength = sigma.at(super::fracture::pair_strain_rate(
-                p.loading_rate,
-                p.loading_rate,
-            ));
-            *b = p.cavitated || p.pressure <= -strength;
-        }
-    });
-}
-
-/// A ring that drifted past the axis (y < 0) is put back at −y with its
-/// radial velocity reversed, as Spheral's r–z hydro does; the axis ghosts
-/// make this rare.
-fn reflect_across_the_axis(p: &mut Particles) {
-    p.position
-        .par_iter_mut()
-        .zip(&mut p.velocity)
-        .filter(|(x, _)| x.y < 0.0)
-        .for_each(|(x, v)| {
-            x.y = -x.y;
-            v.y = -v.y;
-        });
-}
-
-/// The hoop terms of each ring in r–z (after García-Senz et al. 2009,
-/// Eqs. 7, 9 and 12, with the pair averages replaced by P*, U*;
-/// docs/numerics.md "Axisymmetric"). The pair sums over the meridian plane
-/// give the meridian divergence and pressure force; the ring's own
-/// stretching adds
-///
-/// ```text
-/// dρ/dt −= ρ v_r / r,   dv_r/dt += P / (ρ r),   de/dt −= P v_r / (ρ r)
-/// ```
-///
-/// The last two cancel in the total energy. Under a uniform P the hoop
-/// force balances the pair sum (2 Σ_j A_j r̄_ij ∇_i W_ij = ê_r, with the
-/// axis ghosts' r̄ signed).
-fn add_hoop_terms(rates: &mut [ParticleRates], locals: &[PairParticle], broken: &[bool]) {
-    rates
-        .par_iter_mut()
-        .zip(locals)
-        .zip(broken)
-        .for_each(|((r, p), &broken)| {
-            let (radius, v_r) = (p.position.y, p.velocity.y);
-            r.density_rate -= p.density * v_r / radius;
-            // A ring whose hoop has broken carries no hoop tension (P^h = max(P, 0)).
-            let hoop_pressure = if broken {
-                p.pressure.max(0.0)
-            } else {
-                p.pressure
-            };
-            let hoop = hoop_pressure / (p.density * radius);
-            r.acceleration.y += hoop;
-            r.energy_rate -= hoop * v_r;
-        });
-}
-
-/// c_i = ρ_i(0)/ρ^sum_i(0) where the support is whole (within
-/// [`WHOLE_SUPPORT`]), None elsewhere (`DensityModel::InteriorSummation`).
-fn initial_summation_scale(density: &[f64], ev: &Evaluation) -> Vec<Option<f64>> {
-    let summed = ev.density.as_deref().unwrap_or_default();
-    density
-        .iter()
-        .zip(summed)
-        .map(|(rho, sum)| {
-            let ratio = sum / rho;
-            ((ratio - 1.0).abs() <= WHOLE_SUPPORT).then(|| 1.0 / ratio)
-        })
-        .collect()
 }

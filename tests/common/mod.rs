@@ -1,23 +1,75 @@
-//! Set-up shared by the integration tests: Python packages from PyPI and
-//! network isolation for DDS.
+//! Set-up shared by the integration tests: Python packages from PyPI in
+//! the tests' own virtual environment, and network isolation for DDS.
 
 #![allow(dead_code)]
 
+use std::path::PathBuf;
 use std::process::Command;
 
-/// Make `import {modules}` work, installing `specs` with pip if it does not.
+/// The tests' virtual environment: `DROPLET_RIG_VENV`, else
+/// `$HOME/.cache/droplet-rig/venv` (outside the clone, beside `.ci/run`'s
+/// target directory, so later runs reuse it). The Python peers (Cyclone
+/// DDS, the MCAP readers, the Rerun SDK) are installed there, never into
+/// the system interpreter, which many distributions refuse to change.
+pub fn venv() -> PathBuf {
+    std::env::var_os("DROPLET_RIG_VENV")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(std::env::var_os("HOME").unwrap_or_else(|| "/tmp".into()))
+                .join(".cache/droplet-rig/venv")
+        })
+}
+
+/// A program of the virtual environment (`python3`, `rerun`), the
+/// environment created first if it is not there (by `python3 -m venv` into
+/// a private directory renamed into place, so concurrent tests never see
+/// half of one).
+pub fn venv_bin(program: &str) -> PathBuf {
+    let dir = venv();
+    if !dir.join("bin/python3").exists() {
+        let tmp = dir.with_extension(
+            format!(
+                "tmp-{}-{:?}",
+                std::process::id(),
+                std::thread::current().id()
+            )
+            .replace(['(', ')'], ""),
+        );
+        let _ = std::fs::remove_dir_all(&tmp);
+        std::fs::create_dir_all(dir.parent().expect("venv has a parent")).unwrap();
+        let st = Command::new("python3")
+            .args(["-m", "venv"])
+            .arg(&tmp)
+            .status()
+            .expect("python3 -m venv");
+        assert!(st.success(), "python3 -m venv {} failed", tmp.display());
+        if std::fs::rename(&tmp, &dir).is_err() {
+            // Another test made it first.
+            let _ = std::fs::remove_dir_all(&tmp);
+        }
+    }
+    dir.join("bin").join(program)
+}
+
+/// The virtual environment's interpreter.
+pub fn python() -> PathBuf {
+    venv_bin("python3")
+}
+
+/// Make `import {modules}` work in the tests' virtual environment,
+/// installing `specs` there with pip if it does not.
 pub fn ensure_python(modules: &str, specs: &[&str]) {
-    let ok = Command::new("python3")
+    let ok = Command::new(python())
         .args(["-c", &format!("import {modules}")])
         .status()
         .map(|s| s.success())
         .unwrap_or(false);
     if !ok {
-        let st = Command::new("python3")
+        let st = Command::new(python())
             .args(["-m", "pip", "install", "--quiet"])
             .args(specs)
             .status()
-            .expect("python3 -m pip");
+            .expect("pip of the tests' virtual environment");
         assert!(st.success(), "pip install {specs:?} failed");
     }
 }
@@ -45,8 +97,14 @@ fn netns_available() -> bool {
 
 /// Run a shell script in a fresh network namespace (only `lo`) where the
 /// machine allows it, else directly (both DDS sides are loopback-only anyway).
+///
+/// The virtual environment's `bin` comes first on the script's PATH, so its
+/// `python3` and `rerun` are the ones the script runs.
 pub fn run_isolated(script: &str) -> std::process::Output {
-    let script = format!("ip link set lo up 2>/dev/null; {script}");
+    let script = format!(
+        "ip link set lo up 2>/dev/null; PATH='{}':\"$PATH\"; export PATH; {script}",
+        venv_bin("").display()
+    );
     if netns_available() {
         Command::new("unshare")
             .args(["-n", "sh", "-c", &script])
@@ -103,7 +161,7 @@ pub fn package_root() -> std::path::PathBuf {
 /// Run the Python script `tests/<script>` with `args`; its stdout as JSON.
 pub fn python_json(script: &str, args: &[&std::ffi::OsStr]) -> serde_json::Value {
     let path = package_root().join("tests").join(script);
-    let o = Command::new("python3")
+    let o = Command::new(python())
         .arg(&path)
         .args(args)
         .output()
