@@ -39,22 +39,16 @@ fn simulation(s: &Scene) -> Result<Simulation> {
     Ok(Simulation::new(config, particles)?)
 }
 
+/// Toro's exact solution of an ideal-gas (γ = 1.4) Riemann problem between
+/// left and right states (ρ, u, p).
+fn gas_riemann(left: (f64, f64, f64), right: (f64, f64, f64)) -> Result<IdealGasRiemann> {
+    let state = |(rho, u, p): (f64, f64, f64)| Primitive { rho, u, p };
+    IdealGasRiemann::solve(1.4, state(left), state(right)).map_err(anyhow::Error::msg)
+}
+
 /// Toro's exact solution of the Sod problem (γ = 1.4, (1, 0, 1) | (0.125, 0, 0.1)).
 fn sod_exact() -> Result<IdealGasRiemann> {
-    IdealGasRiemann::solve(
-        1.4,
-        Primitive {
-            rho: 1.0,
-            u: 0.0,
-            p: 1.0,
-        },
-        Primitive {
-            rho: 0.125,
-            u: 0.0,
-            p: 0.1,
-        },
-    )
-    .map_err(anyhow::Error::msg)
+    gas_riemann((1.0, 0.0, 1.0), (0.125, 0.0, 0.1))
 }
 
 /// Sod shock tube (docs/physics.md §4.1): L1 density error against Toro's exact
@@ -177,20 +171,7 @@ fn gas_scales(size: Size) -> &'static [f64] {
 /// ≥ 0.6, and the mean density of the shocked shell (the middle 60 % between
 /// contact and shock) within 1 % of ρ*_R = 5.99924 at the finest.
 pub fn strong_shock(size: Size) -> Result<Vec<Row>> {
-    let exact = IdealGasRiemann::solve(
-        1.4,
-        Primitive {
-            rho: 1.0,
-            u: 0.0,
-            p: 1000.0,
-        },
-        Primitive {
-            rho: 1.0,
-            u: 0.0,
-            p: 0.01,
-        },
-    )
-    .map_err(anyhow::Error::msg)?;
+    let exact = gas_riemann((1.0, 0.0, 1000.0), (1.0, 0.0, 0.01))?;
     let runs = gas_scales(size)
         .iter()
         .map(|&k| gas_run(STRONG_SHOCK, k, &exact, 1.0))
@@ -224,20 +205,7 @@ pub fn strong_shock(size: Size) -> Result<Vec<Row>> {
 /// on a negative internal energy). The density of the two particles nearest
 /// the centre is reported beside the exact 0.02185.
 pub fn near_vacuum(size: Size) -> Result<Vec<Row>> {
-    let exact = IdealGasRiemann::solve(
-        1.4,
-        Primitive {
-            rho: 1.0,
-            u: -2.0,
-            p: 0.4,
-        },
-        Primitive {
-            rho: 1.0,
-            u: 2.0,
-            p: 0.4,
-        },
-    )
-    .map_err(anyhow::Error::msg)?;
+    let exact = gas_riemann((1.0, -2.0, 0.4), (1.0, 2.0, 0.4))?;
     let runs = gas_scales(size)
         .iter()
         .map(|&k| gas_run(NEAR_VACUUM, k, &exact, 0.5))
