@@ -23,6 +23,7 @@
 
 pub mod bench;
 pub mod choice;
+pub mod convergence;
 pub mod droplet;
 pub mod field_error;
 pub mod interface;

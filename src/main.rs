@@ -180,6 +180,12 @@ enum Command {
         /// tensile strength (`shot --strength-scale`).
         #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::StrengthScale>(), default_value = "simulated")]
         strength_scale: droplet_rig::droplet::shot::StrengthScale,
+        /// A convergence study instead of one resolution: the validation at
+        /// each of these R/dx (e.g. 32,48,64,96,128,192), with the observed
+        /// order and a Richardson estimate of every quantity
+        /// (convergence.json, .csv, .png in OUT).
+        #[arg(long, value_delimiter = ',')]
+        resolutions: Vec<f64>,
         /// Output directory.
         #[arg(long, default_value = "recordings/validation")]
         out: PathBuf,
@@ -270,11 +276,26 @@ fn run() -> Result<()> {
         Command::Info { file, json } => cli::bag::run_info(&file, json),
         Command::Recover { file, out } => cli::bag::run_recover(&file, &out),
         Command::Validate {
+            resolutions,
+            intensities_w_cm2,
+            replicas,
+            strength_scale,
+            out,
+            ..
+        } if !resolutions.is_empty() => cli::validate::run_convergence(
+            &resolutions,
+            &intensities_w_cm2,
+            replicas,
+            strength_scale,
+            &out,
+        ),
+        Command::Validate {
             fidelity,
             intensities_w_cm2,
             replicas,
             strength_scale,
             out,
+            ..
         } => cli::validate::run(fidelity, &intensities_w_cm2, replicas, strength_scale, &out),
         Command::Verify { quick, only, json } => {
             cli::verify::run(quick, only.as_deref(), json.as_deref())

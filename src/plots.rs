@@ -441,3 +441,103 @@ pub fn two_temp_profiles(
     legend(&mut chart)?;
     root.present().map_err(err)
 }
+
+/// Every quantity of a convergence study against R/dx, one panel each
+/// (`validate --resolutions`): the values (± the replicas' standard
+/// deviation), the Richardson estimate (dashed) with its uncertainty band,
+/// and the seed's value (green) where it gives one.
+pub fn convergence(series: &[crate::convergence::Series], path: &Path) -> Result<()> {
+    font()?;
+    let cols = 4usize;
+    let rows = series.len().div_ceil(cols).max(1);
+    let root = BitMapBackend::new(path, (1600, 330 * rows as u32)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    for (s, area) in series.iter().zip(root.split_evenly((rows, cols))) {
+        convergence_panel(s, &area)?;
+    }
+    root.present().map_err(err)
+}
+
+fn convergence_panel(
+    s: &crate::convergence::Series,
+    area: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
+) -> Result<()> {
+    let e = s.estimate;
+    let mut ys: Vec<f64> = s
+        .values
+        .iter()
+        .zip(&s.std)
+        .flat_map(|(v, d)| [v - d, v + d])
+        .collect();
+    ys.extend([e.converged - e.uncertainty, e.converged + e.uncertainty]);
+    if s.seed.is_finite() {
+        ys.push(s.seed);
+    }
+    let (lo, hi) = ys
+        .iter()
+        .filter(|y| y.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+            (a.min(*y), b.max(*y))
+        });
+    let pad = 0.08 * (hi - lo).max(1e-9 * hi.abs().max(1.0));
+    let xmax = s.particles_per_radius.iter().cloned().fold(0.0, f64::max) * 1.1;
+    let title = format!("{}: {}", s.case, s.quantity);
+    let short: String = title.chars().take(60).collect();
+    let mut chart = ChartBuilder::on(area)
+        .caption(short, ("sans-serif", 13))
+        .margin(8)
+        .x_label_area_size(28)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0f64..xmax, (lo - pad)..(hi + pad))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("R/dx")
+        .label_style(("sans-serif", 11))
+        .draw()
+        .map_err(err)?;
+    let band = |y: f64| vec![(0.0, y), (xmax, y)];
+    chart
+        .draw_series([Rectangle::new(
+            [
+                (0.0, e.converged - e.uncertainty),
+                (xmax, e.converged + e.uncertainty),
+            ],
+            RED.mix(0.12).filled(),
+        )])
+        .map_err(err)?;
+    chart
+        .draw_series(DashedLineSeries::new(
+            band(e.converged),
+            6,
+            4,
+            RED.stroke_width(1).into(),
+        ))
+        .map_err(err)?;
+    if s.seed.is_finite() {
+        chart
+            .draw_series(LineSeries::new(band(s.seed), GREEN.stroke_width(2)))
+            .map_err(err)?;
+    }
+    let pts: Vec<(f64, f64)> = s
+        .particles_per_radius
+        .iter()
+        .cloned()
+        .zip(s.values.iter().cloned())
+        .collect();
+    chart
+        .draw_series(LineSeries::new(pts.clone(), BLUE.stroke_width(2)))
+        .map_err(err)?;
+    chart
+        .draw_series(pts.iter().map(|p| Circle::new(*p, 3, BLUE.filled())))
+        .map_err(err)?;
+    for ((x, v), d) in pts.iter().zip(&s.std).filter(|(_, d)| **d > 0.0) {
+        chart
+            .draw_series([PathElement::new(
+                vec![(*x, v - d), (*x, v + d)],
+                BLUE.stroke_width(1),
+            )])
+            .map_err(err)?;
+    }
+    Ok(())
+}

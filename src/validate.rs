@@ -3,9 +3,7 @@
 //! the CLI prints and writes the results.
 
 use crate::droplet::diagnostics::AxialProfile;
-use crate::droplet::shot::{
-    Fidelity, LaserInput, ShotError, ShotResult, ShotSpec, StrengthScale, run_shot,
-};
+use crate::droplet::shot::{LaserInput, ShotError, ShotResult, ShotSpec, StrengthScale, run_shot};
 use serde::Serialize;
 
 /// One compared quantity.
@@ -45,6 +43,9 @@ pub struct VelocityPoint {
     pub replicas: u32,
     /// Whether the velocities had converged in time (in replica 0).
     pub converged: bool,
+    /// Whether the rear spalled (in replica 0): the seed puts the threshold
+    /// between 1.1 and 1.5e13 W/cm².
+    pub spall: bool,
 }
 
 /// Mean and sample standard deviation (0 for one value).
@@ -109,12 +110,13 @@ fn dense_times(end: f64) -> Vec<f64> {
         .collect()
 }
 
-/// A shot with E_in0 given on a simulated droplet of diameter `d_sim`.
-fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> ShotSpec {
+/// A shot with E_in0 given on a simulated droplet of diameter `d_sim`, at
+/// `n` particles per radius.
+fn seed_shot(d_sim: f64, e_in0: f64, n: f64, end_t_star: f64) -> ShotSpec {
     ShotSpec {
         laser: LaserInput::SkinAmplitudeJKg(e_in0),
         sim_radius_m: 0.5 * d_sim,
-        fidelity,
+        particles_per_radius: Some(n),
         end_t_star,
         profile_t_star: dense_times(end_t_star),
         allow_out_of_range: true,
@@ -122,7 +124,10 @@ fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> Sho
     }
 }
 
-/// Run the comparison at `fidelity`; `progress(case)` names each run. The
+/// Run the comparison at `n` particles per radius (R/dx; a fidelity's
+/// [`crate::droplet::shot::Fidelity::particles_per_radius`] or any other in
+/// [`crate::droplet::shot::PARTICLES_PER_RADIUS_RANGE`]), in each shot's
+/// default geometry (r–z); `progress(case)` names each run. The
 /// velocities (the D = 4 µm rear surface and the Fig. 9 points) are the
 /// means over `replicas` replicas (≥ 1), with their standard deviations:
 /// the rear velocity's standard deviation between replicas is 18, 12 and
@@ -131,13 +136,12 @@ fn seed_shot(d_sim: f64, e_in0: f64, fidelity: Fidelity, end_t_star: f64) -> Sho
 /// droplets; the D = 2 and 4 µm cases are the seed's own simulations and
 /// keep the simulated droplet's strength.
 pub fn validate(
-    fidelity: Fidelity,
+    n: f64,
     fig9_intensities_w_cm2: &[f64],
     replicas: u32,
     strength_scale: StrengthScale,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Validation, ShotError> {
-    let n = fidelity.particles_per_radius();
     let replicas = replicas.max(1);
     let row = |case: &str, q: &str, seed: f64, sim: f64| Comparison {
         case: case.into(),
@@ -151,7 +155,7 @@ pub fn validate(
     let mut rows = Vec::new();
     // D = 2 um, high intensity: the seed's similarity reading E_in0 = 3.75e6 J/kg.
     progress("D = 2 um, E_in0 = 3.75e6 J/kg");
-    let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, fidelity, 4.0), &mut |_: f64| {})?;
+    let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, n, 4.0), &mut |_: f64| {})?;
     let c = "D = 2 um high intensity (E_in0 = 3.75e6 J/kg)";
     rows.push(row(
         c,
@@ -190,7 +194,7 @@ pub fn validate(
         high.spall.detected as u8 as f64,
     ));
     progress("D = 2 um, E_in0 = 1.875e6 J/kg");
-    let half = run_shot(&seed_shot(2e-6, 1.875e6, fidelity, 4.0), &mut |_: f64| {})?;
+    let half = run_shot(&seed_shot(2e-6, 1.875e6, n, 4.0), &mut |_: f64| {})?;
     let c = "D = 2 um half intensity (E_in0 = 1.875e6 J/kg)";
     rows.push(row(
         c,
@@ -205,7 +209,7 @@ pub fn validate(
         half.spall.detected as u8 as f64,
     ));
     progress("D = 4 um, E_in0 = 7.5e6 J/kg");
-    let d4 = replicated(&seed_shot(4e-6, 7.5e6, fidelity, 5.0), replicas)?;
+    let d4 = replicated(&seed_shot(4e-6, 7.5e6, n, 5.0), replicas)?;
     let (rear, rear_std) = mean_std(&velocities(&d4).1);
     rows.push(Comparison {
         simulated_std: rear_std,
@@ -222,7 +226,7 @@ pub fn validate(
         progress(&format!("Fig. 9 point {i:.2e} W/cm^2"));
         let spec = ShotSpec {
             laser: LaserInput::IntensityWCm2(i),
-            fidelity,
+            particles_per_radius: Some(n),
             allow_out_of_range: true,
             strength_scale,
             ..ShotSpec::default()
@@ -238,6 +242,7 @@ pub fn validate(
             rear_std_m_s: r_std,
             replicas,
             converged: runs[0].velocities_converged,
+            spall: runs[0].spall.detected,
         });
     }
     if let Some(top) = fig9

@@ -459,12 +459,13 @@ fn contact_sheet_stderr(args: &[&str], out: &std::path::Path) -> String {
 }
 
 /// `contact-sheet --strength-scale experimental` runs its shots with the
-/// 49 µm droplet's strength: the 7.3e13 W/cm² row's front moves faster
-/// than with the default (106 against 79 m/s at preview fidelity).
+/// 49 µm droplet's strength: the 7.3e13 W/cm² row's rear moves faster
+/// than with the default (279 against 195 m/s at preview fidelity, r–z
+/// R/dx = 20; the front only 124 against 110).
 #[test]
 fn contact_sheet_takes_the_strength_scale() {
     let dir = tmp("contact_strength");
-    let front = |scale: &str| {
+    let rear = |scale: &str| {
         let err = contact_sheet_stderr(
             &[
                 "--intensities-w-cm2",
@@ -477,19 +478,19 @@ fn contact_sheet_takes_the_strength_scale() {
             &dir.join(format!("{scale}.png")),
         );
         let v = err
-            .split("front ")
+            .split("rear ")
             .nth(1)
             .and_then(|t| t.split(" m/s").next())
             .and_then(|t| t.parse::<f64>().ok());
-        v.unwrap_or_else(|| panic!("no front velocity in {err}"))
+        v.unwrap_or_else(|| panic!("no rear velocity in {err}"))
     };
-    let (sim, exp) = (front("simulated"), front("experimental"));
-    assert!(exp > 1.2 * sim, "front {exp} against {sim} m/s");
+    let (sim, exp) = (rear("simulated"), rear("experimental"));
+    assert!(exp > 1.2 * sim, "rear {exp} against {sim} m/s");
 }
 
 /// `contact-sheet --hole-gate-m` reaches each row's late-time model: the
-/// 2e13 W/cm² preview shot with the 49 µm droplet's strength (front 13
-/// m/s) ends as a drop under the default 1 µm gate and breaks up under a
+/// 1.5e13 W/cm² preview shot with the 49 µm droplet's strength (front 12.4
+/// m/s in r–z at R/dx = 20) ends as a drop under the default 1 µm gate and breaks up under a
 /// 2.5 µm one (the round shell's threshold 9.46 m/s; docs/late_time.md, "The hole
 /// gate"), as the row's stderr line says.
 #[test]
@@ -499,7 +500,7 @@ fn contact_sheet_takes_the_hole_gate() {
         let err = contact_sheet_stderr(
             &[
                 "--intensities-w-cm2",
-                "2e13",
+                "1.5e13",
                 "--strength-scale",
                 "experimental",
                 "--delays-s",
@@ -1082,18 +1083,39 @@ fn eos_guard_hits_are_reported() {
 }
 
 /// A shot whose solver stops (0.1 J, 60 times the laser's range, run to
-/// t* = 50: a particle leaves the domain at t* ≈ 41) exits non-zero and
-/// still writes `shot.json`: the reason, the step, and the shell
-/// velocities and profiles of every profile time it reached (all eight,
-/// t* = 0.25 to 5).
+/// t* = 50 in the 3D quarter: a particle leaves the domain at t* ≈ 41)
+/// exits non-zero and still writes `shot.json`: the reason, the step, and
+/// the shell velocities and profiles of every profile time it reached (all
+/// eight, t* = 0.25 to 5). In r–z the same shot crushes a ring onto the
+/// axis at t* ≈ 0.15; it stops there on the collapsed time step (within
+/// seconds, instead of crawling on at 1e-7 of its first step).
 #[test]
 fn a_stopped_shot_writes_what_it_measured() {
+    let dir = tmp("stopped_shot_rz");
+    let started = std::time::Instant::now();
+    let o = bin()
+        .args(["shot", "--fidelity", "preview", "--allow-out-of-range"])
+        .args(["--energy-j", "0.1", "--end-t-star", "50", "--no-rerun"])
+        .arg("--out")
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{err}");
+    assert!(started.elapsed().as_secs() < 60, "{err}");
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
+    let st = &j["stopped"];
+    assert!(st["reason"].as_str().unwrap().contains("time step"), "{st}");
+    assert_eq!(j["stopped"]["spec"]["symmetry"], "axisymmetric", "{j}");
     let dir = tmp("stopped_shot");
     let o = bin()
         .args([
             "shot",
             "--fidelity",
             "preview",
+            "--geometry",
+            "quarter",
             "--allow-out-of-range",
             "--energy-j",
             "0.1",

@@ -116,6 +116,7 @@ fn the_heated_skin_flies_off_and_the_front_rim_is_read_under_it() {
     }
     let spec = ShotSpec {
         fidelity: Fidelity::Preview,
+        symmetry: Symmetry::Quarter,
         end_t_star: 4.0,
         profile_t_star: vec![],
         ..ShotSpec::default()
@@ -141,7 +142,7 @@ fn the_heated_skin_flies_off_and_the_front_rim_is_read_under_it() {
 }
 
 /// Replicas (`ShotSpec::replica`: the CFL number × (1 + k·1e-4)) sample
-/// the spread of the fracture's outcome: over four preview shots at
+/// the spread of the fracture's outcome: over four 3D-quarter preview shots at
 /// 7.3e13 W/cm² the front velocity agrees within 5 % while the rear
 /// velocity spreads by more than 10 % of its mean (docs/validation.md:
 /// 22–37 m/s over eight). The same replica gives the same shot, and an
@@ -153,6 +154,7 @@ fn replicas_sample_the_spread_of_the_rear_velocity() {
         run_shot(
             &ShotSpec {
                 fidelity: Fidelity::Preview,
+                symmetry: Symmetry::Quarter,
                 replica,
                 ..ShotSpec::default()
             },
@@ -186,7 +188,7 @@ fn replicas_sample_the_spread_of_the_rear_velocity() {
     }
 }
 
-/// The same preview shot (7.3e13 W/cm², R/dx = 12) with the tensile
+/// The same 3D-quarter preview shot (7.3e13 W/cm², R/dx = 12) with the tensile
 /// strength read at the 49 µm droplet's strain rates, 24.5 times slower
 /// than the simulated 2 µm droplet's (0.88 instead of 2.32 GPa at
 /// 2.45e9 1/s): the weaker tin cavitates and spalls with less of the
@@ -201,6 +203,7 @@ fn strength_at_the_experimental_droplets_rates_speeds_both_shells() {
         run_shot(
             &ShotSpec {
                 fidelity: Fidelity::Preview,
+                symmetry: Symmetry::Quarter,
                 strength_scale,
                 ..ShotSpec::default()
             },

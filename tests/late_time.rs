@@ -3,19 +3,24 @@
 //! is gone below the spall threshold, and the late-time model built from
 //! each shot carries it.
 
+use droplet_rig::droplet::setup::Symmetry;
 use droplet_rig::droplet::shot::{
     Fidelity, LaserInput, ShotResult, ShotSpec, StrengthScale, run_shot,
 };
 use droplet_rig::late_time::late_time_model;
 use droplet_rig::late_time::{Half, LateTimeBody, LateTimeModel};
 
-/// A preview shot at intensity `i` (W/cm²) to t* = 4, past the shock's
-/// reflection at the rear (t* ≈ 2) and the spall.
+/// A 3D-quarter preview shot at intensity `i` (W/cm²) to t* = 4, past the
+/// shock's reflection at the rear (t* ≈ 2) and the spall. The trends these
+/// tests state were measured in the 3D quarter at R/dx = 12 and 32
+/// (docs/notebook.md, docs/validation.md); the r–z shot's are in the
+/// convergence study (docs/validation.md, "Convergence").
 fn shot(i: f64) -> ShotResult {
     run_shot(
         &ShotSpec {
             laser: LaserInput::IntensityWCm2(i),
             fidelity: Fidelity::Preview,
+            symmetry: Symmetry::Quarter,
             end_t_star: 4.0,
             allow_out_of_range: true,
             ..ShotSpec::default()
@@ -31,12 +36,13 @@ fn uniform_wall(m: &LateTimeModel) -> LateTimeModel {
     LateTimeModel::new(m.params().clone().with_thinnest_wall(1.0))
 }
 
-/// A fine (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5.
+/// A fine 3D-quarter (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5.
 fn fine_shot(i: f64, strength_scale: StrengthScale) -> ShotResult {
     run_shot(
         &ShotSpec {
             laser: LaserInput::IntensityWCm2(i),
             fidelity: Fidelity::Fine,
+            symmetry: Symmetry::Quarter,
             allow_out_of_range: true,
             strength_scale,
             ..ShotSpec::default()
@@ -115,7 +121,8 @@ fn linear_polarisation_makes_the_front_rim_elliptical_across_e() {
                 allow_out_of_range: true,
                 polarization: p,
                 ..ShotSpec::default()
-            },
+            }
+            .with_simplest_symmetry(),
             &mut |_: f64| {},
         )
         .unwrap()

@@ -464,7 +464,7 @@ fn chunk_offsets(b: &[u8]) -> Vec<(usize, usize)> {
 /// A flipped bit in the first chunk of the shipped example recording: its
 /// readers refuse it (`info` lists it, `replay --to-rerun` names the
 /// damage and `recover`); `recover` drops that chunk alone, says so, and
-/// keeps both intact chunks after it, CRCs checked by Foxglove's reader;
+/// keeps every intact chunk after it, CRCs checked by Foxglove's reader;
 /// and `recover a.mcap -o ./a.mcap` refuses to overwrite its input.
 #[test]
 fn a_corrupted_chunk_is_refused_dropped_and_the_input_never_overwritten() {
@@ -473,7 +473,7 @@ fn a_corrupted_chunk_is_refused_dropped_and_the_input_never_overwritten() {
     let example = common::package_root().join("recordings/example-shot-preview.mcap");
     let good = std::fs::read(&example).unwrap();
     let chunks = chunk_offsets(&good);
-    assert_eq!(chunks.len(), 3, "{chunks:?}");
+    assert!(chunks.len() >= 3, "{chunks:?}");
     let mut bad = good.clone();
     let (start, end) = chunks[0];
     bad[(start + end) / 2] ^= 0x04;
@@ -509,7 +509,10 @@ fn a_corrupted_chunk_is_refused_dropped_and_the_input_never_overwritten() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let out = String::from_utf8_lossy(&o.stdout);
-    assert!(out.contains("(2 chunks)"), "{out}");
+    assert!(
+        out.contains(&format!("({} chunks)", chunks.len() - 1)),
+        "{out}"
+    );
     let dropped: Vec<&str> = out.lines().filter(|l| l.starts_with("dropped: ")).collect();
     assert_eq!(dropped.len(), 1, "{out}");
     assert!(

@@ -98,13 +98,16 @@ pub fn run(a: ContactSheetArgs) -> Result<()> {
         LEFT + n_c * (a.frame_px + GAP),
         TOP + n_r * (a.frame_px + GAP),
     );
-    let spec_of = |i: f64| ShotSpec {
-        laser: LaserInput::IntensityWCm2(i),
-        fidelity: a.fidelity,
-        allow_out_of_range: a.allow_out_of_range,
-        polarization: a.polarization,
-        strength_scale: a.strength_scale,
-        ..ShotSpec::default()
+    let spec_of = |i: f64| {
+        ShotSpec {
+            laser: LaserInput::IntensityWCm2(i),
+            fidelity: a.fidelity,
+            allow_out_of_range: a.allow_out_of_range,
+            polarization: a.polarization,
+            strength_scale: a.strength_scale,
+            ..ShotSpec::default()
+        }
+        .with_simplest_symmetry()
     };
     // Every row in the laser's range (the shot's own check) before any runs.
     for &i in &a.intensities_w_cm2 {

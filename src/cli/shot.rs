@@ -27,12 +27,19 @@ pub struct ShotArgs {
     /// (48, for convergence studies).
     #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::Fidelity>(), default_value = "standard")]
     pub fidelity: Fidelity,
+    /// Lattice particles per radius R/dx in place of the fidelity's
+    /// (4-400; convergence studies).
+    #[arg(long)]
+    pub particles_per_radius: Option<f64>,
     /// Run until t* = c0 t / R.
     #[arg(long, default_value_t = 5.0)]
     pub end_t_star: f64,
-    /// Simulate the whole sphere instead of the quarter with two mirror planes.
-    #[arg(long)]
-    pub full_sphere: bool,
+    /// Geometry: `axisymmetric` (the r-z meridian plane, rings), `quarter`
+    /// (3D, two mirror planes) or `full` (the whole 3D sphere). Default:
+    /// axisymmetric, the quarter for linear polarisation (which is not
+    /// symmetric about the laser axis).
+    #[arg(long, value_parser = crate::cli::choice::<Symmetry>())]
+    pub geometry: Option<Symmetry>,
     /// Accept pulse energies outside the real laser's range.
     #[arg(long)]
     pub allow_out_of_range: bool,
@@ -273,12 +280,11 @@ pub fn run(a: ShotArgs) -> Result<()> {
         droplet_diameter_m: a.diameter_m,
         sim_radius_m: a.sim_radius_m,
         fidelity: a.fidelity,
+        particles_per_radius: a.particles_per_radius,
         end_t_star: a.end_t_star,
-        symmetry: if a.full_sphere {
-            Symmetry::Full
-        } else {
-            Symmetry::Quarter
-        },
+        symmetry: a
+            .geometry
+            .unwrap_or_else(|| Symmetry::simplest_for(a.polarization.simulated_absorption())),
         allow_out_of_range: a.allow_out_of_range,
         polarization: a.polarization,
         strength_scale: a.strength_scale,
@@ -416,6 +422,8 @@ fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
         "velocities_converged": r.velocities_converged,
         "cavitation": r.cavitation.present,
         "spall": r.spall.detected,
+        "geometry": droplet_rig::choice::Choice::name(r.spec.symmetry),
+        "particles_per_radius": r.spec.resolution(),
         "particles": r.particles,
         "wall_s": wall_s,
     })

@@ -4,6 +4,13 @@
 //! at x = −R, rear pole at x = +R; r⊥ = √(y² + z²) is the distance from the
 //! laser axis. Particles are classified by their *initial* positions, so a
 //! region (the rear cap, the front rim) is followed as a Lagrangian body.
+//!
+//! Every mean is mass-weighted. In the 3D droplet all particles weigh
+//! ρ0 dx³, so that is the plain mean over particles; in the r–z droplet
+//! (`Symmetry::Axisymmetric`) a particle is a ring of mass 2π r ρ dx², and
+//! the mass weight makes each mean the one over the revolved body, as the
+//! 3D droplet's is. The meridian plane of r–z is z = 0 of the 3D frame, so
+//! r⊥ = √(y² + z²) = y there and the same selections apply.
 
 // Loops index several parallel arrays of one particle at a time.
 #![allow(clippy::needless_range_loop)]
@@ -42,7 +49,7 @@ pub fn axial_profile(
     let p = &sim.particles;
     let pressure = sim.pressures();
     let nb = 4 * bins_per_radius;
-    let mut sums = vec![(0.0, 0.0, 0.0, 0usize); nb];
+    let mut sums = vec![(0.0, 0.0, 0.0, 0.0); nb];
     for i in 0..p.len() {
         let x = p.position[i];
         if (x.y * x.y + x.z * x.z).sqrt() >= band_m {
@@ -52,11 +59,11 @@ pub fn axial_profile(
         if b < 0.0 || b >= nb as f64 {
             continue;
         }
-        let s = &mut sums[b as usize];
-        s.0 += pressure[i];
-        s.1 += p.velocity[i].x;
-        s.2 += p.density[i];
-        s.3 += 1;
+        let (s, m) = (&mut sums[b as usize], p.mass[i]);
+        s.0 += m * pressure[i];
+        s.1 += m * p.velocity[i].x;
+        s.2 += m * p.density[i];
+        s.3 += m;
     }
     let mut out = AxialProfile {
         t_star: c0 * sim.time_s / radius_m,
@@ -66,8 +73,8 @@ pub fn axial_profile(
         velocity_m_s: vec![],
         density_kg_m3: vec![],
     };
-    for (b, s) in sums.iter().enumerate().filter(|(_, s)| s.3 > 0) {
-        let n = s.3 as f64;
+    for (b, s) in sums.iter().enumerate().filter(|(_, s)| s.3 > 0.0) {
+        let n = s.3;
         out.x_over_r
             .push((b as f64 + 0.5) / bins_per_radius as f64 - 2.0);
         out.pressure_pa.push(s.0 / n);
@@ -182,22 +189,23 @@ pub fn rear_radial_profile(
     probe: &ShellProbe,
 ) -> Vec<(f64, f64)> {
     let n_bins = (std::f64::consts::FRAC_PI_2 / PROFILE_BIN_RAD).round() as usize;
-    let mut bins = vec![(0.0, 0usize); n_bins];
+    let mut bins = vec![(0.0, 0.0); n_bins];
     let layer = probe.radius_m - 2.0 * probe.spacing_m;
-    for (x0, v) in initial.iter().zip(&sim.particles.velocity) {
+    let p = &sim.particles;
+    for ((x0, v), m) in initial.iter().zip(&p.velocity).zip(&p.mass) {
         let r0 = x0.length();
         if x0.x <= 0.0 || r0 <= layer {
             continue;
         }
         let theta = (x0.x / r0).clamp(-1.0, 1.0).acos();
         let k = ((theta / PROFILE_BIN_RAD) as usize).min(n_bins - 1);
-        bins[k].0 += v.dot(*x0 / r0);
-        bins[k].1 += 1;
+        bins[k].0 += m * v.dot(*x0 / r0);
+        bins[k].1 += m;
     }
     bins.iter()
         .enumerate()
-        .filter(|(_, b)| b.1 > 0)
-        .map(|(k, b)| ((k as f64 + 0.5) * PROFILE_BIN_RAD, b.0 / b.1 as f64))
+        .filter(|(_, b)| b.1 > 0.0)
+        .map(|(k, b)| ((k as f64 + 0.5) * PROFILE_BIN_RAD, b.0 / b.1))
         .collect()
 }
 
@@ -288,25 +296,26 @@ fn rim_azimuthal(
     e: DVec3,
     in_rim: impl Fn(DVec3) -> bool,
 ) -> RimAzimuthal {
-    let (mut along, mut across) = ((0.0, 0usize), (0.0, 0usize));
+    let (mut along, mut across) = ((0.0, 0.0), (0.0, 0.0));
+    // A ring of the r–z plane covers every azimuth: it counts in both bins.
+    let rings = sim.config().axisymmetric;
     for (i, x0) in initial.iter().enumerate() {
         let t0 = DVec3::new(0.0, x0.y, x0.z);
         if !in_rim(*x0) || t0.length() == 0.0 {
             continue;
         }
-        let v = outward_transverse_speed(sim, i);
+        let (v, m) = (outward_transverse_speed(sim, i), sim.particles.mass[i]);
         let c2 = t0.normalize().dot(e).powi(2);
-        let bin = if c2 > 0.75 {
-            &mut along
-        } else if c2 < 0.25 {
-            &mut across
-        } else {
-            continue;
-        };
-        bin.0 += v;
-        bin.1 += 1;
+        if rings || c2 > 0.75 {
+            along.0 += m * v;
+            along.1 += m;
+        }
+        if rings || c2 < 0.25 {
+            across.0 += m * v;
+            across.1 += m;
+        }
     }
-    let mean = |b: (f64, usize)| if b.1 > 0 { b.0 / b.1 as f64 } else { 0.0 };
+    let mean = |b: (f64, f64)| if b.1 > 0.0 { b.0 / b.1 } else { 0.0 };
     let (a, c) = (mean(along), mean(across));
     RimAzimuthal {
         along_m_s: a,
@@ -400,21 +409,44 @@ pub fn spall(sim: &Simulation, initial: &[DVec3], radius_m: f64) -> Spall {
         .map(|i| initial[i].x)
         .collect();
     let outer = cracked.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    let mut angles: Vec<f64> = (0..initial.len())
+    let angles: Vec<(f64, f64)> = (0..initial.len())
         .filter(|&i| {
             let x = initial[i];
             x.x > 0.0 && x.length() > 0.6 * radius_m && broken_fraction(sim, i) >= 0.3
         })
-        .map(|i| (initial[i].x / initial[i].length()).clamp(-1.0, 1.0).acos())
+        .map(|i| {
+            let theta = (initial[i].x / initial[i].length()).clamp(-1.0, 1.0).acos();
+            (theta, sim.particles.mass[i])
+        })
         .collect();
-    angles.sort_by(f64::total_cmp);
     Spall {
         detected: !cracked.is_empty(),
         depth_over_r: (!cracked.is_empty()).then(|| (radius_m - outer) / radius_m),
-        cap_half_angle_rad: (!cracked.is_empty() && !angles.is_empty())
-            .then(|| angles[(angles.len() * 9 / 10).min(angles.len() - 1)]),
+        cap_half_angle_rad: if cracked.is_empty() {
+            None
+        } else {
+            weighted_quantile(angles, 0.9)
+        },
         drive_half_angle_rad: None,
     }
+}
+
+/// The `q` quantile of `values` (value, weight): the first value in
+/// ascending order past which the cumulative weight exceeds q of the
+/// total (by more than the sum's rounding, 1e-9 relative). With equal
+/// weights that is the entry at ⌊q n⌋ of the sorted values (the last one
+/// at most); None without values.
+fn weighted_quantile(mut values: Vec<(f64, f64)>, q: f64) -> Option<f64> {
+    values.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = values.iter().map(|v| v.1).sum();
+    let mut sum = 0.0;
+    for &(v, w) in &values {
+        sum += w;
+        if sum > q * total * (1.0 + 1e-9) {
+            return Some(v);
+        }
+    }
+    values.last().map(|v| v.0)
 }
 
 /// Where the shell velocities are read, by initial position: the droplet's
@@ -475,10 +507,10 @@ pub fn shell_velocities(
     let radius_m = probe.radius_m;
     let layer_m = 2.0 * probe.spacing_m;
     let mean = |sel: &dyn Fn(usize) -> Option<f64>| {
-        let (s, n) = (0..initial.len())
-            .filter_map(sel)
-            .fold((0.0, 0usize), |a, v| (a.0 + v, a.1 + 1));
-        if n > 0 { s / n as f64 } else { 0.0 }
+        let (s, m) = (0..initial.len())
+            .filter_map(|i| sel(i).map(|v| (v, p.mass[i])))
+            .fold((0.0, 0.0), |a, (v, m)| (a.0 + m * v, a.1 + m));
+        if m > 0.0 { s / m } else { 0.0 }
     };
     let front = mean(&|i| front_rim_speed(sim, &initial[i], i, probe));
     let near_axis = |x0: DVec3| (x0.y * x0.y + x0.z * x0.z).sqrt() < 0.3 * radius_m;
@@ -533,6 +565,21 @@ pub fn lit_skin(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Equal weights give the sorted values' entry at ⌊0.9 n⌋ (the rule
+    /// the 3D droplet always used); a weight moves the quantile towards the
+    /// heavy values, as a ring at larger r weighs more in r–z.
+    #[test]
+    fn the_weighted_quantile_of_equal_weights_is_the_plain_one() {
+        for n in [1usize, 7, 10, 23, 40] {
+            let v: Vec<(f64, f64)> = (0..n).rev().map(|k| (k as f64 * 0.1, 0.37)).collect();
+            let plain = ((n * 9 / 10).min(n - 1)) as f64 * 0.1;
+            assert_eq!(weighted_quantile(v, 0.9), Some(plain), "n = {n}");
+        }
+        let heavy_tail = vec![(1.0, 1.0), (2.0, 1.0), (3.0, 8.0)];
+        assert_eq!(weighted_quantile(heavy_tail, 0.5), Some(3.0));
+        assert_eq!(weighted_quantile(vec![], 0.9), None);
+    }
 
     /// The late-time model's rear surface v(θ) = v_b + (v_r − v_b)·
     /// 2^(−(θ/θ_s)²), sampled at the 5° bin centres, gives back θ_s to

@@ -8,6 +8,13 @@
 //! axisymmetric about x, so this is exact and 4× cheaper. A linearly
 //! polarised pulse ([`AngularAbsorption::Linear`]) keeps both mirror planes
 //! only with its E field along y or z, which the quarter domain requires.
+//!
+//! With `Symmetry::Axisymmetric` the droplet is its half meridian plane
+//! (x = z axial, y = r > 0, z = 0): each lattice point of the half disc is
+//! a ring of mass 2π r ρ0 dx² (docs/numerics.md, "Axisymmetric"). The
+//! seed's cos θ heating, a circularly polarised pulse and a centred beam
+//! are all symmetric about the laser axis; only linear polarisation is not,
+//! and it is refused here.
 
 use crate::field_error::FieldError;
 use crate::laser::heating::{AngularAbsorption, SkinHeating, resolvable_depth};
@@ -20,6 +27,13 @@ use crate::sph::particles::Particles;
 use crate::sph::solver::SolverConfig;
 use glam::DVec3;
 
+/// A droplet run stops when its time step falls below this fraction of
+/// the cold lattice's C·h/c0: the time step of a shot at the laser's
+/// highest energy stays within a factor 10 of it, so a fall by 10⁴ is a
+/// collapse (a ring crushed onto the r–z axis at 60 times the laser's
+/// energy crawls at 1e-7 of it instead of stopping; docs/shot.md).
+pub const DT_COLLAPSE: f64 = 1e-4;
+
 /// Which part of the sphere is simulated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -28,6 +42,42 @@ pub enum Symmetry {
     Quarter,
     /// The whole sphere.
     Full,
+    /// The half meridian plane y = r > 0, z = 0 of an r–z geometry about
+    /// the laser axis: each particle a ring (`SolverConfig::axisymmetric`).
+    Axisymmetric,
+}
+
+impl Symmetry {
+    /// The cheapest symmetry that represents a shot whose absorption is
+    /// `absorption` exactly: r–z unless the absorbed fluence depends on the
+    /// azimuth about the laser axis (linear polarisation), then the quarter
+    /// domain.
+    pub fn simplest_for(absorption: AngularAbsorption) -> Symmetry {
+        match absorption {
+            AngularAbsorption::Linear { .. } => Symmetry::Quarter,
+            _ => Symmetry::Axisymmetric,
+        }
+    }
+}
+
+impl crate::choice::Choice for Symmetry {
+    const ALL: &'static [Self] = &[Symmetry::Axisymmetric, Symmetry::Quarter, Symmetry::Full];
+    fn name(self) -> &'static str {
+        match self {
+            Symmetry::Quarter => "quarter",
+            Symmetry::Full => "full",
+            Symmetry::Axisymmetric => "axisymmetric",
+        }
+    }
+    fn help(self) -> &'static str {
+        match self {
+            Symmetry::Axisymmetric => {
+                "the r-z meridian plane, each particle a ring (not for linear polarisation)"
+            }
+            Symmetry::Quarter => "the 3D quarter droplet with mirror planes y = 0 and z = 0",
+            Symmetry::Full => "the whole 3D sphere",
+        }
+    }
 }
 
 /// How strongly the skin layer is heated.
@@ -111,6 +161,14 @@ impl DropletSpec {
             "heating",
             format!("specific energy must be in [0, 1e9] J/kg (got {e})"),
         )?;
+        check(
+            !(self.symmetry == Symmetry::Axisymmetric
+                && matches!(self.absorption, AngularAbsorption::Linear { .. })),
+            "symmetry",
+            "a linearly polarised pulse heats the droplet unevenly about the laser axis: \
+             it needs the quarter or the full sphere, not axisymmetric"
+                .into(),
+        )?;
         if let (Symmetry::Quarter, AngularAbsorption::Linear { e_field, .. }) =
             (self.symmetry, self.absorption)
         {
@@ -136,18 +194,8 @@ impl DropletSpec {
     pub fn build(&self) -> Result<Droplet, FieldError> {
         self.validate()?;
         let (r, dx) = (self.radius_m, self.spacing_m);
-        let quarter = self.symmetry == Symmetry::Quarter;
-        let pts = fill(
-            Shape::Sphere {
-                centre: DVec3::ZERO,
-                radius: r,
-            },
-            dx,
-            Dimension::Three,
-            |p| !quarter || (p.y > 0.0 && p.z > 0.0),
-        );
         let rho0 = self.eos.rho0;
-        let mass = rho0 * dx * dx * dx;
+        let (pts, masses) = self.lattice();
         let mut heating = SkinHeating {
             amplitude_j_kg: 1.0,
             centre: DVec3::ZERO,
@@ -157,35 +205,25 @@ impl DropletSpec {
             one_sided: true,
             absorption: self.absorption,
         };
-        let masses = vec![mass; pts.len()];
         heating.amplitude_j_kg = match self.heating {
             Heating::Amplitude(a) => a,
             Heating::PerTotalMass(e) => heating.amplitude_for(e, &pts, &masses),
         };
         let mut particles = Particles::default();
-        for x in &pts {
-            particles.push(*x, DVec3::ZERO, rho0, heating.energy(*x), mass, 1.2 * dx, 0);
+        for (x, m) in pts.iter().zip(&masses) {
+            particles.push(*x, DVec3::ZERO, rho0, heating.energy(*x), *m, 1.2 * dx, 0);
         }
-        let boundaries = if quarter {
-            vec![
-                Boundary::Mirror {
-                    axis: Axis::Y,
-                    position: 0.0,
-                },
-                Boundary::Mirror {
-                    axis: Axis::Z,
-                    position: 0.0,
-                },
-            ]
-        } else {
-            Vec::new()
-        };
-        let config = SolverConfig {
-            boundaries,
+        let mut config = SolverConfig {
+            boundaries: self.mirrors(),
             domain: Some((DVec3::splat(-100.0 * r), DVec3::splat(100.0 * r))),
             fracture: self.fracture.clone(),
-            ..SolverConfig::new(Dimension::Three, vec![Material::MieGruneisen(self.eos)])
+            axisymmetric: self.symmetry == Symmetry::Axisymmetric,
+            ..SolverConfig::new(
+                self.kernel_dimension(),
+                vec![Material::MieGruneisen(self.eos)],
+            )
         };
+        config.numerics.dt_floor_s = DT_COLLAPSE * config.numerics.cfl * 1.2 * dx / self.eos.c0;
         Ok(Droplet {
             deposited_specific_energy: heating.deposited_specific_energy(&pts, &masses),
             config,
@@ -193,6 +231,51 @@ impl DropletSpec {
             heating,
             requested_depth_m: self.heating_depth_m,
         })
+    }
+
+    /// The kernel's dimension: 2 for the meridian plane of r–z, else 3.
+    fn kernel_dimension(&self) -> Dimension {
+        match self.symmetry {
+            Symmetry::Axisymmetric => Dimension::Two,
+            Symmetry::Quarter | Symmetry::Full => Dimension::Three,
+        }
+    }
+
+    /// The lattice points and their masses: ρ0 dx³ in 3D, the ring's
+    /// 2π r ρ0 dx² in r–z (r = y > 0; the axis is the solver's mirror).
+    fn lattice(&self) -> (Vec<DVec3>, Vec<f64>) {
+        let (r, dx, rho0) = (self.radius_m, self.spacing_m, self.eos.rho0);
+        let sphere = Shape::Sphere {
+            centre: DVec3::ZERO,
+            radius: r,
+        };
+        let pts = match self.symmetry {
+            Symmetry::Quarter => fill(sphere, dx, Dimension::Three, |p| p.y > 0.0 && p.z > 0.0),
+            Symmetry::Full => fill(sphere, dx, Dimension::Three, |_| true),
+            Symmetry::Axisymmetric => fill(sphere, dx, Dimension::Two, |p| p.y > 0.0),
+        };
+        let masses = match self.symmetry {
+            Symmetry::Axisymmetric => pts
+                .iter()
+                .map(|p| std::f64::consts::TAU * p.y * rho0 * dx * dx)
+                .collect(),
+            Symmetry::Quarter | Symmetry::Full => vec![rho0 * dx * dx * dx; pts.len()],
+        };
+        (pts, masses)
+    }
+
+    /// The quarter's mirror planes y = 0 and z = 0 (r–z adds its axis in
+    /// the solver, `SolverConfig::ghost_boundaries`).
+    fn mirrors(&self) -> Vec<Boundary> {
+        match self.symmetry {
+            Symmetry::Quarter => [Axis::Y, Axis::Z]
+                .map(|axis| Boundary::Mirror {
+                    axis,
+                    position: 0.0,
+                })
+                .to_vec(),
+            Symmetry::Full | Symmetry::Axisymmetric => Vec::new(),
+        }
     }
 }
 
@@ -235,6 +318,45 @@ mod tests {
             })
             .unwrap();
         assert!(q.particles.position[hot].x < -0.8e-6);
+    }
+
+    /// The half disc of rings weighs what the sphere weighs (to the
+    /// lattice's surface error, which shrinks with R/dx), takes the target
+    /// energy, and its hottest ring is the front pole's; a linearly
+    /// polarised pulse is refused.
+    #[test]
+    fn the_axisymmetric_droplet_is_a_sphere_of_rings() {
+        let a = DropletSpec {
+            symmetry: Symmetry::Axisymmetric,
+            ..spec()
+        }
+        .build()
+        .unwrap();
+        let sphere = 4.0 / 3.0 * std::f64::consts::PI * 1e-18 * MieGruneisen::tin().rho0;
+        let mass: f64 = a.particles.mass.iter().sum();
+        assert!((mass / sphere - 1.0).abs() < 0.02, "{}", mass / sphere);
+        assert!(a.config.axisymmetric && a.config.boundaries.is_empty());
+        assert_eq!(a.config.dimension, Dimension::Two);
+        assert!(a.particles.position.iter().all(|x| x.y > 0.0 && x.z == 0.0));
+        assert!((a.deposited_specific_energy - 3e5).abs() < 1e-6);
+        let hot = (0..a.particles.len())
+            .max_by(|&i, &j| {
+                a.particles.specific_energy[i].total_cmp(&a.particles.specific_energy[j])
+            })
+            .unwrap();
+        let x = a.particles.position[hot];
+        assert!(x.x < -0.8e-6 && x.y < 0.5 * x.x.abs(), "{x:?}");
+        let e = DropletSpec {
+            symmetry: Symmetry::Axisymmetric,
+            absorption: AngularAbsorption::Linear {
+                metal: crate::laser::fresnel::Metal::liquid_tin_800nm(),
+                e_field: DVec3::Y,
+            },
+            ..spec()
+        }
+        .build()
+        .unwrap_err();
+        assert_eq!(e.field, "symmetry");
     }
 
     #[test]

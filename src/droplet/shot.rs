@@ -33,18 +33,24 @@ use crate::sph::{Simulation, SolverError};
 use glam::DVec3;
 use serde::Serialize;
 
-/// Resolution levels: lattice particles per droplet radius.
+/// Resolution levels: lattice particles per radius, by geometry. A level
+/// is a cost class: the r–z meridian plane affords 3–5 times the 3D
+/// quarter's R/dx at the same wall time (docs/shot.md, "Fidelity").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Fidelity {
-    /// R/dx = 12 (~1.8e3 particles in the quarter droplet; seconds).
+    /// r–z R/dx = 20 (~630 rings, ~1 s); 3D R/dx = 12 (~1.8e3 particles
+    /// in the quarter, seconds).
     Preview,
-    /// R/dx = 20 (~8.4e3 particles; about a minute).
+    /// r–z R/dx = 64 (~6.4e3 rings, ~25 s on 2 cores); 3D R/dx = 20
+    /// (~8.4e3 particles, ~15 s).
     Standard,
-    /// R/dx = 32 (~3.4e4 particles; several minutes).
+    /// r–z R/dx = 100 (~1.6e4 rings, ~1.5 min); 3D R/dx = 32 (~3.4e4
+    /// particles, minutes).
     Fine,
-    /// R/dx = 48 (~1.2e5 particles; tens of minutes on 2 cores): for
-    /// convergence studies, not for the rig's shot rate.
+    /// r–z R/dx = 200 (~6.3e4 rings, ~15 min); 3D R/dx = 48 (~1.2e5
+    /// particles, ~11 min): for convergence studies, not for the rig's
+    /// shot rate.
     Extra,
 }
 
@@ -65,22 +71,24 @@ impl Choice for Fidelity {
     }
     fn help(self) -> &'static str {
         match self {
-            Fidelity::Preview => "R/dx = 12 (~1.8e3 particles in the quarter droplet; seconds)",
-            Fidelity::Standard => "R/dx = 20 (~8.4e3 particles; about a minute)",
-            Fidelity::Fine => "R/dx = 32 (~3.4e4 particles; several minutes)",
-            Fidelity::Extra => "R/dx = 48 (~1.2e5 particles; tens of minutes on 2 cores)",
+            Fidelity::Preview => "r-z R/dx = 20 (~1 s); 3D R/dx = 12",
+            Fidelity::Standard => "r-z R/dx = 64 (~25 s on 2 cores); 3D R/dx = 20",
+            Fidelity::Fine => "r-z R/dx = 100 (~1.5 min); 3D R/dx = 32",
+            Fidelity::Extra => "r-z R/dx = 200 (~15 min); 3D R/dx = 48 (~11 min)",
         }
     }
 }
 
 impl Fidelity {
-    /// Particles per radius.
-    pub fn particles_per_radius(self) -> f64 {
-        match self {
-            Fidelity::Preview => 12.0,
-            Fidelity::Standard => 20.0,
-            Fidelity::Fine => 32.0,
-            Fidelity::Extra => 48.0,
+    /// Particles per radius in the given geometry.
+    pub fn particles_per_radius(self, symmetry: Symmetry) -> f64 {
+        let k = Fidelity::ALL
+            .iter()
+            .position(|f| *f == self)
+            .expect("a level");
+        match symmetry {
+            Symmetry::Axisymmetric => [20.0, 64.0, 100.0, 200.0][k],
+            Symmetry::Quarter | Symmetry::Full => [12.0, 20.0, 32.0, 48.0][k],
         }
     }
 }
@@ -119,6 +127,9 @@ pub struct ShotSpec {
     pub sim_radius_m: f64,
     /// Resolution.
     pub fidelity: Fidelity,
+    /// Lattice particles per radius R/dx in place of the fidelity's
+    /// (convergence studies; [`PARTICLES_PER_RADIUS_RANGE`]).
+    pub particles_per_radius: Option<f64>,
     /// Requested skin depth δR (m), 70 nm; with `heating_depth` computed,
     /// replaced by the 2T model's δR before the shot runs.
     pub heating_depth_m: f64,
@@ -129,7 +140,9 @@ pub struct ShotSpec {
     pub end_t_star: f64,
     /// Profiles and slices at these t*.
     pub profile_t_star: Vec<f64>,
-    /// Simulated part of the sphere.
+    /// Simulated part of the sphere: by default the r–z meridian plane
+    /// (`Symmetry::Axisymmetric`), which a linearly polarised pulse cannot
+    /// use ([`ShotSpec::with_simplest_symmetry`] picks the quarter then).
     pub symmetry: Symmetry,
     /// Accept pulse energies outside the laser's 0.08–1.66 mJ.
     pub allow_out_of_range: bool,
@@ -217,11 +230,12 @@ impl Default for ShotSpec {
             droplet_diameter_m: 49e-6,
             sim_radius_m: 1e-6,
             fidelity: Fidelity::Standard,
+            particles_per_radius: None,
             heating_depth_m: 70e-9,
             heating_depth: HeatingDepth::Given,
             end_t_star: 5.0,
             profile_t_star: vec![0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0],
-            symmetry: Symmetry::Quarter,
+            symmetry: Symmetry::Axisymmetric,
             allow_out_of_range: false,
             polarization: Polarization::Ignored,
             replica: 0,
@@ -432,7 +446,29 @@ pub struct ShotResult {
     pub energy_drift_rel: f64,
 }
 
+/// The range of an explicit R/dx ([`ShotSpec::particles_per_radius`]).
+pub const PARTICLES_PER_RADIUS_RANGE: (f64, f64) = (4.0, 400.0);
+
 impl ShotSpec {
+    /// Lattice particles per radius R/dx: the explicit value, else the
+    /// fidelity's.
+    pub fn resolution(&self) -> f64 {
+        self.particles_per_radius
+            .unwrap_or(self.fidelity.particles_per_radius(self.symmetry))
+    }
+
+    /// The same shot in the cheapest geometry that represents it exactly
+    /// ([`Symmetry::simplest_for`] its polarisation): r–z for the seed's
+    /// cos θ, for circular polarisation and any pointing offset (which only
+    /// lowers the intensity on the droplet), the quarter droplet for
+    /// linear polarisation.
+    pub fn with_simplest_symmetry(self) -> ShotSpec {
+        ShotSpec {
+            symmetry: Symmetry::simplest_for(self.polarization.simulated_absorption()),
+            ..self
+        }
+    }
+
     /// Pulse energy and intensity (W/m²) after checking the laser's range.
     fn laser(&self) -> Result<(f64, f64), ShotError> {
         let area =
@@ -519,11 +555,28 @@ impl ShotSpec {
                 format!("the E-field angle must be in [0, 180) degrees (got {deg})"),
             ));
         }
+        if self.symmetry == Symmetry::Axisymmetric
+            && matches!(self.polarization, Polarization::Linear { .. })
+        {
+            return Err(input(
+                "symmetry",
+                "a linearly polarised pulse is not symmetric about the laser axis: use quarter or full, not axisymmetric".into(),
+            ));
+        }
         if !(self.end_t_star > 0.0 && self.end_t_star <= 50.0) {
             return Err(input(
                 "end_t_star",
                 format!("must be in (0, 50] (got {})", self.end_t_star),
             ));
+        }
+        if let Some(n) = self.particles_per_radius {
+            let (lo, hi) = PARTICLES_PER_RADIUS_RANGE;
+            if !(lo..=hi).contains(&n) {
+                return Err(input(
+                    "particles_per_radius",
+                    format!("must be in [{lo}, {hi}] (got {n})"),
+                ));
+            }
         }
         if self.replica > MAX_REPLICA {
             return Err(input(
@@ -623,7 +676,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         r_exp,
     );
     let r = spec.sim_radius_m;
-    let dx = r / spec.fidelity.particles_per_radius();
+    let dx = r / spec.resolution();
     // Γ = const: the seed's P = P_r + Γρ(e − e_r) with Table I's Γ, and the
     // form whose thermal pressure falls with density in the expanding hot layer.
     let eos = MieGruneisen {
@@ -779,7 +832,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
             full_droplet_state(&sim, spec.symmetry, r_exp / r),
             spec.polarization.frame_rotation_rad(),
         ),
-        final_pressure_pa: mirrored(&sim.pressures(), spec.symmetry),
+        final_pressure_pa: mirrored(&sim.pressures(), &sim, spec.symmetry),
         slices,
         eos_guard_hits: sim.eos_guard_hits,
         eos_guard_first_step: sim.eos_guard_first_step,

@@ -99,13 +99,25 @@ pub fn pulse_event(m: &LaserPulse) -> Result<PulseEvent, String> {
     })
 }
 
-/// `ShellVelocities` of a finished shot ([`ShellState::of_shot`]).
+/// `ShellVelocities` of a finished shot ([`ShellState::of_shot`]), with
+/// the geometry it ran in.
 pub fn shells_msg(t_pulse_s: f64, shot_id: u64, r: &ShotResult) -> ShellVelocities {
-    shells_msg_of(t_pulse_s, shot_id, &ShellState::of_shot(r))
+    shells_msg_of(
+        t_pulse_s,
+        shot_id,
+        &ShellState::of_shot(r),
+        crate::choice::Choice::name(r.spec.symmetry),
+    )
 }
 
-/// The `ShellVelocities` message of a shell state.
-pub fn shells_msg_of(t_pulse_s: f64, shot_id: u64, s: &ShellState) -> ShellVelocities {
+/// The `ShellVelocities` message of a shell state from a shot that ran in
+/// `geometry` (`axisymmetric`, `quarter` or `full`).
+pub fn shells_msg_of(
+    t_pulse_s: f64,
+    shot_id: u64,
+    s: &ShellState,
+    geometry: &str,
+) -> ShellVelocities {
     ShellVelocities {
         header: header(t_pulse_s, "droplet"),
         shot_id,
@@ -121,6 +133,7 @@ pub fn shells_msg_of(t_pulse_s: f64, shot_id: u64, s: &ShellState) -> ShellVeloc
         front_azimuthal_contrast: s.front_azimuthal_contrast,
         rear_azimuthal_contrast: s.rear_azimuthal_contrast,
         e_field_angle_rad: s.e_field_angle_rad,
+        geometry: geometry.into(),
     }
 }
 
@@ -306,6 +319,19 @@ pub fn shell_state(sv: &ShellVelocities) -> ShellState {
 /// Whether `sv` can drive the late-time model ([`ShellState::check`]);
 /// the error names the field and its range.
 pub fn check_shells(sv: &ShellVelocities) -> Result<(), crate::field_error::FieldError> {
+    use crate::choice::Choice;
+    use crate::droplet::setup::Symmetry;
+    let names: Vec<&str> = Symmetry::ALL.iter().map(|s| s.name()).collect();
+    if !sv.geometry.is_empty() && !names.contains(&sv.geometry.as_str()) {
+        return Err(crate::field_error::FieldError::new(
+            "geometry",
+            format!(
+                "must be one of {} or empty (got {:?})",
+                names.join(", "),
+                sv.geometry
+            ),
+        ));
+    }
     shell_state(sv).check()
 }
 
@@ -399,6 +425,24 @@ mod tests {
         let back = droplet_event(&droplet_msg(&d));
         assert_eq!((back.droplet_id, back.offset_m), (9, (1e-6, -2e-6)));
         assert!((back.arrival_time_s - 1.25).abs() < 1e-9);
+    }
+
+    /// A `ShellVelocities` names the geometry its shot ran in; a name the
+    /// rig does not know is refused by field, an empty one (a peer that
+    /// does not say) is accepted.
+    #[test]
+    fn the_geometry_of_a_shell_message_is_a_known_name() {
+        let mut sv = ShellVelocities {
+            geometry: "axisymmetric".into(),
+            ..ShellVelocities::default()
+        };
+        assert!(check_shells(&sv).is_ok());
+        sv.geometry = String::new();
+        assert!(check_shells(&sv).is_ok());
+        sv.geometry = "half".into();
+        let e = check_shells(&sv).unwrap_err();
+        assert_eq!(e.field, "geometry");
+        assert!(e.to_string().contains("axisymmetric, quarter, full"), "{e}");
     }
 
     #[test]

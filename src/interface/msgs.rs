@@ -129,6 +129,9 @@ pub struct ShellVelocities {
     pub rear_azimuthal_contrast: f64,
     /// E-field angle from +y towards +z (rad, [0, π)).
     pub e_field_angle_rad: f64,
+    /// The geometry the shot ran in: `axisymmetric`, `quarter` or `full`
+    /// (`droplet::setup::Symmetry`).
+    pub geometry: String,
 }
 
 /// `droplet_rig_msgs/AxialProfile`.

@@ -20,6 +20,7 @@ pub fn shot_spec(pulse: &PulseEvent, droplet: &DropletEvent, fidelity: Fidelity)
         polarization: pulse.polarization,
         ..ShotSpec::default()
     }
+    .with_simplest_symmetry()
 }
 
 #[cfg(test)]

@@ -6,24 +6,49 @@
 use super::fracture::TensileStrength;
 use super::particles::Particles;
 use super::rates::{PairParticle, ParticleRates};
+use glam::DVec3;
 use rayon::prelude::*;
 
 /// A ring in hoop tension breaks as a pair does (docs/physics.md §1.8): at
 /// P ≤ −σ(ε̇) with its own loading rate, or at any tension once past the
 /// spinodal. In r–z the hoop is not a pair of the meridian plane, so this
 /// is the only way a ring stretched around its circumference can fail
-/// (an expanding shell's rings); from then on its hoop term carries no
-/// tension (`add_hoop_terms`).
-pub(crate) fn break_hoops(sigma: &TensileStrength, locals: &[PairParticle], broken: &mut [bool]) {
-    broken.par_iter_mut().zip(locals).for_each(|(b, p)| {
-        if !*b && p.pressure < 0.0 {
+/// (an expanding shell's rings). `break_radius[i]` is infinite while ring
+/// i is whole and becomes its radius r_b when it breaks ([`ring_radius`],
+/// [`add_hoop_terms`]).
+pub(crate) fn break_hoops(
+    sigma: &TensileStrength,
+    locals: &[PairParticle],
+    break_radius: &mut [f64],
+) {
+    break_radius.par_iter_mut().zip(locals).for_each(|(b, p)| {
+        if b.is_infinite() && p.pressure < 0.0 {
             let strength = sigma.at(super::fracture::pair_strain_rate(
                 p.loading_rate,
                 p.loading_rate,
             ));
-            *b = p.cavitated || p.pressure <= -strength;
+            if p.cavitated || p.pressure <= -strength {
+                *b = p.position.y;
+            }
         }
     });
+}
+
+/// The position whose radius gives a ring's circumference in the ring
+/// factor 2π r of its SPH density, its pair weight and its smoothing
+/// length: its own while whole, min(r, r_b) once its hoop broke at r_b.
+/// A broken ring is a circle of fragments; opened out to r > r_b they
+/// cover only r_b/r of the circumference, so the material per unit
+/// meridian area is that of the ring at r_b, the fragments' own density ρ
+/// is not stretched, and their contact with a neighbour in the meridian
+/// plane spans 2π r_b, not 2π r. With that, a fragment keeps its h and its
+/// density in free flight as a 3D fragment does (before, its h shrank as
+/// r^(−1/2) and limited the time step).
+pub(crate) fn ring_radius(position: DVec3, break_radius: Option<&f64>) -> DVec3 {
+    match break_radius {
+        Some(&rb) if position.y > rb => DVec3::new(position.x, rb, position.z),
+        _ => position,
+    }
 }
 
 /// A ring that drifted past the axis (y < 0) is put back at −y with its
@@ -53,20 +78,29 @@ pub(crate) fn reflect_across_the_axis(p: &mut Particles) {
 /// The last two cancel in the total energy. Under a uniform P the hoop
 /// force balances the pair sum (2 Σ_j A_j r̄_ij ∇_i W_ij = ê_r, with the
 /// axis ghosts' r̄ signed).
+///
+/// A ring whose hoop broke at r_b ([`ring_radius`]) is a circle of
+/// fragments: opened out past r_b it has no hoop terms at all (the gaps
+/// widen, the fragments are not stretched); inside r_b, closed again, it
+/// takes them with P^h = max(P, 0), compression only. Both branches keep
+/// the force's power equal to minus the work, so the total energy is
+/// still exact.
 pub(crate) fn add_hoop_terms(
     rates: &mut [ParticleRates],
     locals: &[PairParticle],
-    broken: &[bool],
+    break_radius: &[f64],
 ) {
     rates
         .par_iter_mut()
         .zip(locals)
-        .zip(broken)
-        .for_each(|((r, p), &broken)| {
+        .zip(break_radius)
+        .for_each(|((r, p), &rb)| {
             let (radius, v_r) = (p.position.y, p.velocity.y);
+            if radius > rb {
+                return;
+            }
             r.density_rate -= p.density * v_r / radius;
-            // A ring whose hoop has broken carries no hoop tension (P^h = max(P, 0)).
-            let hoop_pressure = if broken {
+            let hoop_pressure = if rb.is_finite() {
                 p.pressure.max(0.0)
             } else {
                 p.pressure

@@ -14,8 +14,12 @@
 //!   in place of ρ, weighs each pair's P* by the mean ring circumference
 //!   2π r̄_ij, and the solver adds the hoop terms of each ring.
 
+use super::axisymmetric::ring_radius;
 use super::kernel::Dimension;
+use super::numerics::Numerics;
+use super::particles::Particles;
 use glam::DVec3;
+use rayon::prelude::*;
 
 /// The geometry of a simulation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,6 +66,43 @@ impl Geometry {
     pub fn smoothing_length(self, eta: f64, m: f64, rho: f64, position: DVec3) -> f64 {
         eta * self.kernel_dimension().root(self.volume(m, rho, position))
     }
+}
+
+/// h_i = η_h V_i^(1/d) (V = m/ρ in Cartesian space, [`Geometry`]; in r–z
+/// at the ring radius of `axisymmetric::ring_radius`), capped at
+/// `smoothing_length_cap` · h_i(0) in materials that hold tension
+/// (`holds_tension[material]`; docs/physics.md §1.5): a cavitated liquid
+/// expands without bound inside a droplet, while a gas's h follows its
+/// density into a near-vacuum, where a capped h would lose its neighbours
+/// and freeze ρ at the kernel's self term.
+pub(crate) fn set_smoothing_lengths(
+    p: &mut Particles,
+    geometry: Geometry,
+    numerics: &Numerics,
+    holds_tension: &[bool],
+    hoop_break_radius: &[f64],
+) {
+    let (eta, cap) = (
+        numerics.smoothing_length_factor,
+        numerics.smoothing_length_cap,
+    );
+    p.smoothing_length
+        .par_iter_mut()
+        .zip(&p.initial_smoothing_length)
+        .zip(&p.mass)
+        .zip(&p.density)
+        .zip(&p.material)
+        .zip(&p.position)
+        .enumerate()
+        .for_each(|(i, (((((h, h0), m), rho), mat), x))| {
+            let at = ring_radius(*x, hoop_break_radius.get(i));
+            let free = geometry.smoothing_length(eta, *m, *rho, at);
+            *h = if holds_tension[*mat as usize] {
+                free.min(cap * h0)
+            } else {
+                free
+            };
+        });
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@
 //! The solver owns only scratch memory and its configuration; there is no
 //! global mutable state, no I/O and no clock.
 
-use super::axisymmetric::{add_hoop_terms, break_hoops, reflect_across_the_axis};
+use super::axisymmetric::{add_hoop_terms, break_hoops, reflect_across_the_axis, ring_radius};
 use super::boundary::GhostTransform;
 use super::boundary::{Boundary, Ghosts, build_ghosts, wrap_periodic};
 use super::density::initial_summation_scale;
@@ -23,6 +23,7 @@ pub use super::density::{DensityModel, WHOLE_SUPPORT};
 pub use super::error::SolverError;
 use super::fracture::{TensileStrength, updated_loading_rate};
 use super::geometry::Geometry;
+use super::geometry::set_smoothing_lengths;
 use super::kernel::{Dimension, Kernel, SUPPORT};
 use super::neighbors::{ListKind, NeighbourList, build_neighbour_list};
 pub use super::numerics::Numerics;
@@ -112,9 +113,10 @@ struct Scratch {
     list_builds: u64,
     /// One flag per list entry: the pair's tensile connection is broken.
     broken_flags: Vec<AtomicBool>,
-    /// r–z: rings whose hoop connection has broken (P ≤ −σ(ε̇), or any
-    /// tension past the spinodal); one per local, kept from step to step.
-    hoop_broken: Vec<bool>,
+    /// r–z: the radius at which each ring's hoop connection broke (P ≤
+    /// −σ(ε̇), or any tension past the spinodal; infinite while intact);
+    /// one per local, kept from step to step (`axisymmetric::ring_radius`).
+    hoop_break_radius: Vec<f64>,
     /// Every broken pair so far (survives list rebuilds; broken is for good).
     broken_pairs: HashSet<PairKey>,
     /// Distinct ghost transforms seen, so a ghost pair has a stable key.
@@ -473,7 +475,11 @@ impl Simulation {
 
     /// r–z: rings whose hoop connection has broken (0 in Cartesian space).
     pub fn broken_hoops(&self) -> usize {
-        self.scratch.hoop_broken.iter().filter(|&&b| b).count()
+        self.scratch
+            .hoop_break_radius
+            .iter()
+            .filter(|r| r.is_finite())
+            .count()
     }
 
     /// Number of distinct particle pairs whose tensile connection has broken.
@@ -512,8 +518,8 @@ impl Simulation {
             }
             super::particles::retain_by(&mut self.summation_scale, keep);
         }
-        if self.scratch.hoop_broken.len() == keep.len() {
-            super::particles::retain_by(&mut self.scratch.hoop_broken, keep);
+        if self.scratch.hoop_break_radius.len() == keep.len() {
+            super::particles::retain_by(&mut self.scratch.hoop_break_radius, keep);
         }
         self.scratch
             .harvest_broken(self.scratch.list_position.len());
@@ -639,7 +645,13 @@ impl Simulation {
         // Predicted state for the evaluation at the new positions.
         let mut predicted = p.clone();
         kick(&mut predicted, &old, half, !summation);
-        set_smoothing_lengths(&mut predicted, &self.config, &self.constants);
+        set_smoothing_lengths(
+            &mut predicted,
+            self.config.geometry(),
+            &self.config.numerics,
+            &holds_tension(&self.constants),
+            &self.scratch.hoop_break_radius,
+        );
         p.smoothing_length.clone_from(&predicted.smoothing_length);
         let ev = evaluate(
             &self.config,
@@ -664,7 +676,13 @@ impl Simulation {
                 )
             });
         self.absorb(ev);
-        set_smoothing_lengths(&mut self.particles, &self.config, &self.constants);
+        set_smoothing_lengths(
+            &mut self.particles,
+            self.config.geometry(),
+            &self.config.numerics,
+            &holds_tension(&self.constants),
+            &self.scratch.hoop_break_radius,
+        );
         self.steps += 1;
         self.time_s += dt;
         self.check_state()?;
@@ -788,33 +806,9 @@ fn negative_energy_tolerance(m: &Material) -> f64 {
     }
 }
 
-/// h_i = η_h V_i^(1/d) (V = m/ρ in Cartesian space, [`Geometry`]), capped
-/// at `smoothing_length_cap` · h_i(0) in materials that hold tension
-/// (docs/physics.md §1.5): a cavitated liquid expands without bound inside
-/// a droplet, while a gas's h follows its density into a near-vacuum, where
-/// a capped h would lose its neighbours and freeze ρ at the kernel's self
-/// term.
-fn set_smoothing_lengths(p: &mut Particles, cfg: &SolverConfig, constants: &[MaterialConstants]) {
-    let (eta, cap, geometry) = (
-        cfg.numerics.smoothing_length_factor,
-        cfg.numerics.smoothing_length_cap,
-        cfg.geometry(),
-    );
-    p.smoothing_length
-        .par_iter_mut()
-        .zip(&p.initial_smoothing_length)
-        .zip(&p.mass)
-        .zip(&p.density)
-        .zip(&p.material)
-        .zip(&p.position)
-        .for_each(|(((((h, h0), m), rho), mat), x)| {
-            let free = geometry.smoothing_length(eta, *m, *rho, *x);
-            *h = if constants[*mat as usize].holds_tension {
-                free.min(cap * h0)
-            } else {
-                free
-            };
-        });
+/// Whether each material (by index) holds tension.
+fn holds_tension(constants: &[MaterialConstants]) -> Vec<bool> {
+    constants.iter().map(|c| c.holds_tension).collect()
 }
 
 /// What one evaluation produces.
@@ -847,12 +841,16 @@ fn evaluate(
     if !scratch.list_is_valid(s.position, s.smoothing_length) {
         scratch.rebuild(cfg, s.position, s.smoothing_length);
     }
+    if cfg.axisymmetric && scratch.hoop_break_radius.len() != n {
+        scratch.hoop_break_radius = vec![f64::INFINITY; n];
+    }
     let g = &scratch.ghosts;
     let geometry = cfg.geometry();
+    let break_radius = &scratch.hoop_break_radius;
     let mut records: Vec<PairParticle> = (0..n)
         .into_par_iter()
         .map(|i| PairParticle {
-            ring: geometry.ring(s.position[i]),
+            ring: geometry.ring(ring_radius(s.position[i], break_radius.get(i))),
             position: s.position[i],
             velocity: s.velocity[i],
             density: s.density[i],
@@ -864,7 +862,8 @@ fn evaluate(
         })
         .collect();
     // A ghost carries its source's state. Its `ring` is that of where it
-    // stands: across the r–z axis 2π y < 0, so that the pair weight r̄_ij
+    // stands (times its source's broken-hoop share r_b/r, 1 while whole):
+    // across the r–z axis 2π y < 0, so that the pair weight r̄_ij
     // (odd in y, as r is across the axis) keeps the pair sum
     // 2 Σ_j A_j r̄_ij ∇_i W_ij = ê_r up to the axis, and a uniform P at rest
     // stays at rest (with |x| the first rows were pushed out, ρ 15 % low).
@@ -874,7 +873,7 @@ fn evaluate(
         PairParticle {
             position,
             velocity: t.vector(src.velocity),
-            ring: geometry.ring(position),
+            ring: geometry.ring(position) * src.ring / geometry.ring(src.position),
             ..src
         }
     };
@@ -952,13 +951,10 @@ fn evaluate(
     // Stage 8: pair rates.
     let mut rates = pair_loop.rates(&fields, &scratch.neighbours, &grads, &scratch.broken_flags);
     if geometry == Geometry::Axisymmetric {
-        if scratch.hoop_broken.len() != n {
-            scratch.hoop_broken = vec![false; n];
-        }
         if let Some(sigma) = &cfg.fracture {
-            break_hoops(sigma, &records[..n], &mut scratch.hoop_broken);
+            break_hoops(sigma, &records[..n], &mut scratch.hoop_break_radius);
         }
-        add_hoop_terms(&mut rates, &records[..n], &scratch.hoop_broken);
+        add_hoop_terms(&mut rates, &records[..n], &scratch.hoop_break_radius);
     }
     let continuity_needed = if model == DensityModel::InteriorSummation {
         let seeds: Vec<bool> = (0..n)

@@ -22,11 +22,12 @@
 
 use super::colour::{DENSITY_RANGE_KG_M3, SPEED_RANGE_M_S, pressure_rgb, sequential_rgb};
 use crate::droplet::diagnostics::{self, AxialProfile, SliceMap};
-use crate::droplet::setup::Symmetry;
 use crate::droplet::shot::{ShotObserver, ShotResult, ShotSnapshot};
+use crate::droplet::similarity::images;
 use crate::late_time::LateTimeModel;
 use crate::record::writer::now_ns;
 use crate::rig::camera::CameraSettings;
+use glam::DVec3;
 use rerun::{RecordingStream, TimeCell};
 
 /// What colours the particles.
@@ -310,28 +311,19 @@ impl RerunSink {
     /// the cavitated ones.
     fn log_particles(&self, s: &ShotSnapshot, pressure: &[f64]) {
         let p = &s.sim.particles;
-        let mirrors: &[(f64, f64)] = match s.symmetry {
-            Symmetry::Quarter => &[(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)],
-            Symmetry::Full => &[(1.0, 1.0)],
-        };
-        let total = p.len() * mirrors.len();
-        let stride = total.div_ceil(self.opts.max_points).max(1);
+        let copies: Vec<(usize, DVec3)> = (0..p.len())
+            .flat_map(|i| {
+                images(s.symmetry, p.position[i], p.mass[i], p.density[i])
+                    .into_iter()
+                    .map(move |(x, _)| (i, x))
+            })
+            .collect();
+        let stride = copies.len().div_ceil(self.opts.max_points).max(1);
         let um = s.scale * 1e6;
         let (mut pos, mut col, mut rad) = (Vec::new(), Vec::new(), Vec::new());
         let mut cav = Vec::new();
-        for (k, (i, (sy, sz))) in (0..p.len())
-            .flat_map(|i| mirrors.iter().map(move |m| (i, *m)))
-            .enumerate()
-        {
-            if k % stride != 0 {
-                continue;
-            }
-            let x = p.position[i];
-            let at = [
-                (x.x * um) as f32,
-                (sy * x.y * um) as f32,
-                (sz * x.z * um) as f32,
-            ];
+        for &(i, x) in copies.iter().step_by(stride) {
+            let at = [(x.x * um) as f32, (x.y * um) as f32, (x.z * um) as f32];
             pos.push(at);
             let [r, g, b] = self.colour(s, pressure, i);
             col.push(rerun::Color::from_rgb(r, g, b));

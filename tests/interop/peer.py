@@ -76,6 +76,7 @@ class ShellVelocities(IdlStruct, typename="droplet_rig_msgs::msg::dds_::ShellVel
     front_azimuthal_contrast: float64
     rear_azimuthal_contrast: float64
     e_field_angle_rad: float64
+    geometry: str
 
 
 @dataclass

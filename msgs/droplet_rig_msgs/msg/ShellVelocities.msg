@@ -26,3 +26,6 @@ float64 front_azimuthal_contrast
 float64 rear_azimuthal_contrast
 # Angle of the E field from +y towards +z (laser along +x) (rad, [0, pi)); 0 unless linearly polarised.
 float64 e_field_angle_rad
+# The geometry the shot ran in: "axisymmetric" (r-z rings about the laser axis), "quarter"
+# (3D, mirror planes y = 0 and z = 0) or "full" (the whole 3D sphere).
+string geometry

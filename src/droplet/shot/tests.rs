@@ -96,11 +96,14 @@ mod polarization_tests {
     /// angle outside it is refused by name; the text form reads back.
     #[test]
     fn any_e_angle_runs_and_the_droplet_refuses_a_skewed_quarter() {
-        let spec = |deg: f64| ShotSpec {
-            polarization: Polarization::Linear {
-                e_field_angle_deg: deg,
-            },
-            ..ShotSpec::default()
+        let spec = |deg: f64| {
+            ShotSpec {
+                polarization: Polarization::Linear {
+                    e_field_angle_deg: deg,
+                },
+                ..ShotSpec::default()
+            }
+            .with_simplest_symmetry()
         };
         for deg in [0.0, 45.0, 90.0, 179.0] {
             assert!(spec(deg).validate().is_ok(), "{deg}");
@@ -144,15 +147,38 @@ mod fidelity_tests {
     use super::super::*;
     use crate::choice::parse;
 
-    /// The levels are R/dx = 12, 20, 32 and 48 as documented, and the
-    /// names the CLI and a launch file use parse to them.
+    /// The levels are R/dx = 20, 64, 100 and 200 in r–z and 12, 20, 32
+    /// and 48 in 3D as documented, a spec's explicit R/dx overrides them,
+    /// and the names the CLI and a launch file use parse to them.
     #[test]
     fn fidelity_levels_refine_in_order_and_parse_by_name() {
-        let r: Vec<f64> = Fidelity::ALL
-            .iter()
-            .map(|f| f.particles_per_radius())
-            .collect();
-        assert_eq!(r, vec![12.0, 20.0, 32.0, 48.0]);
+        use crate::droplet::setup::Symmetry;
+        let levels = |s: Symmetry| -> Vec<f64> {
+            Fidelity::ALL
+                .iter()
+                .map(|f| f.particles_per_radius(s))
+                .collect()
+        };
+        assert_eq!(
+            levels(Symmetry::Axisymmetric),
+            vec![20.0, 64.0, 100.0, 200.0]
+        );
+        assert_eq!(levels(Symmetry::Quarter), vec![12.0, 20.0, 32.0, 48.0]);
+        assert_eq!(levels(Symmetry::Full), levels(Symmetry::Quarter));
+        let spec = ShotSpec::default();
+        assert_eq!(spec.resolution(), 64.0);
+        let explicit = ShotSpec {
+            particles_per_radius: Some(40.0),
+            ..ShotSpec::default()
+        };
+        assert_eq!(explicit.resolution(), 40.0);
+        let bad = ShotSpec {
+            particles_per_radius: Some(3.0),
+            ..ShotSpec::default()
+        };
+        assert!(
+            matches!(bad.validate(), Err(ShotError::Input(f)) if f.field == "particles_per_radius")
+        );
         for (name, want) in [("fine", Fidelity::Fine), ("extra", Fidelity::Extra)] {
             assert_eq!(parse::<Fidelity>(name), Ok(want));
             let yaml: Fidelity = serde_json::from_str(&format!("\"{name}\"")).unwrap();
