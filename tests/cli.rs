@@ -824,6 +824,73 @@ fn validate_reports_the_velocities_over_replicas() {
     assert!(!dir.join("bad").exists());
 }
 
+/// `validate --resolutions` runs the validation at each R/dx: every
+/// quantity's series has one value per resolution, coarse to fine, the
+/// Fig. 9 rear at R/dx = 20 is `shot --particles-per-radius 20`'s (the
+/// same shot), the table, the CSV and the PNG are written; an R/dx out of
+/// [4, 400] is refused by name before anything runs.
+#[test]
+fn validate_resolutions_runs_the_convergence_study() {
+    let dir = tmp("convergence");
+    let (conv, shot) = (dir.join("conv"), dir.join("shot"));
+    let o = run_ok(&[
+        "validate",
+        "--resolutions",
+        "16,12,20",
+        "--intensities-w-cm2",
+        "7.3e13",
+        "--out",
+        conv.to_str().unwrap(),
+    ]);
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(table.contains("converged ± unc."), "{table}");
+    run_ok(&[
+        "shot",
+        "--particles-per-radius",
+        "20",
+        "--intensity-w-cm2",
+        "7.3e13",
+        "--no-rerun",
+        "--out",
+        shot.to_str().unwrap(),
+    ]);
+    let c = read_json(&conv.join("convergence.json"));
+    let s = read_json(&shot.join("shot.json"));
+    assert_eq!(s["spec"]["symmetry"], "axisymmetric");
+    let series = c["series"].as_array().unwrap();
+    assert!(series.len() >= 10, "{}", series.len());
+    for q in series {
+        assert_eq!(
+            q["particles_per_radius"],
+            serde_json::json!([12.0, 16.0, 20.0]),
+            "{q}"
+        );
+        assert_eq!(q["values"].as_array().unwrap().len(), 3, "{q}");
+    }
+    let rear = series
+        .iter()
+        .find(|q| q["case"] == "Fig. 9 at 7.3e13 W/cm^2" && q["seed"] == 500.0)
+        .unwrap();
+    common::assert_close(&rear["values"][2], &s["rear_longitudinal_m_s"]);
+    let csv = std::fs::read_to_string(conv.join("convergence.csv")).unwrap();
+    assert!(csv.starts_with(
+        "case,quantity,seed,particles_per_radius,value,std,order,converged,uncertainty\n"
+    ));
+    assert!(conv.join("convergence.png").metadata().unwrap().len() > 10_000);
+    let o = bin()
+        .args(["validate", "--resolutions", "32,2", "--out"])
+        .arg(dir.join("bad"))
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--resolutions") && err.contains("[4, 400]") && err.contains("got 2"),
+        "{err}"
+    );
+    assert!(!dir.join("bad").exists());
+}
+
 /// `contact-sheet` keeps the laser's range as `shot` does: a row outside
 /// 0.08–1.66 mJ on target (1e16 W/cm², or 1e9) is refused before any shot
 /// runs, naming the option, the row and the range, and no PNG is written;

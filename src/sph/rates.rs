@@ -513,13 +513,20 @@ impl ParticleRates {
         } else {
             (c.e, c.rel_i)
         };
-        let pair = 2.0
-            * c.pressure
-            * c.dw
-            * (me.inv_density * other.inv_density)
-            * (0.5 * (me.ring + other.ring));
-        self.acceleration -= e * (other.mass * pair);
-        self.energy_rate += other.mass * pair * rel;
+        let pair = 2.0 * c.pressure * c.dw * (me.inv_density * other.inv_density);
+        let ring = 0.5 * (me.ring + other.ring);
+        self.acceleration -= e * (other.mass * pair * ring);
+        // Across the r–z axis (an image's signed ring is negative) the pair
+        // is not antisymmetric and the work cannot be exact anyway; there
+        // the energy takes the weight of the particle's own ring, so that
+        // de = P*/ρ² dρ with the density rate below (with r̄ the ring's own
+        // image pair, r̄ = 0, would compress it without work).
+        let work_ring = if me.ring * other.ring < 0.0 {
+            me.ring
+        } else {
+            ring
+        };
+        self.energy_rate += other.mass * pair * work_ring * rel;
         self.density_rate += 2.0 * me.density * (other.mass * other.inv_density) * rel * c.dw;
         self.signal_speed = self
             .signal_speed
