@@ -1153,9 +1153,11 @@ fn eos_guard_hits_are_reported() {
 /// t* = 50 in the 3D quarter: a particle leaves the domain at t* ≈ 41)
 /// exits non-zero and still writes `shot.json`: the reason, the step, and
 /// the shell velocities and profiles of every profile time it reached (all
-/// eight, t* = 0.25 to 5). In r–z the same shot crushes a ring onto the
-/// axis at t* ≈ 0.15; it stops there on the collapsed time step (within
-/// seconds, instead of crawling on at 1e-7 of its first step).
+/// eight, t* = 0.25 to 5). In r–z (the default) the same shot runs as
+/// far, to t* ≈ 32 where a particle leaves the domain, within seconds
+/// (before the axis work weight of `sph::rates` a ring was crushed onto
+/// the axis at t* ≈ 0.15 and the run crawled on at 1e-7 of its first time
+/// step; the droplet's time-step floor now stops such a run).
 #[test]
 fn a_stopped_shot_writes_what_it_measured() {
     let dir = tmp("stopped_shot_rz");
@@ -1173,7 +1175,12 @@ fn a_stopped_shot_writes_what_it_measured() {
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
     let st = &j["stopped"];
-    assert!(st["reason"].as_str().unwrap().contains("time step"), "{st}");
+    assert!(
+        st["reason"].as_str().unwrap().contains("left the domain"),
+        "{st}"
+    );
+    assert!(st["t_star"].as_f64().unwrap() > 5.0, "{st}");
+    assert_eq!(st["shell_history"].as_array().unwrap().len(), 8, "{st}");
     assert_eq!(j["stopped"]["spec"]["symmetry"], "axisymmetric", "{j}");
     let dir = tmp("stopped_shot");
     let o = bin()

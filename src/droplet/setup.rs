@@ -30,8 +30,9 @@ use glam::DVec3;
 /// A droplet run stops when its time step falls below this fraction of
 /// the cold lattice's C·h/c0: the time step of a shot at the laser's
 /// highest energy stays within a factor 10 of it, so a fall by 10⁴ is a
-/// collapse (a ring crushed onto the r–z axis at 60 times the laser's
-/// energy crawls at 1e-7 of it instead of stopping; docs/shot.md).
+/// collapse (before the r–z axis work weight, a ring crushed onto the axis
+/// at 60 times the laser's energy crawled on at 1e-7 of it instead of
+/// stopping; docs/numerics.md).
 pub const DT_COLLAPSE: f64 = 1e-4;
 
 /// Which part of the sphere is simulated.
