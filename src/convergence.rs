@@ -119,6 +119,10 @@ pub struct Convergence {
     pub series: Vec<Series>,
     /// The validation at each resolution, coarse to fine.
     pub runs: Vec<Validation>,
+    /// Where the study stopped, if a shot of a finer resolution failed
+    /// (`R/dx = N: <the shot's error>`): `series` and `runs` hold the
+    /// resolutions before it.
+    pub stopped: Option<String>,
 }
 
 /// The series of `runs` (validations at increasing resolution): the scalar
@@ -194,7 +198,10 @@ pub fn series_of(runs: &[Validation]) -> Vec<Series> {
 }
 
 /// Run the validation at each of `resolutions` (R/dx, sorted coarse to
-/// fine here) and estimate every quantity's converged value.
+/// fine here) and estimate every quantity's converged value. A shot that
+/// fails at a finer resolution ends the study there with what the coarser
+/// ones measured ([`Convergence::stopped`]); one that fails at the
+/// coarsest is the error.
 pub fn convergence(
     resolutions: &[f64],
     fig9_intensities_w_cm2: &[f64],
@@ -205,19 +212,27 @@ pub fn convergence(
     let mut n = resolutions.to_vec();
     n.sort_by(f64::total_cmp);
     n.dedup();
-    let mut runs = Vec::new();
+    let (mut runs, mut stopped) = (Vec::new(), None);
     for &k in &n {
-        runs.push(validate(
+        match validate(
             k,
             fig9_intensities_w_cm2,
             replicas,
             strength_scale,
             &mut |case| progress(&format!("R/dx = {k}: {case}")),
-        )?);
+        ) {
+            Ok(v) => runs.push(v),
+            Err(e) if runs.is_empty() => return Err(e),
+            Err(e) => {
+                stopped = Some(format!("R/dx = {k}: {e}"));
+                break;
+            }
+        }
     }
     Ok(Convergence {
         series: series_of(&runs),
         runs,
+        stopped,
     })
 }
 
@@ -244,6 +259,44 @@ mod tests {
                 e.uncertainty
             );
         }
+    }
+
+    /// A shot that fails at a finer resolution (here R/dx = 500, past the
+    /// range every shot checks) ends the study with the coarser one's
+    /// series and says where and why; one that fails at the coarsest is
+    /// the error itself.
+    #[test]
+    fn a_failed_finer_resolution_keeps_what_the_coarser_measured() {
+        let c = convergence(
+            &[500.0, 12.0],
+            &[7.3e13],
+            1,
+            StrengthScale::Simulated,
+            &mut |_| {},
+        )
+        .unwrap();
+        assert_eq!(c.runs.len(), 1);
+        let stopped = c.stopped.expect("stopped");
+        assert!(
+            stopped.starts_with("R/dx = 500: ") && stopped.contains("particles_per_radius"),
+            "{stopped}"
+        );
+        assert!(!c.series.is_empty());
+        assert!(
+            c.series
+                .iter()
+                .all(|s| s.particles_per_radius == vec![12.0])
+        );
+        assert!(
+            convergence(
+                &[500.0],
+                &[7.3e13],
+                1,
+                StrengthScale::Simulated,
+                &mut |_| {}
+            )
+            .is_err()
+        );
     }
 
     /// Oscillating values have no order; their estimate is the finest

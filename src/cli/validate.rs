@@ -178,5 +178,11 @@ pub fn run_convergence(
         serde_json::to_string_pretty(&c)?,
     )?;
     droplet_rig::plots::convergence(&c.series, &out.join("convergence.png"))?;
+    if let Some(s) = &c.stopped {
+        anyhow::bail!(
+            "the study stopped at {s}; the resolutions before it are in {}",
+            out.join("convergence.json").display()
+        );
+    }
     Ok(())
 }
