@@ -35,19 +35,31 @@ pub fn images(symmetry: Symmetry, position: DVec3, mass: f64, density: f64) -> V
             .to_vec(),
         Symmetry::Axisymmetric => {
             let r = x.y.hypot(x.z);
-            let ring = std::f64::consts::TAU * r;
-            let cell = (mass / (ring * density)).sqrt();
-            let n = if r > 0.0 && cell.is_finite() {
-                ((ring / cell).round() as usize).max(1)
-            } else {
-                1
-            };
+            let n = image_count(symmetry, position, mass, density);
             (0..n)
                 .map(|k| {
                     let (s, c) = (std::f64::consts::TAU * k as f64 / n as f64).sin_cos();
                     (DVec3::new(x.x, c * r, s * r), 1.0 / n as f64)
                 })
                 .collect()
+        }
+    }
+}
+
+/// How many [`images`] a particle has, without making them.
+pub fn image_count(symmetry: Symmetry, position: DVec3, mass: f64, density: f64) -> usize {
+    match symmetry {
+        Symmetry::Full => 1,
+        Symmetry::Quarter => 4,
+        Symmetry::Axisymmetric => {
+            let r = position.y.hypot(position.z);
+            let ring = std::f64::consts::TAU * r;
+            let cell = (mass / (ring * density)).sqrt();
+            if r > 0.0 && cell.is_finite() {
+                ((ring / cell).round() as usize).max(1)
+            } else {
+                1
+            }
         }
     }
 }
@@ -60,7 +72,7 @@ pub fn mirrored(field: &[f64], sim: &Simulation, symmetry: Symmetry) -> Vec<f64>
         .iter()
         .enumerate()
         .flat_map(|(i, v)| {
-            let n = images(symmetry, p.position[i], p.mass[i], p.density[i]).len();
+            let n = image_count(symmetry, p.position[i], p.mass[i], p.density[i]);
             std::iter::repeat_n(*v, n)
         })
         .collect()
