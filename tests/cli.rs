@@ -824,6 +824,43 @@ fn validate_reports_the_velocities_over_replicas() {
     assert!(!dir.join("bad").exists());
 }
 
+/// The geometry and resolution options refuse bad values before any
+/// shot runs, naming the option or field and what is allowed: an unknown
+/// geometry, an R/dx outside [4, 400], and r–z with a linearly polarised
+/// pulse (not symmetric about the laser axis).
+#[test]
+fn shot_refuses_a_bad_geometry_or_resolution_by_name() {
+    let dir = tmp("bad_geometry");
+    for (args, want) in [
+        (
+            vec!["--geometry", "half"],
+            vec!["--geometry", "axisymmetric, quarter, full"],
+        ),
+        (
+            vec!["--particles-per-radius", "3"],
+            vec!["particles_per_radius", "[4, 400]", "got 3"],
+        ),
+        (
+            vec!["--geometry", "axisymmetric", "--polarization", "linear"],
+            vec!["symmetry", "linearly polarised", "quarter or full"],
+        ),
+    ] {
+        let o = bin()
+            .arg("shot")
+            .args(&args)
+            .args(["--no-rerun", "--out"])
+            .arg(&dir)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{args:?}: {err}");
+        for w in want {
+            assert!(err.contains(w), "{args:?}: want {w:?} in {err}");
+        }
+        assert!(!dir.join("shot.json").exists(), "{args:?}");
+    }
+}
+
 /// `validate --resolutions` runs the validation at each R/dx: every
 /// quantity's series has one value per resolution, coarse to fine, the
 /// Fig. 9 rear at R/dx = 20 is `shot --particles-per-radius 20`'s (the
