@@ -32,13 +32,17 @@ fn near_vacuum_rarefactions_converge_with_positive_energy() {
 
 /// The axisymmetric (r–z) geometry: a uniform gas at rest stays at rest to
 /// round-off (axis rows included), Sod along z matches the planar solver,
-/// spherical Noh reaches its post-shock density 64, and a free tin sphere
-/// breathes with the period 2R/c.
+/// spherical Noh reaches its post-shock density 64, cylindrical Noh (all
+/// of it converging onto the axis) 16 with the energy drift within 1e-3
+/// (1.3e-3 before the axis pairs' dissipation took the ring's own
+/// circumference), and a free tin sphere breathes with the period 2R/c.
 #[test]
-fn the_r_z_geometry_holds_rest_matches_planar_sod_spherical_noh_and_the_breathing_sphere() {
+fn the_r_z_geometry_holds_rest_matches_planar_sod_spherical_and_cylindrical_noh_and_the_breathing_sphere()
+ {
     assert_case_passes("rest_rz");
     assert_case_passes("sod_rz");
     assert_case_passes("noh_rz");
+    assert_case_passes("noh_cyl_rz");
     assert_case_passes("breathing_rz");
 }
 

@@ -467,6 +467,19 @@ pub fn summation_density(kernel: &Kernel, f: &PairFields, nl: &NeighbourList) ->
     )
 }
 
+/// The contact pressure of two sides at rest relative to each other,
+/// (Z_r P_l + Z_l P_r)/(Z_l + Z_r) with the acoustic Z = ρc: the part of
+/// P* that does not depend on the approach speed.
+#[inline]
+fn at_rest_contact_pressure(l: &Side, r: &Side) -> f64 {
+    let (zl, zr) = (l.density * l.sound_speed, r.density * r.sound_speed);
+    if zl + zr > 0.0 {
+        (zr * l.pressure + zl * r.pressure) / (zl + zr)
+    } else {
+        0.5 * (l.pressure + r.pressure)
+    }
+}
+
 /// minmod(a, b): the smaller in magnitude when signs agree, else 0.
 /// Written without data-dependent branches (the signs are unpredictable).
 #[inline]
@@ -492,6 +505,10 @@ struct PairFlux {
     w: f64,
     /// The pair's tensile connection is broken.
     broken: bool,
+    /// Across the r–z axis (a ring and an image, rings of opposite sign):
+    /// the dissipative part P* − P*(w = 0) of the contact pressure, 0
+    /// elsewhere ([`PairParticle::ring`]; docs/numerics.md "Axisymmetric").
+    axis_dissipation: f64,
 }
 
 impl ParticleRates {
@@ -513,9 +530,16 @@ impl ParticleRates {
         } else {
             (c.e, c.rel_i)
         };
-        let pair = 2.0 * c.pressure * c.dw * (me.inv_density * other.inv_density);
+        let weight = 2.0 * c.dw * (me.inv_density * other.inv_density);
+        let pair = c.pressure * weight;
         let ring = 0.5 * (me.ring + other.ring);
-        self.acceleration -= e * (other.mass * pair * ring);
+        // Across the axis the signed r̄ keeps a uniform P at rest in
+        // equilibrium, but it can be negative (a ring and the image of a
+        // ring farther out), and then the pair's dissipative part
+        // −Z w/2 would push the relative motion on instead of damping it.
+        // That part, zero at rest, acts over the ring's own circumference.
+        let force = c.pressure * ring + c.axis_dissipation * (me.ring - ring);
+        self.acceleration -= e * (other.mass * weight * force);
         // Across the r–z axis (an image's signed ring is negative) the pair
         // is not antisymmetric and the work cannot be exact anyway; there
         // the energy takes the weight of the particle's own ring, so that
@@ -622,6 +646,7 @@ impl PairLoop {
                 rel_j: -pj.pressure / pj.release_impedance,
                 w,
                 broken: is_broken,
+                axis_dissipation: 0.0,
             });
         }
         Some(PairFlux {
@@ -632,6 +657,11 @@ impl PairLoop {
             rel_j: c.velocity - uj,
             w,
             broken: is_broken,
+            axis_dissipation: if pi.ring * pj.ring < 0.0 {
+                c.pressure - at_rest_contact_pressure(&left, &right)
+            } else {
+                0.0
+            },
         })
     }
 

@@ -11,6 +11,7 @@ use crate::sph::exact::noh::{noh_shock_radius, noh_solution};
 use crate::sph::exact::rarefaction::two_rarefaction as exact_two_rarefaction;
 use crate::sph::{Simulation, SolverConfig};
 use anyhow::{Context, Result};
+use glam::DVec3;
 
 const SOD: &str = include_str!("../../tests/verification/sod/scene.yaml");
 const TIN_IMPACT: &str = include_str!("../../tests/verification/tin_impact/scene.yaml");
@@ -21,6 +22,7 @@ const FRACTURE_STRETCH: &str = include_str!("../../tests/verification/fracture_s
 const STRONG_SHOCK: &str = include_str!("../../tests/verification/strong_shock/scene.yaml");
 const NEAR_VACUUM: &str = include_str!("../../tests/verification/near_vacuum/scene.yaml");
 const NOH_RZ: &str = include_str!("../../tests/verification/noh_rz/scene.yaml");
+const NOH_CYL_RZ: &str = include_str!("../../tests/verification/noh_cyl_rz/scene.yaml");
 const REST_RZ: &str = include_str!("../../tests/verification/rest_rz/scene.yaml");
 const SOD_RZ: &str = include_str!("../../tests/verification/sod_rz/scene.yaml");
 const BREATHING_RZ: &str = include_str!("../../tests/verification/breathing_rz/scene.yaml");
@@ -336,7 +338,9 @@ pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
         (_, Size::Quick) => 1.6,
         _ => 1.0,
     };
-    let (rows, _) = noh_rows(&format!("noh_{dim}d"), text, dim, tol, scale)?;
+    let (rows, _) = noh_rows(&format!("noh_{dim}d"), text, dim, tol, scale, |x| {
+        x.length()
+    })?;
     Ok(rows)
 }
 
@@ -345,15 +349,42 @@ pub fn noh(dim: usize, size: Size) -> Result<Vec<Row>> {
 /// energy drift within 1e-3.
 pub fn noh_rz(size: Size) -> Result<Vec<Row>> {
     let scale = if size == Size::Quick { 2.0 } else { 1.0 };
-    let (mut rows, drift) = noh_rows("noh_rz", NOH_RZ, 3, 0.05, scale)?;
+    let (mut rows, drift) = noh_rows("noh_rz", NOH_RZ, 3, 0.05, scale, |x| x.length())?;
     let n = rows[0].particles;
     rows.push(Row::error_at_most("noh_rz energy drift", n, drift, 1e-3));
     Ok(rows)
 }
 
-/// Run a Noh scene and score it against the `dim`-dimensional solution
-/// (r = |x|): the rows and the energy drift.
-fn noh_rows(name: &str, text: &str, dim: usize, tol: f64, scale: f64) -> Result<(Vec<Row>, f64)> {
+/// Cylindrical Noh in r–z: a column periodic along the axis whose whole
+/// inflow converges onto the axis r = 0 (y), scored against the 2D
+/// solution with r the distance from the axis (post-shock ρ within 5 % of
+/// 16, as `noh_2d`), with the energy drift within 1e-3. Every ring of the
+/// post-shock zone lies within r_s = t/3 of the axis, so this is the case
+/// that tests the axis under strong compression.
+pub fn noh_cyl_rz(size: Size) -> Result<Vec<Row>> {
+    let scale = if size == Size::Quick { 2.0 } else { 1.0 };
+    let (mut rows, drift) = noh_rows("noh_cyl_rz", NOH_CYL_RZ, 2, 0.05, scale, |x| x.y)?;
+    let n = rows[0].particles;
+    rows.push(Row::error_at_most(
+        "noh_cyl_rz energy drift",
+        n,
+        drift,
+        1e-3,
+    ));
+    Ok(rows)
+}
+
+/// Run a Noh scene and score it against the `dim`-dimensional solution at
+/// r = `radius(x)` (|x| about the centre, or the distance from the axis):
+/// the rows and the energy drift.
+fn noh_rows(
+    name: &str,
+    text: &str,
+    dim: usize,
+    tol: f64,
+    scale: f64,
+    radius: fn(&DVec3) -> f64,
+) -> Result<(Vec<Row>, f64)> {
     let s = scene(text, scale)?;
     let gamma = 5.0 / 3.0;
     let mut sim = simulation(&s)?;
@@ -364,7 +395,7 @@ fn noh_rows(name: &str, text: &str, dim: usize, tol: f64, scale: f64) -> Result<
     let rs = noh_shock_radius(gamma, t);
     let p = &sim.particles;
     let post = noh_solution(dim, gamma, t, 0.5 * rs).rho;
-    let r: Vec<f64> = p.position.iter().map(|x| x.length()).collect();
+    let r: Vec<f64> = p.position.iter().map(radius).collect();
     let shell: Vec<usize> = (0..p.len())
         .filter(|&i| r[i] > 0.25 * rs && r[i] < 0.75 * rs)
         .collect();

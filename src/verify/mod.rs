@@ -11,8 +11,8 @@ mod cases;
 use serde::Serialize;
 
 pub use cases::{
-    breathing_rz, fracture_stretch, near_vacuum, noh, noh_rz, rest_rz, sod, sod_rz, strong_shock,
-    tin_impact, two_rarefaction,
+    breathing_rz, fracture_stretch, near_vacuum, noh, noh_cyl_rz, noh_rz, rest_rz, sod, sod_rz,
+    strong_shock, tin_impact, two_rarefaction,
 };
 
 /// One line of the verification table.
@@ -89,6 +89,7 @@ pub const CASES: &[&str] = &[
     "rest_rz",
     "sod_rz",
     "noh_rz",
+    "noh_cyl_rz",
     "breathing_rz",
 ];
 
@@ -106,6 +107,7 @@ pub fn run_case(name: &str, size: Size) -> anyhow::Result<Vec<Row>> {
         "rest_rz" => rest_rz(size),
         "sod_rz" => sod_rz(size),
         "noh_rz" => noh_rz(size),
+        "noh_cyl_rz" => noh_cyl_rz(size),
         "breathing_rz" => breathing_rz(size),
         _ => anyhow::bail!(
             "unknown verification case `{name}` (known: {})",
