@@ -23,8 +23,8 @@ pub struct ShotArgs {
     /// Radius of the simulated (scaled) droplet (m).
     #[arg(long, default_value_t = 1e-6)]
     pub sim_radius_m: f64,
-    /// Resolution: preview (R/dx = 12), standard (20), fine (32), extra
-    /// (48, for convergence studies).
+    /// Resolution (a cost class): preview, standard, fine, extra are
+    /// R/dx = 20, 64, 100, 200 in r-z and 12, 20, 32, 48 in the 3D quarter.
     #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::Fidelity>(), default_value = "standard")]
     pub fidelity: Fidelity,
     /// Lattice particles per radius R/dx in place of the fidelity's
