@@ -19,7 +19,9 @@
 //! ```
 //!
 //! Where the three values do not converge monotonically (s < 0: they
-//! oscillate, as fracture-driven quantities often do), or ε21 = 0, there
+//! oscillate, as fracture-driven quantities often do; or their increments
+//! grow, ln|ε32/ε21| + q(p) ≤ 0, which the outer |·| would otherwise turn
+//! into a positive order), or ε21 = 0, there
 //! is no order; the estimate is then the finest value and its uncertainty
 //! the largest distance of the three finest from it, which is what a
 //! reader can say of such data.
@@ -82,7 +84,11 @@ pub fn richardson(n: &[f64], values: &[f64]) -> Estimate {
         }
         p = next;
     }
-    if !(p.is_finite() && p > 0.0) {
+    // Celik's outer |·| also solves the equation of a sequence whose
+    // increments grow (p ln r21 = −(ln|ε32/ε21| + q)); only a positive
+    // ln|ε32/ε21| + q(p) is convergence.
+    let q = ((r21.powf(p) - 1.0) / (r32.powf(p) - 1.0)).ln();
+    if !(p.is_finite() && p > 0.0 && (e32 / e21).abs().ln() + q > 0.0) {
         return none;
     }
     let rp = r21.powf(p);
@@ -259,6 +265,19 @@ mod tests {
                 e.uncertainty
             );
         }
+    }
+
+    /// Values whose increments grow (10 then 20 as R/dx doubles) are not
+    /// converging: no order, although |ln|ε32/ε21|| / ln 2 = 1.
+    #[test]
+    fn growing_increments_have_no_order() {
+        let e = richardson(&[48.0, 96.0, 192.0], &[100.0, 110.0, 130.0]);
+        assert_eq!(e.order, None);
+        assert_eq!((e.converged, e.uncertainty), (130.0, 30.0));
+        let shrinking = richardson(&[48.0, 96.0, 192.0], &[100.0, 120.0, 130.0]);
+        let p = shrinking.order.expect("an order");
+        assert!((p - 1.0).abs() < 1e-9, "{p}");
+        assert!((shrinking.converged - 140.0).abs() < 1e-9);
     }
 
     /// A shot that fails at a finer resolution (here R/dx = 500, past the
