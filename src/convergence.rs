@@ -71,10 +71,11 @@ pub fn richardson(n: &[f64], values: &[f64]) -> Estimate {
         return none;
     }
     let (r21, r32) = (n1 / n2, n2 / n3);
+    // p ln r21 = ln|ε32/ε21| + q(p): positive only where the increments shrink.
+    let rhs = |p: f64| (e32 / e21).abs().ln() + ((r21.powf(p) - 1.0) / (r32.powf(p) - 1.0)).ln();
     let mut p = (e32 / e21).abs().ln() / r21.ln();
     for _ in 0..200 {
-        let q = ((r21.powf(p) - 1.0) / (r32.powf(p) - 1.0)).ln();
-        let next = ((e32 / e21).abs().ln() + q).abs() / r21.ln();
+        let next = rhs(p).abs() / r21.ln();
         if !next.is_finite() {
             return none;
         }
@@ -85,10 +86,8 @@ pub fn richardson(n: &[f64], values: &[f64]) -> Estimate {
         p = next;
     }
     // Celik's outer |·| also solves the equation of a sequence whose
-    // increments grow (p ln r21 = −(ln|ε32/ε21| + q)); only a positive
-    // ln|ε32/ε21| + q(p) is convergence.
-    let q = ((r21.powf(p) - 1.0) / (r32.powf(p) - 1.0)).ln();
-    if !(p.is_finite() && p > 0.0 && (e32 / e21).abs().ln() + q > 0.0) {
+    // increments grow (p ln r21 = −rhs(p)); only a positive rhs is convergence.
+    if !(p.is_finite() && p > 0.0 && rhs(p) > 0.0) {
         return none;
     }
     let rp = r21.powf(p);
