@@ -299,6 +299,8 @@ fn shot_writes_shot_json_and_profiles() {
     assert_eq!(shot["spec"]["polarization"], "ignored");
     // The tensile strength at the simulated droplet's rates by default.
     assert_eq!(shot["spec"]["strength_scale"], "simulated");
+    // Interior-summation density by default.
+    assert_eq!(shot["spec"]["density"], "interior_summation");
     // Default pulse: 1.66 mJ, 800 fs, 60 um FWHM -> 7.34e13 W/cm^2.
     assert!((shot["intensity_w_cm2"].as_f64().unwrap() - 7.34e13).abs() < 0.01e13);
     // Absorbed: 0.125 * 3 I tau / (4 * 6980 * 24.5e-6) = 3.22e5 J/kg.
@@ -406,6 +408,10 @@ fn shot_refuses_bad_camera_and_viewer_options() {
         (
             vec!["--strength-scale", "real"],
             "[possible values: simulated, experimental]",
+        ),
+        (
+            vec!["--density", "summation"],
+            "[possible values: interior_summation, continuity]",
         ),
     ] {
         let o = bin()
@@ -1194,7 +1200,12 @@ fn eos_guard_hits_are_reported() {
 /// far, to t* ≈ 32 where a particle leaves the domain, within seconds
 /// (before the axis work weight of `sph::rates` a ring was crushed onto
 /// the axis at t* ≈ 0.15 and the run crawled on at 1e-7 of its first time
-/// step; the droplet's time-step floor now stops such a run).
+/// step; the droplet's time-step floor now stops such a run). With
+/// interior-summation density this needs its guard rule: a ring crushed
+/// past the Hugoniot clamp (η > 0.6) goes over to continuity; without it a
+/// ring behind the pole reached ρ ≈ 4 ρ0, where the Γ-constant
+/// Mie–Grüneisen cold pressure is negative, and the run stopped on the
+/// time-step floor at t* = 0.11 (docs/numerics.md, "Density").
 #[test]
 fn a_stopped_shot_writes_what_it_measured() {
     let dir = tmp("stopped_shot_rz");
@@ -1351,4 +1362,38 @@ fn sim_limits_and_the_log_level_are_checked() {
         .unwrap();
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("DROPLET_RIG_LOG=loud is not one of"));
+}
+
+/// `shot --density continuity` runs the shot's solver with the continuity
+/// density and says so in `shot.json` and the summary; it is a different
+/// shot (the r–z preview shot to t* = 3: front 102.1 m/s with interior
+/// summation, 96.6 with continuity).
+#[test]
+fn shot_takes_the_density_model() {
+    let run = |density: &str| {
+        let dir = tmp(&format!("density_{density}"));
+        let o = run_ok(&[
+            "shot",
+            "--fidelity",
+            "preview",
+            "--end-t-star",
+            "3",
+            "--no-rerun",
+            "--density",
+            density,
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(summary["density"], density, "{summary}");
+        let shot: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
+        assert_eq!(shot["spec"]["density"], density);
+        shot["front_transverse_m_s"].as_f64().unwrap()
+    };
+    let (summed, continuity) = (run("interior_summation"), run("continuity"));
+    assert!(
+        (summed - continuity).abs() > 1e-3 * summed,
+        "{summed} {continuity} m/s"
+    );
 }

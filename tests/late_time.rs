@@ -5,7 +5,7 @@
 
 use droplet_rig::droplet::setup::Symmetry;
 use droplet_rig::droplet::shot::{
-    Fidelity, LaserInput, ShotResult, ShotSpec, StrengthScale, run_shot,
+    Fidelity, LaserInput, ShotDensity, ShotResult, ShotSpec, StrengthScale, run_shot,
 };
 use droplet_rig::late_time::late_time_model;
 use droplet_rig::late_time::{Half, LateTimeBody, LateTimeModel};
@@ -36,7 +36,15 @@ fn uniform_wall(m: &LateTimeModel) -> LateTimeModel {
     LateTimeModel::new(m.params().clone().with_thinnest_wall(1.0))
 }
 
-/// A fine 3D-quarter (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5.
+/// A fine 3D-quarter (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5,
+/// with the continuity density with which the trends below were measured
+/// and documented (docs/late_time.md). With the default interior
+/// summation the same shots cross two of the bounds (3e13: rear κ 0.684
+/// against < 0.65; with the 49 µm droplet's strength drive/crack 0.506
+/// against < 0.5), and in r–z at R/dx = 64 the picture differs more (the
+/// 1.5e13 rear spalls; docs/late_time.md, "With the default numerics").
+/// These tests check the late-time model on the shots its figures come
+/// from, not the density model.
 fn fine_shot(i: f64, strength_scale: StrengthScale) -> ShotResult {
     run_shot(
         &ShotSpec {
@@ -45,6 +53,7 @@ fn fine_shot(i: f64, strength_scale: StrengthScale) -> ShotResult {
             symmetry: Symmetry::Quarter,
             allow_out_of_range: true,
             strength_scale,
+            density: ShotDensity::Continuity,
             ..ShotSpec::default()
         },
         &mut |_: f64| {},

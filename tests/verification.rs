@@ -16,15 +16,15 @@ fn sod_converges_with_order_at_least_0_6() {
     assert_case_passes("sod");
 }
 
-/// Toro's test 3 with `density: interior_summation`: the 6× shock compression is
-/// reached and L1(ρ) converges.
+/// Toro's test 3 with the default numerics (interior-summation density): the
+/// 6× shock compression is reached and L1(ρ) converges.
 #[test]
 fn strong_shock_converges_to_the_six_fold_compression() {
     assert_case_passes("strong_shock");
 }
 
-/// Toro's test 2 with `density: interior_summation`: the near-vacuum keeps e > 0 and
-/// L1(ρ) converges.
+/// Toro's test 2 with the default numerics (interior-summation density): the
+/// near-vacuum keeps e > 0 and L1(ρ) converges.
 #[test]
 fn near_vacuum_rarefactions_converge_with_positive_energy() {
     assert_case_passes("near_vacuum");

@@ -58,6 +58,11 @@ pub struct ShotArgs {
     /// `experimental` (rates × R_sim/R_exp, the droplet the shot stands for).
     #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::StrengthScale>(), default_value = "simulated")]
     pub strength_scale: droplet_rig::droplet::shot::StrengthScale,
+    /// The solver's density model: `interior_summation` (summation inside,
+    /// continuity at free surfaces and cracks; converges on strong shocks)
+    /// or `continuity` (everywhere; cheaper, the default before 2026-12-24).
+    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::ShotDensity>(), default_value = "interior_summation")]
+    pub density: droplet_rig::droplet::shot::ShotDensity,
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]
     pub out: std::path::PathBuf,
@@ -288,6 +293,7 @@ pub fn run(a: ShotArgs) -> Result<()> {
         allow_out_of_range: a.allow_out_of_range,
         polarization: a.polarization,
         strength_scale: a.strength_scale,
+        density: a.density,
         ..a.heating_depth.apply(ShotSpec::default())
     };
     if let Some(e) = a.energy_j {
@@ -417,6 +423,7 @@ fn summary(r: &ShotResult, wall_s: f64) -> serde_json::Value {
         "rear_longitudinal_m_s": r.rear_longitudinal_m_s,
         "polarization": r.spec.polarization.to_string(),
         "strength_scale": r.spec.strength_scale,
+        "density": r.spec.density,
         "front_azimuthal_contrast": r.front_azimuthal.contrast,
         "rear_azimuthal_contrast": r.rear_azimuthal.contrast,
         "velocities_converged": r.velocities_converged,

@@ -160,6 +160,8 @@ pub struct ShotSpec {
     pub replica: u32,
     /// At which droplet's strain rates the tensile strength is read.
     pub strength_scale: StrengthScale,
+    /// The solver's density model (interior summation by default).
+    pub density: ShotDensity,
 }
 
 /// At which droplet's strain rates the rate-dependent tensile strength
@@ -240,6 +242,7 @@ impl Default for ShotSpec {
             polarization: Polarization::Ignored,
             replica: 0,
             strength_scale: StrengthScale::Simulated,
+            density: ShotDensity::InteriorSummation,
         }
     }
 }
@@ -709,6 +712,7 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
     };
     let mut config = droplet.config;
     config.numerics.cfl *= 1.0 + REPLICA_CFL_STEP * spec.replica as f64;
+    config.numerics.density = spec.density.model();
     let mut sim = Simulation::new(config, droplet.particles).map_err(|s| ShotError::Solver {
         t_star: 0.0,
         diagnostic: s,
@@ -839,6 +843,9 @@ pub fn run_shot(spec: &ShotSpec, observer: &mut dyn ShotObserver) -> Result<Shot
         energy_drift_rel: (e_end - e0).abs() / e0,
     })
 }
+
+mod density;
+pub use density::ShotDensity;
 
 #[cfg(test)]
 mod tests;

@@ -7,7 +7,9 @@
 #[serde(rename_all = "snake_case")]
 pub enum DensityModel {
     /// dρ_i/dt = 2ρ_i Σ_j (m_j/ρ_j)(u_i − U*)|W'| (docs/physics.md §1.3). No mass
-    /// appears across free surfaces or cracks: the droplet's choice.
+    /// appears across free surfaces or cracks, but inside strong shocks it
+    /// under-compresses by an amount that does not fall with resolution
+    /// (docs/numerics.md, "Density").
     Continuity,
     /// ρ_i = Σ_j m_j W(r_ij, h_ij) (self term included), from the particle
     /// positions. Consistent with the particle volumes behind strong shocks,
@@ -16,16 +18,16 @@ pub enum DensityModel {
     Summation,
     /// Summation density where the kernel support is whole, continuity where
     /// it is not (docs/numerics.md, "Density"); what the strong-shock and
-    /// near-vacuum verification cases use (not yet the default: at R/dx = 12
-    /// it widens the droplet's front-velocity spread over replicas to 5.3 %). A particle whose support is
+    /// near-vacuum verification cases need; the default. A particle whose support is
     /// complete at t = 0 (ρ^sum_i within [`WHOLE_SUPPORT`] of ρ_i) takes
     /// ρ_i = c_i ρ^sum_i with c_i = ρ_i(0)/ρ^sum_i(0) (which removes the
     /// lattice's partition-of-unity error), so shocks inside the material
     /// compress to the volumes the particles occupy. A particle switches to
     /// continuity for good, from its current density, when its support
-    /// touches a free surface that was not there at t = 0: a broken pair,
-    /// a particle past the spinodal, or a removed particle within its
-    /// support or its neighbours'.
+    /// touches a free surface that was not there at t = 0, or a state
+    /// outside the EOS: a broken pair, a particle past the spinodal, a
+    /// guarded EOS state (compressed past the clamp), or a removed particle
+    /// within its support or its neighbours'.
     InteriorSummation,
 }
 

@@ -42,7 +42,7 @@ pub struct Numerics {
 
 impl Default for Numerics {
     /// Cubic spline, h = 1.2 dx, MUSCL, acoustic impedance, pair-line
-    /// correction, continuity density, skin 0.3, C = 0.3, h cap 2 h0.
+    /// correction, interior-summation density, skin 0.3, C = 0.3, h cap 2 h0.
     fn default() -> Self {
         Numerics {
             kernel: KernelKind::CubicSpline,
@@ -50,7 +50,7 @@ impl Default for Numerics {
             reconstruction: Reconstruction::Muscl,
             impedance: Impedance::Acoustic,
             gradient_correction: GradientCorrection::PairLine,
-            density: DensityModel::Continuity,
+            density: DensityModel::InteriorSummation,
             neighbour_skin: 0.3,
             strong_compression_fallback: false,
             cfl: 0.3,

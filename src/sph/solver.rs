@@ -818,7 +818,9 @@ struct Evaluation {
     /// Summation densities ρ^sum of the locals (the summation models).
     density: Option<Vec<f64>>,
     /// `InteriorSummation`: locals whose support (or a neighbour's) holds a
-    /// broken pair or a particle past the spinodal (empty otherwise).
+    /// broken pair, a particle past the spinodal or one whose EOS state is
+    /// guarded (past the compression clamp or at the sound-speed floor;
+    /// docs/numerics.md, "Density") (empty otherwise).
     continuity_needed: Vec<bool>,
     /// Pressures of the locals at the evaluated state (Pa).
     pressure: Vec<f64>,
@@ -897,7 +899,7 @@ fn evaluate(
         d
     });
     // Stage 4: EOS on locals.
-    let guard_hits: u64 = records[..n]
+    let guarded: Vec<bool> = records[..n]
         .par_iter_mut()
         .enumerate()
         .map(|(i, r)| {
@@ -920,9 +922,10 @@ fn evaluate(
             r.release_impedance = r.density * st.sound_speed.max(k.release_speed);
             r.cavitated = r.density < k.spinodal_density;
             r.holds_tension = k.holds_tension;
-            st.guarded as u64
+            st.guarded
         })
-        .sum();
+        .collect();
+    let guard_hits = guarded.iter().filter(|g| **g).count() as u64;
     // Stage 5: halo exchange of the fields.
     for k in 0..g.len() {
         records[n + k] = ghost_image(&records, k);
@@ -958,7 +961,7 @@ fn evaluate(
     }
     let continuity_needed = if model == DensityModel::InteriorSummation {
         let seeds: Vec<bool> = (0..n)
-            .map(|i| rates[i].broken > 0 || records[i].cavitated)
+            .map(|i| rates[i].broken > 0 || records[i].cavitated || guarded[i])
             .collect();
         scratch.within_two_supports(&seeds, n)
     } else {

@@ -13,7 +13,6 @@ numerics:
   reconstruction: muscl
   impedance: acoustic
   cfl: 0.3
-  density: interior_summation
 domain: {min: [-1.2, 0, 0], max: [1.2, 0, 0]}
 boundaries:
   - mirror: {axis: x, position_m: -1.0}

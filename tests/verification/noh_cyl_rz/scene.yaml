@@ -12,7 +12,6 @@ numerics:
   smoothing_length_factor: 1.2
   reconstruction: muscl
   impedance: shock
-  density: interior_summation
   cfl: 0.3
 boundaries:
   - periodic: {axis: x, min_m: 0.0, max_m: 0.2}

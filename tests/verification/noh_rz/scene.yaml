@@ -10,7 +10,6 @@ numerics:
   smoothing_length_factor: 1.2
   reconstruction: muscl
   impedance: shock
-  density: interior_summation
   cfl: 0.3
 boundaries:
   - mirror: {axis: x, position_m: 0.0}

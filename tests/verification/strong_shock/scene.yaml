@@ -11,7 +11,6 @@ numerics:
   reconstruction: muscl
   impedance: acoustic
   cfl: 0.3
-  density: interior_summation
 domain: {min: [-0.5, 0, 0], max: [0.5, 0, 0]}
 boundaries:
   - mirror: {axis: x, position_m: -0.5}
