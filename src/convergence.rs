@@ -26,7 +26,7 @@
 //! the largest distance of the three finest from it, which is what a
 //! reader can say of such data.
 
-use crate::droplet::shot::{ShotError, StrengthScale};
+use crate::droplet::shot::{ShotDensity, ShotError, StrengthScale};
 use crate::validate::{Validation, validate};
 use serde::Serialize;
 
@@ -212,6 +212,7 @@ pub fn convergence(
     fig9_intensities_w_cm2: &[f64],
     replicas: u32,
     strength_scale: StrengthScale,
+    density: ShotDensity,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Convergence, ShotError> {
     let mut n = resolutions.to_vec();
@@ -224,6 +225,7 @@ pub fn convergence(
             fig9_intensities_w_cm2,
             replicas,
             strength_scale,
+            density,
             &mut |case| progress(&format!("R/dx = {k}: {case}")),
         ) {
             Ok(v) => runs.push(v),
@@ -290,6 +292,7 @@ mod tests {
             &[7.3e13],
             1,
             StrengthScale::Simulated,
+            ShotDensity::Continuity,
             &mut |_| {},
         )
         .unwrap();
@@ -311,6 +314,7 @@ mod tests {
                 &[7.3e13],
                 1,
                 StrengthScale::Simulated,
+                ShotDensity::Continuity,
                 &mut |_| {}
             )
             .is_err()

@@ -180,6 +180,9 @@ enum Command {
         /// tensile strength (`shot --strength-scale`).
         #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::StrengthScale>(), default_value = "simulated")]
         strength_scale: droplet_rig::droplet::shot::StrengthScale,
+        /// The density model of every shot (`shot --density`).
+        #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::ShotDensity>(), default_value = "continuity")]
+        density: droplet_rig::droplet::shot::ShotDensity,
         /// A convergence study instead of one resolution: the validation at
         /// each of these R/dx (e.g. 32,48,64,96,128,192), with the observed
         /// order and a Richardson estimate of every quantity
@@ -280,6 +283,7 @@ fn run() -> Result<()> {
             intensities_w_cm2,
             replicas,
             strength_scale,
+            density,
             out,
             ..
         } if !resolutions.is_empty() => cli::validate::run_convergence(
@@ -287,6 +291,7 @@ fn run() -> Result<()> {
             &intensities_w_cm2,
             replicas,
             strength_scale,
+            density,
             &out,
         ),
         Command::Validate {
@@ -294,9 +299,17 @@ fn run() -> Result<()> {
             intensities_w_cm2,
             replicas,
             strength_scale,
+            density,
             out,
             ..
-        } => cli::validate::run(fidelity, &intensities_w_cm2, replicas, strength_scale, &out),
+        } => cli::validate::run(
+            fidelity,
+            &intensities_w_cm2,
+            replicas,
+            strength_scale,
+            density,
+            &out,
+        ),
         Command::Verify { quick, only, json } => {
             cli::verify::run(quick, only.as_deref(), json.as_deref())
         }

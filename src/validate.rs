@@ -3,7 +3,9 @@
 //! the CLI prints and writes the results.
 
 use crate::droplet::diagnostics::AxialProfile;
-use crate::droplet::shot::{LaserInput, ShotError, ShotResult, ShotSpec, StrengthScale, run_shot};
+use crate::droplet::shot::{
+    LaserInput, ShotDensity, ShotError, ShotResult, ShotSpec, StrengthScale, run_shot,
+};
 use serde::Serialize;
 
 /// One compared quantity.
@@ -81,6 +83,8 @@ pub struct Validation {
     pub profiles_high: Vec<AxialProfile>,
     /// Whose strain rates the Fig. 9 shots read the tensile strength at.
     pub fig9_strength_scale: StrengthScale,
+    /// The density model of every shot.
+    pub density: ShotDensity,
 }
 
 /// The front and rear velocities of `runs`.
@@ -112,8 +116,9 @@ fn dense_times(end: f64) -> Vec<f64> {
 
 /// A shot with E_in0 given on a simulated droplet of diameter `d_sim`, at
 /// `n` particles per radius.
-fn seed_shot(d_sim: f64, e_in0: f64, n: f64, end_t_star: f64) -> ShotSpec {
+fn seed_shot(d_sim: f64, e_in0: f64, n: f64, end_t_star: f64, density: ShotDensity) -> ShotSpec {
     ShotSpec {
+        density,
         laser: LaserInput::SkinAmplitudeJKg(e_in0),
         sim_radius_m: 0.5 * d_sim,
         particles_per_radius: Some(n),
@@ -134,12 +139,13 @@ fn seed_shot(d_sim: f64, e_in0: f64, n: f64, end_t_star: f64) -> ShotSpec {
 /// 4.5 % of its mean at R/dx = 12, 20 and 32 (docs/validation.md).
 /// `strength_scale` applies to the Fig. 9 points, the experiment's 49 µm
 /// droplets; the D = 2 and 4 µm cases are the seed's own simulations and
-/// keep the simulated droplet's strength.
+/// keep the simulated droplet's strength. Every shot runs with `density`.
 pub fn validate(
     n: f64,
     fig9_intensities_w_cm2: &[f64],
     replicas: u32,
     strength_scale: StrengthScale,
+    density: ShotDensity,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Validation, ShotError> {
     let replicas = replicas.max(1);
@@ -155,7 +161,7 @@ pub fn validate(
     let mut rows = Vec::new();
     // D = 2 um, high intensity: the seed's similarity reading E_in0 = 3.75e6 J/kg.
     progress("D = 2 um, E_in0 = 3.75e6 J/kg");
-    let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, n, 4.0), &mut |_: f64| {})?;
+    let high: ShotResult = run_shot(&seed_shot(2e-6, 3.75e6, n, 4.0, density), &mut |_: f64| {})?;
     let c = "D = 2 um high intensity (E_in0 = 3.75e6 J/kg)";
     rows.push(row(
         c,
@@ -194,7 +200,7 @@ pub fn validate(
         high.spall.detected as u8 as f64,
     ));
     progress("D = 2 um, E_in0 = 1.875e6 J/kg");
-    let half = run_shot(&seed_shot(2e-6, 1.875e6, n, 4.0), &mut |_: f64| {})?;
+    let half = run_shot(&seed_shot(2e-6, 1.875e6, n, 4.0, density), &mut |_: f64| {})?;
     let c = "D = 2 um half intensity (E_in0 = 1.875e6 J/kg)";
     rows.push(row(
         c,
@@ -209,7 +215,7 @@ pub fn validate(
         half.spall.detected as u8 as f64,
     ));
     progress("D = 4 um, E_in0 = 7.5e6 J/kg");
-    let d4 = replicated(&seed_shot(4e-6, 7.5e6, n, 5.0), replicas)?;
+    let d4 = replicated(&seed_shot(4e-6, 7.5e6, n, 5.0, density), replicas)?;
     let (rear, rear_std) = mean_std(&velocities(&d4).1);
     rows.push(Comparison {
         simulated_std: rear_std,
@@ -229,6 +235,7 @@ pub fn validate(
             particles_per_radius: Some(n),
             allow_out_of_range: true,
             strength_scale,
+            density,
             ..ShotSpec::default()
         };
         let runs = replicated(&spec, replicas)?;
@@ -275,5 +282,6 @@ pub fn validate(
         fig9,
         profiles_high: high.profiles,
         fig9_strength_scale: strength_scale,
+        density,
     })
 }

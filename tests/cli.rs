@@ -299,8 +299,9 @@ fn shot_writes_shot_json_and_profiles() {
     assert_eq!(shot["spec"]["polarization"], "ignored");
     // The tensile strength at the simulated droplet's rates by default.
     assert_eq!(shot["spec"]["strength_scale"], "simulated");
-    // Interior-summation density by default.
-    assert_eq!(shot["spec"]["density"], "interior_summation");
+    // The continuity density by default (the solver's own default,
+    // interior summation, fails at R/dx = 192; docs/numerics.md).
+    assert_eq!(shot["spec"]["density"], "continuity");
     // Default pulse: 1.66 mJ, 800 fs, 60 um FWHM -> 7.34e13 W/cm^2.
     assert!((shot["intensity_w_cm2"].as_f64().unwrap() - 7.34e13).abs() < 0.01e13);
     // Absorbed: 0.125 * 3 I tau / (4 * 6980 * 24.5e-6) = 3.22e5 J/kg.
@@ -411,7 +412,7 @@ fn shot_refuses_bad_camera_and_viewer_options() {
         ),
         (
             vec!["--density", "summation"],
-            "[possible values: interior_summation, continuity]",
+            "[possible values: continuity, interior_summation]",
         ),
     ] {
         let o = bin()
@@ -757,8 +758,9 @@ fn late_time_breaks_each_half_at_its_thinnest_wall() {
 /// standard deviations, the same numbers `shot --replicas 2` gives for
 /// that shot; the pressure rows are single runs; fig9.csv carries the
 /// spread; `--replicas 17` is refused by name. Both run with the
-/// strength at the 49 µm droplet's rates, so the equality also shows that
-/// `validate --strength-scale` reaches the Fig. 9 shots.
+/// strength at the 49 µm droplet's rates and interior-summation density,
+/// so the equality also shows that
+/// `validate --strength-scale` and `--density` reach the Fig. 9 shots.
 #[test]
 fn validate_reports_the_velocities_over_replicas() {
     let dir = tmp("validate_replicas");
@@ -773,6 +775,8 @@ fn validate_reports_the_velocities_over_replicas() {
         "2",
         "--strength-scale",
         "experimental",
+        "--density",
+        "interior_summation",
         "--out",
         val.to_str().unwrap(),
     ]);
@@ -788,6 +792,8 @@ fn validate_reports_the_velocities_over_replicas() {
         "2",
         "--strength-scale",
         "experimental",
+        "--density",
+        "interior_summation",
         "--out",
         shot.to_str().unwrap(),
     ]);
@@ -796,6 +802,8 @@ fn validate_reports_the_velocities_over_replicas() {
     let point = &v["fig9"][0];
     assert_eq!(point["replicas"], 2);
     assert_eq!(v["fig9_strength_scale"], "experimental");
+    assert_eq!(v["density"], "interior_summation");
+    assert_eq!(s["spec"]["density"], "interior_summation");
     for (p, key) in [
         ("front", "front_transverse_m_s"),
         ("rear", "rear_longitudinal_m_s"),
@@ -1201,63 +1209,53 @@ fn eos_guard_hits_are_reported() {
 /// (before the axis work weight of `sph::rates` a ring was crushed onto
 /// the axis at t* ≈ 0.15 and the run crawled on at 1e-7 of its first time
 /// step; the droplet's time-step floor now stops such a run). With
-/// interior-summation density this needs its guard rule: a ring crushed
-/// past the Hugoniot clamp (η > 0.6) goes over to continuity; without it a
-/// ring behind the pole reached ρ ≈ 4 ρ0, where the Γ-constant
-/// Mie–Grüneisen cold pressure is negative, and the run stopped on the
-/// time-step floor at t* = 0.11 (docs/numerics.md, "Density").
+/// `--density interior_summation` it runs as far too, thanks to the guard
+/// rule: a ring crushed past the Hugoniot clamp (η > 0.6) goes over to
+/// continuity; without it a ring behind the pole reached ρ ≈ 4 ρ0, where
+/// the Γ-constant Mie–Grüneisen cold pressure is negative, and the run
+/// stopped on the time-step floor at t* = 0.11 (docs/numerics.md,
+/// "Density").
 #[test]
 fn a_stopped_shot_writes_what_it_measured() {
-    let dir = tmp("stopped_shot_rz");
+    // The 0.1 J shot to t* = 50 with `extra` options: its stderr and the
+    // `stopped` record of its shot.json; it must fail.
+    let stopped = |name: &str, extra: &[&str]| {
+        let dir = tmp(name);
+        let o = bin()
+            .args(["shot", "--fidelity", "preview", "--allow-out-of-range"])
+            .args(["--energy-j", "0.1", "--end-t-star", "50", "--no-rerun"])
+            .args(extra)
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert!(!o.status.success(), "{err}");
+        let j: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
+        let st = j["stopped"].clone();
+        assert!(
+            st["reason"].as_str().unwrap().contains("left the domain"),
+            "{st}"
+        );
+        (err, st)
+    };
     let started = std::time::Instant::now();
-    let o = bin()
-        .args(["shot", "--fidelity", "preview", "--allow-out-of-range"])
-        .args(["--energy-j", "0.1", "--end-t-star", "50", "--no-rerun"])
-        .arg("--out")
-        .arg(&dir)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "{err}");
+    let (err, st) = stopped("stopped_shot_rz", &[]);
     assert!(started.elapsed().as_secs() < 60, "{err}");
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
-    let st = &j["stopped"];
-    assert!(
-        st["reason"].as_str().unwrap().contains("left the domain"),
-        "{st}"
-    );
     assert!(st["t_star"].as_f64().unwrap() > 5.0, "{st}");
     assert_eq!(st["shell_history"].as_array().unwrap().len(), 8, "{st}");
-    assert_eq!(j["stopped"]["spec"]["symmetry"], "axisymmetric", "{j}");
-    let dir = tmp("stopped_shot");
-    let o = bin()
-        .args([
-            "shot",
-            "--fidelity",
-            "preview",
-            "--geometry",
-            "quarter",
-            "--allow-out-of-range",
-            "--energy-j",
-            "0.1",
-        ])
-        .args(["--end-t-star", "50", "--no-rerun", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "{err}");
+    assert_eq!(st["spec"]["symmetry"], "axisymmetric", "{st}");
+    let (_, st) = stopped(
+        "stopped_shot_rz_summed",
+        &["--density", "interior_summation"],
+    );
+    assert!(st["t_star"].as_f64().unwrap() > 5.0, "{st}");
+    assert_eq!(st["spec"]["density"], "interior_summation", "{st}");
+    let (err, st) = stopped("stopped_shot", &["--geometry", "quarter"]);
     assert!(
         err.contains("the solver stopped at t*") && err.contains("shot.json"),
         "{err}"
-    );
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("shot.json")).unwrap()).unwrap();
-    let st = &j["stopped"];
-    assert!(
-        st["reason"].as_str().unwrap().contains("left the domain"),
-        "{st}"
     );
     assert!(st["step"].as_u64().unwrap() > 100, "{st}");
     let t = st["t_star"].as_f64().unwrap();

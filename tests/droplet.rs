@@ -145,11 +145,13 @@ fn the_heated_skin_flies_off_and_the_front_rim_is_read_under_it() {
 /// the spread of the fracture's outcome: over four preview shots at
 /// 7.3e13 W/cm² in the default geometry (r–z, R/dx = 20) the front
 /// velocity agrees within 5 % while the rear velocity spreads by more than
-/// 10 % of its mean (measured with interior summation: front 110.3–113.0,
-/// rear 194–253 m/s; docs/numerics.md, "Density"). In the 3D
-/// quarter at R/dx = 12 the front spreads over 5.2 % (76.7–80.7 m/s), so
-/// this bound is the r–z shot's. The same replica gives the same shot, and
-/// an index past 1000 is refused by name.
+/// 10 % of its mean (measured: front 107.3–109.3, rear 168.9–195.2 m/s;
+/// docs/validation.md). With `ShotDensity::InteriorSummation`
+/// the same four agree within 2.5 % on the front (110.3–113.0 m/s) and
+/// spread over 194–253 m/s on the rear, while in the 3D quarter at
+/// R/dx = 12 its front spreads over 5.2 % (docs/numerics.md, "Density").
+/// The same replica gives the same shot, and an index past 1000 is
+/// refused by name.
 #[test]
 fn replicas_sample_the_spread_of_the_rear_velocity() {
     use droplet_rig::droplet::shot::{Fidelity, MAX_REPLICA, ShotError, ShotSpec, run_shot};

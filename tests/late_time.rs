@@ -37,14 +37,13 @@ fn uniform_wall(m: &LateTimeModel) -> LateTimeModel {
 }
 
 /// A fine 3D-quarter (R/dx = 32) shot at intensity `i` (W/cm²) to t* = 5,
-/// with the continuity density with which the trends below were measured
-/// and documented (docs/late_time.md). With the default interior
-/// summation the same shots cross two of the bounds (3e13: rear κ 0.684
-/// against < 0.65; with the 49 µm droplet's strength drive/crack 0.506
-/// against < 0.5), and in r–z at R/dx = 64 the picture differs more (the
-/// 1.5e13 rear spalls; docs/late_time.md, "With the default numerics").
-/// These tests check the late-time model on the shots its figures come
-/// from, not the density model.
+/// with the continuity density (the shot's default, named here because
+/// the trends below were measured and documented with it,
+/// docs/late_time.md). With interior summation the same shots cross two
+/// of the bounds (3e13: rear κ 0.684 against < 0.65; with the 49 µm
+/// droplet's strength drive/crack 0.506 against < 0.5), and in r–z at
+/// R/dx = 64 the picture differs more (the 1.5e13 rear spalls;
+/// docs/late_time.md, "With interior summation").
 fn fine_shot(i: f64, strength_scale: StrengthScale) -> ShotResult {
     run_shot(
         &ShotSpec {

@@ -58,10 +58,11 @@ pub struct ShotArgs {
     /// `experimental` (rates × R_sim/R_exp, the droplet the shot stands for).
     #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::StrengthScale>(), default_value = "simulated")]
     pub strength_scale: droplet_rig::droplet::shot::StrengthScale,
-    /// The solver's density model: `interior_summation` (summation inside,
-    /// continuity at free surfaces and cracks; converges on strong shocks)
-    /// or `continuity` (everywhere; cheaper, the default before 2026-12-24).
-    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::ShotDensity>(), default_value = "interior_summation")]
+    /// The solver's density model: `continuity` (everywhere; the shot's
+    /// default) or `interior_summation` (summation inside, continuity at
+    /// free surfaces and cracks; converges on strong shocks, but stops on
+    /// the energy floor at R/dx = 192; docs/numerics.md).
+    #[arg(long, value_parser = crate::cli::choice::<droplet_rig::droplet::shot::ShotDensity>(), default_value = "continuity")]
     pub density: droplet_rig::droplet::shot::ShotDensity,
     /// Output directory.
     #[arg(long, default_value = "recordings/shot")]

@@ -1,7 +1,7 @@
 //! `droplet-rig validate`: the shot physics against the seed's numbers.
 
 use anyhow::Result;
-use droplet_rig::droplet::shot::{Fidelity, StrengthScale};
+use droplet_rig::droplet::shot::{Fidelity, ShotDensity, StrengthScale};
 use droplet_rig::validate::validate;
 use std::io::Write;
 use std::path::Path;
@@ -22,6 +22,7 @@ pub fn run(
     intensities: &[f64],
     replicas: u32,
     strength_scale: StrengthScale,
+    density: ShotDensity,
     out: &Path,
 ) -> Result<()> {
     check_replicas(replicas)?;
@@ -31,6 +32,7 @@ pub fn run(
         intensities,
         replicas,
         strength_scale,
+        density,
         &mut |case| eprintln!("running {case} ..."),
     )?;
     println!(
@@ -106,6 +108,7 @@ pub fn run_convergence(
     intensities: &[f64],
     replicas: u32,
     strength_scale: StrengthScale,
+    density: ShotDensity,
     out: &Path,
 ) -> Result<()> {
     use droplet_rig::droplet::shot::PARTICLES_PER_RADIUS_RANGE;
@@ -124,6 +127,7 @@ pub fn run_convergence(
         intensities,
         replicas,
         strength_scale,
+        density,
         &mut |case| {
             eprintln!(
                 "running {case} ... ({:.0} s)",

@@ -160,7 +160,7 @@ pub struct ShotSpec {
     pub replica: u32,
     /// At which droplet's strain rates the tensile strength is read.
     pub strength_scale: StrengthScale,
-    /// The solver's density model (interior summation by default).
+    /// The solver's density model (continuity by default, [`ShotDensity`]).
     pub density: ShotDensity,
 }
 
@@ -242,7 +242,7 @@ impl Default for ShotSpec {
             polarization: Polarization::Ignored,
             replica: 0,
             strength_scale: StrengthScale::Simulated,
-            density: ShotDensity::InteriorSummation,
+            density: ShotDensity::Continuity,
         }
     }
 }

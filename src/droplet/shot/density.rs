@@ -9,18 +9,25 @@ use serde::Serialize;
 /// The density model of a shot. Pure summation is not offered: it misses
 /// the vacuum's share of the kernel at the droplet's free surface, a
 /// spurious tension of GPa.
+///
+/// A shot defaults to continuity although the solver's default
+/// (`Numerics::default`, every scene) is interior summation: with interior
+/// summation the default shot and the D = 4 µm shot at R/dx = 192 stop on
+/// the energy floor (t* = 3.08 and 2.59, a ring in the cavitating
+/// interior cooled to 0 K), and the r–z rear shell at R/dx = 32 runs 21 %
+/// faster than the 3D quarter's (docs/numerics.md, "Density").
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ShotDensity {
+    /// The continuity form everywhere: no summation pass (the 3D R/dx = 20
+    /// shot took 12.7 s against 15.9, docs/numerics.md), but inside strong
+    /// shocks it under-compresses by an amount that does not fall with
+    /// resolution.
+    #[default]
+    Continuity,
     /// Summation where the kernel support is whole, continuity at free
     /// surfaces, cracks and guarded EOS states: converges on strong shocks.
-    #[default]
     InteriorSummation,
-    /// The continuity form everywhere (the default before 2026-12-24):
-    /// no summation pass (the 3D R/dx = 20 shot took 12.7 s against 15.9,
-    /// docs/numerics.md), but inside strong shocks it under-compresses by
-    /// an amount that does not fall with resolution.
-    Continuity,
 }
 
 impl ShotDensity {
@@ -34,7 +41,7 @@ impl ShotDensity {
 }
 
 impl Choice for ShotDensity {
-    const ALL: &'static [Self] = &[ShotDensity::InteriorSummation, ShotDensity::Continuity];
+    const ALL: &'static [Self] = &[ShotDensity::Continuity, ShotDensity::InteriorSummation];
     fn name(self) -> &'static str {
         match self {
             ShotDensity::InteriorSummation => "interior_summation",
@@ -43,11 +50,11 @@ impl Choice for ShotDensity {
     }
     fn help(self) -> &'static str {
         match self {
-            ShotDensity::InteriorSummation => {
-                "summation inside, continuity at free surfaces and cracks (converges on strong shocks)"
-            }
             ShotDensity::Continuity => {
                 "continuity everywhere: cheaper, under-compresses strong shocks at every resolution"
+            }
+            ShotDensity::InteriorSummation => {
+                "summation inside, continuity at free surfaces and cracks (converges on strong shocks)"
             }
         }
     }
@@ -57,12 +64,13 @@ impl Choice for ShotDensity {
 mod tests {
     use super::*;
 
-    /// The shot's default is the solver's default, and each name is the
-    /// serde name of its variant.
+    /// A shot runs on continuity unless asked (the solver's own default is
+    /// interior summation), and each name is the serde name of its variant.
     #[test]
-    fn the_default_is_the_solvers_and_names_are_serdes() {
+    fn a_shot_defaults_to_continuity_and_names_are_serdes() {
+        assert_eq!(ShotDensity::default().model(), DensityModel::Continuity);
         assert_eq!(
-            ShotDensity::default().model(),
+            ShotDensity::InteriorSummation.model(),
             crate::sph::numerics::Numerics::default().density
         );
         for d in ShotDensity::ALL {
