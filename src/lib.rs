@@ -11,7 +11,8 @@
 //!   the conversions between the rig's events and its messages;
 //! - [`render`] (shadowgraphs), [`rig`] (instruments as plain Rust),
 //!   [`scene`] (YAML scenes), [`verify`] (against exact solutions),
-//!   [`validate`] (against the seed), [`bench`], [`output`], [`plots`];
+//!   [`validate`] (against the seed), [`convergence`], [`study`] (the
+//!   speed–accuracy trade), [`bench`], [`output`], [`plots`];
 //! - the physics, free of I/O: [`late_time`] (the µs model) →
 //!   [`droplet`] (scene set-up, diagnostics, the shot) → [`laser`]
 //!   (pulse, absorption, heating, two-temperature model) → [`sph`] (the
@@ -39,6 +40,7 @@ pub mod ros;
 pub mod scene;
 pub mod sph;
 pub mod stats;
+pub mod study;
 pub mod validate;
 pub mod verify;
 pub mod viz;

@@ -157,6 +157,12 @@ enum Command {
     /// (PNGs under OUT/camera/<view>/) and OUT/late_time.json with the
     /// model's break-up, collapse, lobes and jets.
     LateTime(cli::late_time::LateTimeArgs),
+    /// The speed-accuracy trade study: each shot of a set (energies x
+    /// polarisations x droplet diameters) answered each way (a level, an
+    /// R/dx, a geometry) and by a reference; prints each way's cost and
+    /// largest error per output and writes study.csv, study.json (the
+    /// planner's file) and study.png into --out.
+    Study(cli::study::StudyArgs),
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
     /// against intensity); prints a table and writes validation.json,
@@ -261,6 +267,7 @@ fn run() -> Result<()> {
             },
         ),
         Command::Shot(args) => cli::shot::run(args),
+        Command::Study(args) => cli::study::run(args),
         Command::Launch {
             file,
             rig,

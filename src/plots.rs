@@ -541,3 +541,97 @@ fn convergence_panel(
     }
     Ok(())
 }
+
+/// The trade study's error against cost (`study`): for each output of
+/// continuous value, the largest error over the shots against each way's
+/// mean wall time, one line per output (relative errors; the cap angle in
+/// degrees and the spall depth in R as they are). Errors of 0 are drawn
+/// at the floor 1e-4; the verdicts are in the table, not here.
+pub fn study(s: &crate::study::Study, path: &Path) -> Result<()> {
+    use crate::study::outputs::ErrorKind;
+    font()?;
+    let root = BitMapBackend::new(path, (1000, 620)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let floor = 1e-4;
+    let mut ways: Vec<&crate::study::WaySummary> = s.summary.iter().collect();
+    ways.sort_by(|a, b| a.wall_s_mean.total_cmp(&b.wall_s_mean));
+    let (t_lo, t_hi) = ways.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), w| {
+        (lo.min(w.wall_s_mean), hi.max(w.wall_s_mean))
+    });
+    let (t_lo, t_hi) = (t_lo.max(1e-3) / 2.0, t_hi.max(1e-3) * 2.0);
+    let kinds = s.rows.first().map(|r| {
+        r.outputs
+            .iter()
+            .map(|o| (o.output, o.kind))
+            .collect::<Vec<_>>()
+    });
+    let plotted: Vec<(&str, ErrorKind)> = kinds
+        .unwrap_or_default()
+        .into_iter()
+        .filter(|(_, k)| *k != ErrorKind::Verdict)
+        .collect();
+    let e_hi = ways
+        .iter()
+        .flat_map(|w| w.max_error.iter().map(|(_, e)| *e))
+        .filter(|e| e.is_finite())
+        .fold(1e-2, f64::max)
+        * 2.0;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!("Error against cost (reference {})", s.reference_way),
+            ("sans-serif", 20),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d((t_lo..t_hi).log_scale(), (floor..e_hi).log_scale())
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("wall time per shot (s, mean over the shots)")
+        .y_desc("largest error over the shots")
+        .draw()
+        .map_err(err)?;
+    for (k, (name, kind)) in plotted.iter().enumerate() {
+        let colour = Palette99::pick(k).to_rgba();
+        let pts: Vec<(f64, f64)> = ways
+            .iter()
+            .filter_map(|w| {
+                let e = w.max_error.iter().find(|(n, _)| n == name)?.1;
+                e.is_finite().then_some((w.wall_s_mean, e.max(floor)))
+            })
+            .collect();
+        let unit = if *kind == ErrorKind::Relative {
+            "relative"
+        } else {
+            "absolute"
+        };
+        chart
+            .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+            .map_err(err)?
+            .label(format!("{name} ({unit})"))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+            });
+        chart
+            .draw_series(pts.iter().map(|p| Circle::new(*p, 4, colour.filled())))
+            .map_err(err)?;
+    }
+    for w in &ways {
+        chart
+            .draw_series([Text::new(
+                w.way.clone(),
+                (w.wall_s_mean, e_hi / 1.6),
+                ("sans-serif", 13),
+            )])
+            .map_err(err)?;
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)
+}

@@ -95,7 +95,7 @@ fn velocities(runs: &[ShotResult]) -> (Vec<f64>, Vec<f64>) {
 }
 
 /// Max over the profiles of the pressure at bins with x/R in [lo, hi] (Pa).
-fn peak_pressure(profiles: &[AxialProfile], lo: f64, hi: f64) -> f64 {
+pub fn peak_pressure(profiles: &[AxialProfile], lo: f64, hi: f64) -> f64 {
     profiles
         .iter()
         .flat_map(|p| {
@@ -108,7 +108,9 @@ fn peak_pressure(profiles: &[AxialProfile], lo: f64, hi: f64) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
-fn dense_times(end: f64) -> Vec<f64> {
+/// Profile times every 0.1 t* up to `end` (t*): dense enough for the
+/// axial peak pressures, which pass a station within a few tenths of t*.
+pub fn dense_times(end: f64) -> Vec<f64> {
     (1..=(end * 10.0) as usize)
         .map(|k| k as f64 * 0.1)
         .collect()

@@ -836,6 +836,19 @@ fn validate_reports_the_velocities_over_replicas() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--replicas must be in [1, 16]"));
     assert!(!dir.join("bad").exists());
+    let o = bin()
+        .args(["validate", "--density", "summation", "--out"])
+        .arg(dir.join("bad"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success()
+            && err.contains("--density")
+            && err.contains("[possible values: continuity, interior_summation]"),
+        "{err}"
+    );
+    assert!(!dir.join("bad").exists());
 }
 
 /// The geometry and resolution options refuse bad values before any

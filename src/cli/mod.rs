@@ -8,6 +8,7 @@ pub mod logging;
 pub mod out_path;
 pub mod shot;
 pub mod sim;
+pub mod study;
 pub mod two_temp;
 pub mod validate;
 pub mod verify;

@@ -23,11 +23,8 @@ pub(crate) fn break_hoops(
 ) {
     break_radius.par_iter_mut().zip(locals).for_each(|(b, p)| {
         if b.is_infinite() && p.pressure < 0.0 {
-            let strength = sigma.at(super::fracture::pair_strain_rate(
-                p.loading_rate,
-                p.loading_rate,
-            ));
-            if p.cavitated || p.pressure <= -strength {
+            let rate = super::fracture::pair_strain_rate(p.loading_rate, p.loading_rate);
+            if p.cavitated || sigma.is_reached_by(-p.pressure, rate) {
                 *b = p.position.y;
             }
         }

@@ -100,6 +100,28 @@ impl TensileStrength {
         }
     }
 
+    /// Whether a tension `tension_pa` (Pa, > 0 pulling) reaches the strength
+    /// at `strain_rate`: tension ≥ σ(ε̇), the pair-disconnection test. The
+    /// power law is bounded by min(σ0, cap) ≤ σ ≤ cap, so a tension below
+    /// the lower bound or at the cap decides without evaluating ε̇ⁿ (a `pow`
+    /// per pair in the pair loop otherwise); the answer is that of
+    /// `tension_pa >= self.at(strain_rate)` in every case.
+    #[inline]
+    pub fn is_reached_by(&self, tension_pa: f64, strain_rate: f64) -> bool {
+        if let TensileStrength::PowerLaw {
+            sigma0_pa, cap_pa, ..
+        } = self
+        {
+            if tension_pa < sigma0_pa.min(*cap_pa) {
+                return false;
+            }
+            if tension_pa >= *cap_pa {
+                return true;
+            }
+        }
+        tension_pa >= self.at(strain_rate)
+    }
+
     /// The same law read at `rate_scale` times the strain rate:
     /// σ'(ε̇) = σ(s·ε̇). A scaled droplet (radius R_sim) runs its strain
     /// rates R_exp/R_sim times faster than the experimental droplet it
@@ -219,6 +241,46 @@ mod tests {
         assert!((s.at(0.0) - 0.12e9).abs() < 1.0);
         assert!((s.at(1e14) - TIN_STRENGTH_CAP_PA).abs() < 1.0);
         assert!((TIN_STRENGTH_CAP_PA - 5.65e9).abs() < 0.01e9);
+    }
+
+    /// The bounded test gives the answer of the full comparison for
+    /// tensions below σ0, between σ0 and the cap and above it, for a cap
+    /// below σ0, at rates across the law's range, and for the table.
+    #[test]
+    fn the_bounded_strength_test_agrees_with_the_strength() {
+        let laws = [
+            TensileStrength::default(),
+            TensileStrength::PowerLaw {
+                sigma0_pa: 2e9,
+                coefficient_pa: 1e6,
+                exponent: 0.5,
+                cap_pa: 1e9,
+            },
+            TensileStrength::Table {
+                strain_rates_s: vec![1e4, 1e9],
+                strengths_pa: vec![1e8, 1e9],
+                cap_pa: 5e8,
+            },
+        ];
+        let (mut decided, mut total) = (0, 0);
+        for law in &laws {
+            for k in 0..=60 {
+                let tension = -1e9 + k as f64 * 1e8 + 0.5e6;
+                for e in 0..=14 {
+                    let rate = 10f64.powi(e);
+                    total += 1;
+                    let full = tension >= law.at(rate);
+                    assert_eq!(
+                        law.is_reached_by(tension, rate),
+                        full,
+                        "{law:?} {tension} {rate}"
+                    );
+                    decided += full as usize;
+                }
+            }
+            assert!(!law.is_reached_by(f64::NAN, 1e8));
+        }
+        assert!(decided > 0 && decided < total);
     }
 
     #[test]

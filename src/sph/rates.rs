@@ -624,8 +624,10 @@ impl PairLoop {
         // −3 GPa at a tenth of ρ0.
         let breaks_now = !was_broken
             && self.fracture.as_ref().is_some_and(|s| {
-                c.pressure <= -s.at(pair_strain_rate(pi.loading_rate, pj.loading_rate))
-                    || (c.pressure < 0.0 && (pi.cavitated || pj.cavitated))
+                s.is_reached_by(
+                    -c.pressure,
+                    pair_strain_rate(pi.loading_rate, pj.loading_rate),
+                ) || (c.pressure < 0.0 && (pi.cavitated || pj.cavitated))
             });
         if breaks_now && let Some(b) = broken {
             b.store(true, Ordering::Relaxed);

@@ -1,0 +1,364 @@
+//! The speed–accuracy trade study: every way of answering a shot that a
+//! request can name (geometry and resolution today), run on a set of shots,
+//! its cost (wall time, peak memory, particles, steps) and the error of
+//! each published output against a reference answer of the same shot
+//! (docs/study.md). Pure computation; the CLI writes the table, the plots
+//! and the file a planner reads.
+
+pub mod outputs;
+
+use crate::droplet::setup::Symmetry;
+use crate::droplet::shot::{Fidelity, ShotError, ShotResult, ShotSpec, run_shot};
+use crate::stats::Running;
+use outputs::{ErrorKind, error, outputs};
+use serde::Serialize;
+use std::time::Instant;
+
+/// How a way sets the resolution.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Resolution {
+    /// A named fidelity level (its R/dx depends on the geometry).
+    Level(Fidelity),
+    /// Lattice particles per radius R/dx.
+    ParticlesPerRadius(f64),
+}
+
+/// One way of answering a shot: a geometry (None: the shot's simplest,
+/// r–z where it is axially symmetric) and a resolution.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Way {
+    /// The geometry, or None for the shot's simplest.
+    pub geometry: Option<Symmetry>,
+    /// The resolution.
+    pub resolution: Resolution,
+}
+
+impl Way {
+    /// Parse `LEVEL`, `R/DX`, `GEOMETRY:LEVEL` or `GEOMETRY:R/DX`
+    /// (`standard`, `128`, `quarter:20`, `axisymmetric:fine`); the error
+    /// names what is allowed.
+    pub fn parse(s: &str) -> Result<Way, String> {
+        let (geometry, res) = match s.split_once(':') {
+            Some((g, r)) => (Some(crate::choice::parse::<Symmetry>(g)?), r),
+            None => (None, s),
+        };
+        let resolution = match res.parse::<f64>() {
+            Ok(n) => {
+                let (lo, hi) = crate::droplet::shot::PARTICLES_PER_RADIUS_RANGE;
+                if !(lo..=hi).contains(&n) {
+                    return Err(format!("R/dx must be in [{lo}, {hi}] (got {res})"));
+                }
+                Resolution::ParticlesPerRadius(n)
+            }
+            Err(_) => Resolution::Level(crate::choice::parse::<Fidelity>(res)?),
+        };
+        Ok(Way {
+            geometry,
+            resolution,
+        })
+    }
+
+    /// The shot `spec` answered this way.
+    pub fn apply(&self, spec: &ShotSpec) -> ShotSpec {
+        let mut s = spec.clone().with_simplest_symmetry();
+        if let Some(g) = self.geometry {
+            s.symmetry = g;
+        }
+        match self.resolution {
+            Resolution::Level(f) => {
+                s.fidelity = f;
+                s.particles_per_radius = None;
+            }
+            Resolution::ParticlesPerRadius(n) => s.particles_per_radius = Some(n),
+        }
+        s
+    }
+
+    /// The way as a user writes it.
+    pub fn label(&self) -> String {
+        let r = match self.resolution {
+            Resolution::Level(f) => crate::choice::Choice::name(f).to_string(),
+            Resolution::ParticlesPerRadius(n) => format!("{n}"),
+        };
+        match self.geometry {
+            Some(g) => format!("{}:{r}", crate::choice::Choice::name(g)),
+            None => r,
+        }
+    }
+}
+
+/// A shot of the study's set.
+#[derive(Clone, Debug, Serialize)]
+pub struct StudyShot {
+    /// Short name (`1.66 mJ ignored`).
+    pub label: String,
+    /// The shot (its resolution and geometry are the way's).
+    pub spec: ShotSpec,
+}
+
+/// What an answer cost.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Cost {
+    /// Wall time of all its replicas (s).
+    pub wall_s: f64,
+    /// Peak resident memory over the replicas (bytes; None off Linux).
+    pub peak_rss_bytes: Option<u64>,
+    /// Particles (rings in r–z).
+    pub particles: usize,
+    /// Solver steps of replica 0.
+    pub steps: u64,
+    /// Geometry that ran.
+    pub geometry: Symmetry,
+    /// R/dx that ran.
+    pub particles_per_radius: f64,
+}
+
+/// One output of one answer against the reference.
+#[derive(Clone, Debug, Serialize)]
+pub struct Compared {
+    /// The output's name.
+    pub output: &'static str,
+    /// How its error is counted.
+    pub kind: ErrorKind,
+    /// Its value (the replicas' mean).
+    pub value: f64,
+    /// Sample standard deviation over the replicas (0 for one).
+    pub std: f64,
+    /// The reference's value.
+    pub reference: f64,
+    /// The reference's standard deviation over its replicas.
+    pub reference_std: f64,
+    /// The error ([`outputs::error`]).
+    pub error: f64,
+}
+
+/// One shot answered one way.
+#[derive(Clone, Debug, Serialize)]
+pub struct Row {
+    /// The shot's label.
+    pub shot: String,
+    /// The way's label.
+    pub way: String,
+    /// Its cost.
+    pub cost: Cost,
+    /// Its outputs against the reference.
+    pub outputs: Vec<Compared>,
+}
+
+/// A way's cost and worst errors over the shots: what a planner reads.
+#[derive(Clone, Debug, Serialize)]
+pub struct WaySummary {
+    /// The way's label.
+    pub way: String,
+    /// Mean and largest wall time over the shots (s).
+    pub wall_s_mean: f64,
+    /// Largest wall time over the shots (s).
+    pub wall_s_max: f64,
+    /// Largest peak memory over the shots (bytes).
+    pub peak_rss_bytes_max: Option<u64>,
+    /// Per output, the largest error over the shots (NaN: none measured).
+    pub max_error: Vec<(&'static str, f64)>,
+}
+
+/// The study: one row per shot and way, and the reference rows.
+#[derive(Clone, Debug, Serialize)]
+pub struct Study {
+    /// The reference way (its own rows have zero error by construction
+    /// and are listed in `reference`).
+    pub reference_way: String,
+    /// Replicas per answer and per reference.
+    pub replicas: u32,
+    /// The reference answers' cost, one per shot.
+    pub reference: Vec<Row>,
+    /// Every shot answered every way.
+    pub rows: Vec<Row>,
+    /// Per way over the shots.
+    pub summary: Vec<WaySummary>,
+}
+
+/// Peak resident memory since the last reset (Linux `VmHWM`).
+fn peak_rss_bytes() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+/// Reset the peak-memory counter (Linux: `5` to `/proc/self/clear_refs`).
+fn reset_peak_rss() {
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
+}
+
+/// `spec` answered `way`, `replicas` times (≥ 1), with its cost.
+fn answer(spec: &ShotSpec, way: &Way, replicas: u32) -> Result<(Vec<ShotResult>, Cost), ShotError> {
+    let s = way.apply(spec);
+    reset_peak_rss();
+    let t0 = Instant::now();
+    let runs = (0..replicas.max(1))
+        .map(|replica| {
+            run_shot(
+                &ShotSpec {
+                    replica,
+                    ..s.clone()
+                },
+                &mut |_: f64| {},
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let cost = Cost {
+        wall_s: t0.elapsed().as_secs_f64(),
+        peak_rss_bytes: peak_rss_bytes(),
+        particles: runs[0].particles,
+        steps: runs[0].steps,
+        geometry: s.symmetry,
+        particles_per_radius: s.resolution(),
+    };
+    Ok((runs, cost))
+}
+
+/// Mean and sample standard deviation of each output over the runs (the
+/// verdicts: the share of runs that say yes).
+fn mean_outputs(runs: &[ShotResult]) -> Vec<(outputs::Output, f64)> {
+    let per_run: Vec<_> = runs.iter().map(outputs).collect();
+    (0..per_run[0].len())
+        .map(|k| {
+            let mut acc = Running::default();
+            per_run.iter().for_each(|o| acc.push(o[k].value));
+            let o = per_run[0][k];
+            (
+                outputs::Output {
+                    value: acc.mean(),
+                    ..o
+                },
+                acc.std(),
+            )
+        })
+        .collect()
+}
+
+/// The outputs of `runs` against those of `reference`.
+fn compared(runs: &[ShotResult], reference: &[(outputs::Output, f64)]) -> Vec<Compared> {
+    mean_outputs(runs)
+        .into_iter()
+        .zip(reference)
+        .map(|((o, std), (r, r_std))| Compared {
+            output: o.name,
+            kind: o.kind,
+            value: o.value,
+            std,
+            reference: r.value,
+            reference_std: *r_std,
+            error: error(o.kind, o.value, r.value),
+        })
+        .collect()
+}
+
+/// Each way's mean and largest cost and its largest error per output.
+fn summarise(ways: &[Way], rows: &[Row]) -> Vec<WaySummary> {
+    ways.iter()
+        .map(|w| {
+            let label = w.label();
+            let mine: Vec<&Row> = rows.iter().filter(|r| r.way == label).collect();
+            let walls: Vec<f64> = mine.iter().map(|r| r.cost.wall_s).collect();
+            let max_error = mine[0]
+                .outputs
+                .iter()
+                .enumerate()
+                .map(|(k, o)| {
+                    let e = mine
+                        .iter()
+                        .map(|r| r.outputs[k].error)
+                        .filter(|e| e.is_finite())
+                        .fold(f64::NAN, f64::max);
+                    (o.output, e)
+                })
+                .collect();
+            WaySummary {
+                way: label,
+                wall_s_mean: walls.iter().sum::<f64>() / walls.len() as f64,
+                wall_s_max: walls.iter().cloned().fold(0.0, f64::max),
+                peak_rss_bytes_max: mine.iter().filter_map(|r| r.cost.peak_rss_bytes).max(),
+                max_error,
+            }
+        })
+        .collect()
+}
+
+/// Run the study: each shot answered by `reference` and by every way of
+/// `ways`, each `replicas` times; `progress(shot, way)` names each answer
+/// before it runs. A shot that fails in any way ends the study with its
+/// error (the CLI reports it).
+pub fn study(
+    shots: &[StudyShot],
+    ways: &[Way],
+    reference: &Way,
+    replicas: u32,
+    progress: &mut dyn FnMut(&str, &str),
+) -> Result<Study, ShotError> {
+    let (mut refs, mut rows) = (Vec::new(), Vec::new());
+    for shot in shots {
+        progress(&shot.label, &format!("{} (reference)", reference.label()));
+        let (runs, cost) = answer(&shot.spec, reference, replicas)?;
+        let reference_outputs = mean_outputs(&runs);
+        refs.push(Row {
+            shot: shot.label.clone(),
+            way: reference.label(),
+            cost,
+            outputs: compared(&runs, &reference_outputs),
+        });
+        for way in ways {
+            progress(&shot.label, &way.label());
+            let (runs, cost) = answer(&shot.spec, way, replicas)?;
+            rows.push(Row {
+                shot: shot.label.clone(),
+                way: way.label(),
+                cost,
+                outputs: compared(&runs, &reference_outputs),
+            });
+        }
+    }
+    Ok(Study {
+        reference_way: reference.label(),
+        replicas: replicas.max(1),
+        summary: summarise(ways, &rows),
+        reference: refs,
+        rows,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Ways parse from what a user writes, print back as written, and set
+    /// the geometry and resolution of a shot; bad ones name what is allowed.
+    #[test]
+    fn ways_parse_and_apply() {
+        let w = Way::parse("quarter:20").unwrap();
+        assert_eq!(w.label(), "quarter:20");
+        let s = w.apply(&ShotSpec::default());
+        assert_eq!((s.symmetry, s.resolution()), (Symmetry::Quarter, 20.0));
+        let w = Way::parse("fine").unwrap();
+        let s = w.apply(&ShotSpec::default());
+        assert_eq!(
+            (s.symmetry, s.resolution()),
+            (Symmetry::Axisymmetric, 100.0)
+        );
+        assert_eq!(
+            Way::parse("axisymmetric:preview").unwrap().label(),
+            "axisymmetric:preview"
+        );
+        assert!(
+            Way::parse("ultra")
+                .unwrap_err()
+                .contains("preview, standard, fine, extra")
+        );
+        assert!(
+            Way::parse("2")
+                .unwrap_err()
+                .contains("R/dx must be in [4, 400]")
+        );
+        assert!(Way::parse("cube:20").unwrap_err().contains("axisymmetric"));
+    }
+}
