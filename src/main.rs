@@ -163,6 +163,22 @@ enum Command {
     /// largest error per output and writes study.csv, study.json (the
     /// planner's file) and study.png into --out.
     Study(cli::study::StudyArgs),
+    /// The planner: the cheapest way of answering a shot that meets a
+    /// request (--tolerance on --outputs, --budget-s), from the trade
+    /// table `study` writes (the shipped one by default); prints the way,
+    /// its predicted wall time and errors. `shot` takes the same options.
+    Plan {
+        #[command(flatten)]
+        request: cli::plan::PlanArgs,
+        /// The shot's polarisation, which sets its geometry (r-z unless
+        /// linear).
+        #[arg(long, default_value = "ignored")]
+        polarization: droplet_rig::droplet::shot::Polarization,
+        /// The shot's pulse energy (J): the prediction rests on the studied
+        /// shots nearest in energy on either side (default: on all).
+        #[arg(long)]
+        energy_j: Option<f64>,
+    },
     /// Compare the shot physics with the seed's reported numbers (pressures
     /// of the D = 2 um runs, the D = 4 um rear velocity, Fig. 9 velocities
     /// against intensity); prints a table and writes validation.json,
@@ -268,6 +284,17 @@ fn run() -> Result<()> {
         ),
         Command::Shot(args) => cli::shot::run(args),
         Command::Study(args) => cli::study::run(args),
+        Command::Plan {
+            request,
+            polarization,
+            energy_j,
+        } => cli::plan::run(
+            &request,
+            droplet_rig::droplet::setup::Symmetry::simplest_for(
+                polarization.simulated_absorption(),
+            ),
+            energy_j,
+        ),
         Command::Launch {
             file,
             rig,

@@ -553,7 +553,7 @@ pub fn study(s: &crate::study::Study, path: &Path) -> Result<()> {
     let root = BitMapBackend::new(path, (1000, 620)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let floor = 1e-4;
-    let mut ways: Vec<&crate::study::WaySummary> = s.summary.iter().collect();
+    let mut ways: Vec<&crate::study::plan::TradeWay> = s.summary.iter().collect();
     ways.sort_by(|a, b| a.wall_s_mean.total_cmp(&b.wall_s_mean));
     let (t_lo, t_hi) = ways.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), w| {
         (lo.min(w.wall_s_mean), hi.max(w.wall_s_mean))
@@ -572,8 +572,7 @@ pub fn study(s: &crate::study::Study, path: &Path) -> Result<()> {
         .collect();
     let e_hi = ways
         .iter()
-        .flat_map(|w| w.max_error.iter().map(|(_, e)| *e))
-        .filter(|e| e.is_finite())
+        .flat_map(|w| w.max_error.iter().filter_map(|(_, e)| *e))
         .fold(1e-2, f64::max)
         * 2.0;
     let mut chart = ChartBuilder::on(&root)
@@ -597,8 +596,8 @@ pub fn study(s: &crate::study::Study, path: &Path) -> Result<()> {
         let pts: Vec<(f64, f64)> = ways
             .iter()
             .filter_map(|w| {
-                let e = w.max_error.iter().find(|(n, _)| n == name)?.1;
-                e.is_finite().then_some((w.wall_s_mean, e.max(floor)))
+                let e = w.max_error.iter().find(|(n, _)| n == name)?.1?;
+                Some((w.wall_s_mean, e.max(floor)))
             })
             .collect();
         let unit = if *kind == ErrorKind::Relative {

@@ -108,9 +108,7 @@ pub fn peak_pressure(profiles: &[AxialProfile], lo: f64, hi: f64) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// Profile times every 0.1 t* up to `end` (t*): dense enough for the
-/// axial peak pressures, which pass a station within a few tenths of t*.
-pub fn dense_times(end: f64) -> Vec<f64> {
+fn dense_times(end: f64) -> Vec<f64> {
     (1..=(end * 10.0) as usize)
         .map(|k| k as f64 * 0.1)
         .collect()

@@ -117,6 +117,20 @@ fn study_measures_each_way_against_the_reference() {
         .unwrap();
     assert_eq!(rear, rear_12.iter().cloned().fold(0.0, f64::max));
     assert!(out.join("study.png").metadata().unwrap().len() > 10_000);
+    let table: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("trade_table.json")).unwrap())
+            .unwrap();
+    let ways = table["table"]["ways"].as_array().unwrap();
+    let names: Vec<&str> = ways.iter().map(|w| w["way"].as_str().unwrap()).collect();
+    assert_eq!(names, ["12", "24", "axisymmetric:32", "32"]);
+    assert_eq!(table["table"]["reference_way"], "32");
+    for w in ways {
+        assert_eq!(w["geometry"], "axisymmetric");
+    }
+    let reference = ways.iter().find(|w| w["way"] == "32").unwrap();
+    for e in reference["max_error"].as_array().unwrap() {
+        assert!(e[1].is_null() || e[1] == 0.0, "{e}");
+    }
 }
 
 /// Bad requests are refused before anything runs, naming what is allowed:
@@ -188,4 +202,122 @@ fn study_takes_shots_one_by_one() {
     .map(|(a, b)| (a.to_string(), b.to_string()))
     .collect();
     assert_eq!(shots, want);
+}
+
+/// The rows of study.csv as maps from column to value.
+fn csv_rows(path: &std::path::Path) -> Vec<std::collections::HashMap<String, String>> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = fields(lines.next().unwrap());
+    lines
+        .map(|l| header.iter().cloned().zip(fields(l)).collect())
+        .collect()
+}
+
+/// The planner reads the table `study` wrote. `plan` picks the cheapest
+/// way whose front and rear errors are both within the tolerance
+/// (recomputed here from study.csv); `shot` with the same request runs
+/// that way and reproduces the study's row for it, so its velocities are
+/// within the predicted errors of the reference's. A request over its
+/// budget is refused with what meeting it would cost; a resolution and a
+/// request together, and an unknown output, are refused by name.
+#[test]
+fn the_planner_picks_from_the_study_and_the_shot_keeps_its_prediction() {
+    let out = tmp("planner");
+    let table = out.join("study/trade_table.json");
+    let o = bin()
+        .args([
+            "study",
+            "--shot",
+            "1.66e-3/ignored",
+            "--ways",
+            "12,16,24",
+            "--reference",
+            "32",
+            "--end-t-star",
+            "2",
+            "--out",
+        ])
+        .arg(out.join("study"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows = csv_rows(&out.join("study/study.csv"));
+    let get = |way: &str, output: &str, col: &str| -> f64 {
+        rows.iter()
+            .find(|r| r["way"] == way && r["output"] == output)
+            .unwrap()[col]
+            .parse()
+            .unwrap()
+    };
+    let (front, rear) = ("front_transverse_m_s", "rear_longitudinal_m_s");
+    let worst = |w: &str| get(w, front, "error").max(get(w, rear, "error"));
+    let tolerance = worst("24");
+    let expected = ["12", "16", "24", "32"]
+        .into_iter()
+        .filter(|w| worst(w) <= tolerance)
+        .min_by(|a, b| get(a, front, "wall_s").total_cmp(&get(b, front, "wall_s")))
+        .unwrap();
+    let request = |cmd: &str| {
+        let mut c = bin();
+        c.args([cmd, "--trade-table"])
+            .arg(&table)
+            .args(["--tolerance", &tolerance.to_string(), "--outputs"])
+            .arg(format!("{front},{rear}"));
+        c
+    };
+    let o = request("plan").output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let p: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(p["way"], expected);
+    let o = request("shot")
+        .args(["--end-t-star", "2", "--no-rerun", "--out"])
+        .arg(out.join("shot"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("shot/shot.json")).unwrap())
+            .unwrap();
+    assert_eq!(s["plan"]["way"], expected);
+    for name in [front, rear] {
+        let v = s[name].as_f64().unwrap();
+        assert_eq!(v, get(expected, name, "value"), "{name}: the study's row");
+        let reference = get(expected, name, "reference_value");
+        let predicted = s["plan"]["predicted_errors"][name].as_f64().unwrap();
+        assert!(
+            (v - reference).abs() / reference <= predicted + 1e-12,
+            "{name}"
+        );
+    }
+    let budget = 0.5 * get(expected, front, "wall_s");
+    let o = request("plan")
+        .args(["--budget-s", &budget.to_string()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains(&format!("`{expected}`, takes up to")),
+        "{err}"
+    );
+    let o = request("shot")
+        .args(["--particles-per-radius", "20"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("--particles-per-radius"),
+        "{err}"
+    );
+    let o = bin()
+        .args(["plan", "--trade-table"])
+        .arg(&table)
+        .args(["--tolerance", "0.1", "--outputs", "bogus"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("`bogus` is not in the trade table"),
+        "{err}"
+    );
 }

@@ -51,6 +51,9 @@ fn options(a: &LaunchArgs) -> Result<RigOptions> {
         };
     }
     if let Some(f) = a.fidelity {
+        // A fidelity on the command line names the resolution itself: it
+        // replaces the launch file's request.
+        opts.planned = None;
         opts.fidelity = f;
     }
     if let Some(t) = a.end_t_star {

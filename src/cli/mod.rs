@@ -6,6 +6,7 @@ pub mod late_time;
 pub mod launch;
 pub mod logging;
 pub mod out_path;
+pub mod plan;
 pub mod shot;
 pub mod sim;
 pub mod study;

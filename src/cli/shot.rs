@@ -83,6 +83,10 @@ pub struct ShotArgs {
     pub replicas: u32,
     #[command(flatten)]
     pub rerun: RerunArgs,
+    /// A request instead of a resolution (`--tolerance`, `--budget-s`,
+    /// `--outputs`): the planner picks the way (docs/study.md).
+    #[command(flatten)]
+    pub plan: super::plan::PlanArgs,
 }
 
 /// The most replicas `shot --replicas` runs.
@@ -303,6 +307,27 @@ pub fn run(a: ShotArgs) -> Result<()> {
     if let Some(i) = a.intensity_w_cm2 {
         spec.laser = LaserInput::IntensityWCm2(i);
     }
+    let planned = if a.plan.requested() {
+        if a.particles_per_radius.is_some() {
+            anyhow::bail!(
+                "--particles-per-radius names a resolution; --tolerance and --budget-s ask the planner for one: give one or the other"
+            );
+        }
+        let (p, way, json) = super::plan::choose(&a.plan, spec.symmetry, spec.pulse_energy_j())?;
+        spec = ShotSpec {
+            symmetry: spec.symmetry,
+            ..way.apply(&spec)
+        };
+        eprintln!(
+            "droplet-rig: plan: `{}`, R/dx = {} (predicted ≤ {:.1} s)",
+            p.way,
+            spec.resolution(),
+            p.predicted_wall_s
+        );
+        Some(json)
+    } else {
+        None
+    };
     let bar = indicatif::ProgressBar::new(1000);
     bar.set_style(
         indicatif::ProgressStyle::with_template(
@@ -387,6 +412,13 @@ pub fn run(a: ShotArgs) -> Result<()> {
         std::fs::write(&path, serde_json::to_string_pretty(&j)?)?;
     }
     let mut s = summary(&result, wall_s);
+    if let Some(plan) = planned {
+        let path = a.out.join("shot.json");
+        let mut j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
+        j["plan"] = plan.clone();
+        std::fs::write(&path, serde_json::to_string_pretty(&j)?)?;
+        s["plan"] = plan;
+    }
     if let Some(spread) = replica_spread(&spec, &result, a.replicas)? {
         let path = a.out.join("shot.json");
         let mut j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;

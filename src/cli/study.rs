@@ -96,7 +96,6 @@ fn shots(a: &StudyArgs) -> Result<Vec<StudyShot>> {
             polarization: p,
             droplet_diameter_m: d,
             end_t_star: a.end_t_star,
-            profile_t_star: droplet_rig::validate::dense_times(a.end_t_star),
             ..ShotSpec::default()
         }
         .with_simplest_symmetry();
@@ -123,7 +122,10 @@ pub fn run(a: StudyArgs) -> Result<()> {
             w.apply(&s.spec).check()?;
         }
     }
-    super::out_path::writable_files_in(&a.out, &["study.csv", "study.json", "study.png"])?;
+    super::out_path::writable_files_in(
+        &a.out,
+        &["study.csv", "study.json", "trade_table.json", "study.png"],
+    )?;
     let s = study(
         &shots,
         &a.ways,
@@ -143,6 +145,16 @@ pub fn run(a: StudyArgs) -> Result<()> {
         a.out.join("study.json"),
         serde_json::to_string_pretty(&json)?,
     )?;
+    let table = serde_json::json!({
+        "date": json["date"],
+        "commit": json["commit"],
+        "machine": json["machine"],
+        "table": s.trade_table(),
+    });
+    std::fs::write(
+        a.out.join("trade_table.json"),
+        serde_json::to_string_pretty(&table)?,
+    )?;
     droplet_rig::plots::study(&s, &a.out.join("study.png"))?;
     println!("wrote {}", a.out.display());
     Ok(())
@@ -150,7 +162,11 @@ pub fn run(a: StudyArgs) -> Result<()> {
 
 /// Per way: cost and the largest error of each output over the shots.
 fn print_summary(s: &Study) {
-    let names: Vec<&str> = s.summary[0].max_error.iter().map(|(n, _)| *n).collect();
+    let names: Vec<&str> = s.summary[0]
+        .max_error
+        .iter()
+        .map(|(n, _)| n.as_str())
+        .collect();
     println!("reference: {} ({} replicas)", s.reference_way, s.replicas);
     println!(
         "{:<20} {:>9} {:>9}  {}",
@@ -160,7 +176,11 @@ fn print_summary(s: &Study) {
         names.join("  ")
     );
     for w in &s.summary {
-        let errs: Vec<String> = w.max_error.iter().map(|(_, e)| format!("{e:.3}")).collect();
+        let errs: Vec<String> = w
+            .max_error
+            .iter()
+            .map(|(_, e)| e.map_or("-".into(), |e| format!("{e:.3}")))
+            .collect();
         println!(
             "{:<20} {:>9.1} {:>9.1}  {}",
             w.way,

@@ -472,6 +472,12 @@ impl ShotSpec {
         }
     }
 
+    /// The pulse energy on target (J) however the pulse is given (None if
+    /// it is out of range).
+    pub fn pulse_energy_j(&self) -> Option<f64> {
+        self.laser().ok().map(|(e, _)| e)
+    }
+
     /// Pulse energy and intensity (W/m²) after checking the laser's range.
     fn laser(&self) -> Result<(f64, f64), ShotError> {
         let area =

@@ -10,6 +10,7 @@
 //!   clock: sim               # sim (as fast as possible, /clock) | wall (paced)
 //!   service_mapping: enhanced  # enhanced (Fast DDS) | cyclone (rmw_cyclonedds)
 //!   fidelity: preview        # preview | standard | fine | extra
+//!   request: {tolerance: 0.2, outputs: [rear_longitudinal_m_s]}  # or: the planner picks the way
 //!   end_t_star: 3.0          # each shot runs to t* = c0 t / R
 //!   heating_depth: 7.0e-8    # m, or computed (2T table) | computed_fresh (2T run)
 //!   strength_scale: simulated  # strain rates of the tensile strength: simulated | experimental
@@ -72,6 +73,12 @@ pub struct LaunchSettings {
     pub service_mapping: Mapping,
     /// Shot resolution.
     pub fidelity: Fidelity,
+    /// A request instead of a resolution: the planner picks the way from
+    /// the shipped trade table (docs/study.md, "Planning").
+    pub request: Option<crate::study::plan::RequestSettings>,
+    /// What the planner picked for `request` (set by `from_yaml`).
+    #[serde(skip)]
+    pub planned: Option<PlannedResolution>,
     /// Shot length, t*.
     pub end_t_star: f64,
     /// Heating depth of each shot: a number (m), `computed` or `computed_fresh`.
@@ -100,6 +107,8 @@ impl Default for LaunchSettings {
             clock: ClockMode::Sim,
             service_mapping: Mapping::Enhanced,
             fidelity: Fidelity::Preview,
+            request: None,
+            planned: None,
             end_t_star: 3.0,
             heating_depth: Default::default(),
             strength_scale: Default::default(),
@@ -110,6 +119,55 @@ impl Default for LaunchSettings {
             remap: BTreeMap::new(),
         }
     }
+}
+
+/// The resolution the planner chose for a launch file's request: the way,
+/// the geometry it was planned for (the laser's polarisation at launch)
+/// and its R/dx there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannedResolution {
+    /// The way, as the trade table names it.
+    pub way: String,
+    /// The geometry it was planned for.
+    pub geometry: crate::droplet::setup::Symmetry,
+    /// Lattice particles per radius in that geometry.
+    pub particles_per_radius: f64,
+    /// Predicted wall time per shot (s).
+    pub predicted_wall_s: f64,
+}
+
+/// The plan for a launch file's request, in the geometry of the laser's
+/// polarisation at launch.
+fn planned(
+    request: &crate::study::plan::RequestSettings,
+    polarization: crate::laser::polarization::Polarization,
+) -> Result<PlannedResolution, String> {
+    use crate::study::plan::{Request, SHIPPED_TRADE_TABLE_JSON, plan, read_table};
+    let geometry =
+        crate::droplet::setup::Symmetry::simplest_for(polarization.simulated_absorption());
+    let (table, _) = read_table(SHIPPED_TRADE_TABLE_JSON)?;
+    let p = plan(
+        &table,
+        &Request {
+            outputs: request.outputs.clone(),
+            tolerance: request.tolerance,
+            budget_s: request.budget_s,
+            geometry: Some(geometry),
+            energy_j: None,
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    let way = crate::study::Way::parse(&p.way)?;
+    let spec = way.apply(&crate::droplet::shot::ShotSpec {
+        polarization,
+        ..Default::default()
+    });
+    Ok(PlannedResolution {
+        way: p.way,
+        geometry,
+        particles_per_radius: spec.resolution(),
+        predicted_wall_s: p.predicted_wall_s,
+    })
 }
 
 /// A parsed launch file.
@@ -222,6 +280,10 @@ impl LaunchConfig {
                 format!("must be in [1, 10000] (got {})", l.queue_capacity),
             ));
         }
+        if let Some(r) = cfg.launch.request.clone() {
+            cfg.launch.planned =
+                Some(planned(&r, cfg.laser.polarization).map_err(|e| err("launch.request", e))?);
+        }
         Ok(cfg)
     }
 }
@@ -229,6 +291,62 @@ impl LaunchConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A request in the launch block is planned when the file is read,
+    /// from the shipped trade table: the loosest front-velocity tolerance
+    /// that every measured r–z way meets gets the cheapest of them (found
+    /// here by scanning the table), at that way's R/dx in r–z, and the
+    /// target takes it; a tolerance no way meets and a misspelt key are
+    /// refused naming `launch.request`.
+    #[test]
+    fn a_request_is_planned_from_the_shipped_table() {
+        use crate::droplet::setup::Symmetry::Axisymmetric;
+        use crate::study::plan::{SHIPPED_TRADE_TABLE_JSON, TradeWay, read_table};
+        let (table, _) = read_table(SHIPPED_TRADE_TABLE_JSON).unwrap();
+        let front = |w: &TradeWay| {
+            w.max_error
+                .iter()
+                .find(|(n, _)| n == "front_transverse_m_s")
+                .and_then(|(_, e)| *e)
+        };
+        let rz: Vec<&TradeWay> = table
+            .ways
+            .iter()
+            .filter(|w| w.geometry == Some(Axisymmetric) && front(w).is_some())
+            .collect();
+        let tolerance = rz.iter().filter_map(|w| front(w)).fold(0.0, f64::max);
+        let cheapest = rz
+            .iter()
+            .min_by(|a, b| a.wall_s_max.total_cmp(&b.wall_s_max))
+            .unwrap();
+        let c = LaunchConfig::from_yaml(&format!(
+            "launch:\n  request: {{tolerance: {tolerance}, outputs: [front_transverse_m_s]}}\n"
+        ))
+        .unwrap();
+        let p = c.launch.planned.clone().unwrap();
+        assert_eq!(
+            (p.way.as_str(), p.geometry),
+            (cheapest.way.as_str(), Axisymmetric)
+        );
+        let n = crate::study::Way::parse(&p.way)
+            .unwrap()
+            .apply(&crate::droplet::shot::ShotSpec::default())
+            .resolution();
+        assert_eq!(p.particles_per_radius, n);
+        assert_eq!(
+            crate::ros::rig::RigOptions::from_launch(&c)
+                .target_shot()
+                .planned,
+            Some((Axisymmetric, n))
+        );
+        let e = LaunchConfig::from_yaml("launch:\n  request: {tolerance: -1}\n").unwrap_err();
+        assert!(
+            e.contains("`launch.request`") && e.contains("no way"),
+            "{e}"
+        );
+        let e = LaunchConfig::from_yaml("launch:\n  request: {tolerence: 0.1}\n").unwrap_err();
+        assert!(e.contains("tolerence"), "{e}");
+    }
 
     /// The run id of every shot id: set by the config, bounded so that
     /// `run_id × 10⁶ + n` fits a uint64.
@@ -268,6 +386,10 @@ mod tests {
             (
                 "delay_scan",
                 include_str!("../../launch_configs/delay_scan.yaml"),
+            ),
+            (
+                "planned_shot",
+                include_str!("../../launch_configs/planned_shot.yaml"),
             ),
         ] {
             LaunchConfig::from_yaml(text).unwrap_or_else(|e| panic!("{name}: {e}"));

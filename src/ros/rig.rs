@@ -55,6 +55,10 @@ pub struct RigOptions {
     pub service_mapping: ServiceMapping,
     /// Shot resolution.
     pub fidelity: Fidelity,
+    /// The planner's resolution for the launch file's request, used while
+    /// a shot runs in the geometry it was planned for (the fidelity's
+    /// otherwise).
+    pub planned: Option<crate::ros::launch_config::PlannedResolution>,
     /// End of each shot, t* = c0 t / R.
     pub end_t_star: f64,
     /// Heating depth of each shot.
@@ -101,6 +105,8 @@ pub struct RigOptions {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TargetShot {
     pub fidelity: Fidelity,
+    /// The planned (geometry, R/dx), if the launch file made a request.
+    pub planned: Option<(crate::droplet::setup::Symmetry, f64)>,
     pub end_t_star: f64,
     pub heating_depth: crate::droplet::shot::HeatingDepthRequest,
     pub strength_scale: crate::droplet::shot::StrengthScale,
@@ -111,6 +117,10 @@ impl RigOptions {
     pub(crate) fn target_shot(&self) -> TargetShot {
         TargetShot {
             fidelity: self.fidelity,
+            planned: self
+                .planned
+                .as_ref()
+                .map(|p| (p.geometry, p.particles_per_radius)),
             end_t_star: self.end_t_star,
             heating_depth: self.heating_depth,
             strength_scale: self.strength_scale,
@@ -138,6 +148,7 @@ impl RigOptions {
                 Mapping::Cyclone => ServiceMapping::Cyclone,
             },
             fidelity: l.fidelity,
+            planned: l.planned.clone(),
             end_t_star: l.end_t_star,
             heating_depth: l.heating_depth,
             strength_scale: l.strength_scale,
@@ -171,6 +182,7 @@ impl Default for RigOptions {
             loopback_only: true,
             service_mapping: ServiceMapping::Enhanced,
             fidelity: Fidelity::Preview,
+            planned: None,
             end_t_star: 3.0,
             heating_depth: Default::default(),
             strength_scale: Default::default(),

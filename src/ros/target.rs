@@ -94,13 +94,18 @@ pub(crate) fn run_target(
         0.0,
         String::new(),
     ));
-    let spec = crate::droplet::shot::ShotSpec {
+    let mut spec = crate::droplet::shot::ShotSpec {
         end_t_star: shot.end_t_star,
         strength_scale: shot.strength_scale,
         ..shot
             .heating_depth
             .apply(shot_spec(pulse, droplet, shot.fidelity))
     };
+    if let Some((geometry, n)) = shot.planned
+        && geometry == spec.symmetry
+    {
+        spec.particles_per_radius = Some(n);
+    }
     let mut last = 0.0;
     let mut progress = |f: f64| {
         if f - last >= 0.1 {

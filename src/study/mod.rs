@@ -6,11 +6,13 @@
 //! and the file a planner reads.
 
 pub mod outputs;
+pub mod plan;
 
 use crate::droplet::setup::Symmetry;
 use crate::droplet::shot::{Fidelity, ShotError, ShotResult, ShotSpec, run_shot};
 use crate::stats::Running;
 use outputs::{ErrorKind, error, outputs};
+use plan::{ShotErrors, TradeTable, TradeWay};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -138,27 +140,14 @@ pub struct Compared {
 pub struct Row {
     /// The shot's label.
     pub shot: String,
+    /// The shot's pulse energy on target (J).
+    pub energy_j: Option<f64>,
     /// The way's label.
     pub way: String,
     /// Its cost.
     pub cost: Cost,
     /// Its outputs against the reference.
     pub outputs: Vec<Compared>,
-}
-
-/// A way's cost and worst errors over the shots: what a planner reads.
-#[derive(Clone, Debug, Serialize)]
-pub struct WaySummary {
-    /// The way's label.
-    pub way: String,
-    /// Mean and largest wall time over the shots (s).
-    pub wall_s_mean: f64,
-    /// Largest wall time over the shots (s).
-    pub wall_s_max: f64,
-    /// Largest peak memory over the shots (bytes).
-    pub peak_rss_bytes_max: Option<u64>,
-    /// Per output, the largest error over the shots (NaN: none measured).
-    pub max_error: Vec<(&'static str, f64)>,
 }
 
 /// The study: one row per shot and way, and the reference rows.
@@ -174,7 +163,20 @@ pub struct Study {
     /// Every shot answered every way.
     pub rows: Vec<Row>,
     /// Per way over the shots.
-    pub summary: Vec<WaySummary>,
+    pub summary: Vec<TradeWay>,
+}
+
+impl Study {
+    /// What the planner reads: every way's summary and the reference's
+    /// own (its errors 0 against itself, its cost as measured).
+    pub fn trade_table(&self) -> TradeTable {
+        let mut ways = self.summary.clone();
+        ways.extend(summarise_rows(&self.reference_way, &self.reference));
+        TradeTable {
+            reference_way: self.reference_way.clone(),
+            ways,
+        }
+    }
 }
 
 /// Peak resident memory since the last reset (Linux `VmHWM`).
@@ -185,8 +187,18 @@ fn peak_rss_bytes() -> Option<u64> {
     Some(kb * 1024)
 }
 
-/// Reset the peak-memory counter (Linux: `5` to `/proc/self/clear_refs`).
+/// Reset the peak-memory counter (Linux: `5` to `/proc/self/clear_refs`),
+/// after handing the memory the last answer freed back to the system
+/// (glibc's `malloc_trim`): the counter restarts from the resident memory
+/// now, which without the trim still held the previous answer's heap (a
+/// preview after an R/dx = 192 reference read 2.6 GB).
 fn reset_peak_rss() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only releases free heap pages; it touches no
+    // live allocation.
+    unsafe {
+        libc::malloc_trim(0);
+    }
     let _ = std::fs::write("/proc/self/clear_refs", "5");
 }
 
@@ -255,34 +267,58 @@ fn compared(runs: &[ShotResult], reference: &[(outputs::Output, f64)]) -> Vec<Co
 }
 
 /// Each way's mean and largest cost and its largest error per output.
-fn summarise(ways: &[Way], rows: &[Row]) -> Vec<WaySummary> {
+fn summarise(ways: &[Way], rows: &[Row]) -> Vec<TradeWay> {
     ways.iter()
-        .map(|w| {
-            let label = w.label();
-            let mine: Vec<&Row> = rows.iter().filter(|r| r.way == label).collect();
-            let walls: Vec<f64> = mine.iter().map(|r| r.cost.wall_s).collect();
-            let max_error = mine[0]
+        .filter_map(|w| summarise_rows(&w.label(), rows))
+        .collect()
+}
+
+/// The rows of way `label` over the shots: mean and largest wall time,
+/// largest peak memory, the geometry if every shot ran in the same one,
+/// and per output the largest measured error (None if none was).
+fn summarise_rows(label: &str, rows: &[Row]) -> Option<TradeWay> {
+    let mine: Vec<&Row> = rows.iter().filter(|r| r.way == label).collect();
+    let first = mine.first()?;
+    let walls: Vec<f64> = mine.iter().map(|r| r.cost.wall_s).collect();
+    let max_error = first
+        .outputs
+        .iter()
+        .enumerate()
+        .map(|(k, o)| {
+            let e = mine
+                .iter()
+                .map(|r| r.outputs[k].error)
+                .filter(|e| e.is_finite())
+                .fold(None, |m: Option<f64>, e| Some(m.map_or(e, |m| m.max(e))));
+            (o.output.to_string(), e)
+        })
+        .collect();
+    let geometry = first.cost.geometry;
+    let shots = mine
+        .iter()
+        .map(|r| ShotErrors {
+            shot: r.shot.clone(),
+            energy_j: r.energy_j,
+            wall_s: r.cost.wall_s,
+            errors: r
                 .outputs
                 .iter()
-                .enumerate()
-                .map(|(k, o)| {
-                    let e = mine
-                        .iter()
-                        .map(|r| r.outputs[k].error)
-                        .filter(|e| e.is_finite())
-                        .fold(f64::NAN, f64::max);
-                    (o.output, e)
-                })
-                .collect();
-            WaySummary {
-                way: label,
-                wall_s_mean: walls.iter().sum::<f64>() / walls.len() as f64,
-                wall_s_max: walls.iter().cloned().fold(0.0, f64::max),
-                peak_rss_bytes_max: mine.iter().filter_map(|r| r.cost.peak_rss_bytes).max(),
-                max_error,
-            }
+                .map(|o| (o.output.to_string(), o.error.is_finite().then_some(o.error)))
+                .collect(),
         })
-        .collect()
+        .collect();
+    Some(TradeWay {
+        way: label.to_string(),
+        wall_s_mean: walls.iter().sum::<f64>() / walls.len() as f64,
+        wall_s_max: walls.iter().cloned().fold(0.0, f64::max),
+        peak_rss_bytes_max: mine.iter().filter_map(|r| r.cost.peak_rss_bytes).max(),
+        geometry: mine
+            .iter()
+            .all(|r| r.cost.geometry == geometry)
+            .then_some(geometry),
+        max_error,
+        shots,
+    })
 }
 
 /// Run the study: each shot answered by `reference` and by every way of
@@ -303,6 +339,7 @@ pub fn study(
         let reference_outputs = mean_outputs(&runs);
         refs.push(Row {
             shot: shot.label.clone(),
+            energy_j: shot.spec.pulse_energy_j(),
             way: reference.label(),
             cost,
             outputs: compared(&runs, &reference_outputs),
@@ -312,6 +349,7 @@ pub fn study(
             let (runs, cost) = answer(&shot.spec, way, replicas)?;
             rows.push(Row {
                 shot: shot.label.clone(),
+                energy_j: shot.spec.pulse_energy_j(),
                 way: way.label(),
                 cost,
                 outputs: compared(&runs, &reference_outputs),
