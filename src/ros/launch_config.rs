@@ -137,11 +137,12 @@ pub struct PlannedResolution {
 }
 
 /// The plan for a launch file's request, in the geometry of the laser's
-/// polarisation at launch.
+/// polarisation at launch and for its pulse energy at launch.
 fn planned(
     request: &crate::study::plan::RequestSettings,
-    polarization: crate::laser::polarization::Polarization,
+    laser: &LaserSettings,
 ) -> Result<PlannedResolution, String> {
+    let polarization = laser.polarization;
     use crate::study::plan::{Request, SHIPPED_TRADE_TABLE_JSON, plan, read_table};
     let geometry =
         crate::droplet::setup::Symmetry::simplest_for(polarization.simulated_absorption());
@@ -153,7 +154,7 @@ fn planned(
             tolerance: request.tolerance,
             budget_s: request.budget_s,
             geometry: Some(geometry),
-            energy_j: None,
+            energy_j: Some(laser.head_energy_j),
         },
     )
     .map_err(|e| e.to_string())?;
@@ -282,7 +283,7 @@ impl LaunchConfig {
         }
         if let Some(r) = cfg.launch.request.clone() {
             cfg.launch.planned =
-                Some(planned(&r, cfg.laser.polarization).map_err(|e| err("launch.request", e))?);
+                Some(planned(&r, &cfg.laser).map_err(|e| err("launch.request", e))?);
         }
         Ok(cfg)
     }

@@ -335,15 +335,20 @@ pub fn study(
     let (mut refs, mut rows) = (Vec::new(), Vec::new());
     for shot in shots {
         progress(&shot.label, &format!("{} (reference)", reference.label()));
-        let (runs, cost) = answer(&shot.spec, reference, replicas)?;
-        let reference_outputs = mean_outputs(&runs);
-        refs.push(Row {
-            shot: shot.label.clone(),
-            energy_j: shot.spec.pulse_energy_j(),
-            way: reference.label(),
-            cost,
-            outputs: compared(&runs, &reference_outputs),
-        });
+        // The reference's results (their end state is GBs at R/dx = 192)
+        // are dropped here, before the ways run and measure their memory.
+        let reference_outputs = {
+            let (runs, cost) = answer(&shot.spec, reference, replicas)?;
+            let outputs = mean_outputs(&runs);
+            refs.push(Row {
+                shot: shot.label.clone(),
+                energy_j: shot.spec.pulse_energy_j(),
+                way: reference.label(),
+                cost,
+                outputs: compared(&runs, &outputs),
+            });
+            outputs
+        };
         for way in ways {
             progress(&shot.label, &way.label());
             let (runs, cost) = answer(&shot.spec, way, replicas)?;
