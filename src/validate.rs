@@ -58,7 +58,7 @@ fn mean_std(xs: &[f64]) -> (f64, f64) {
 }
 
 /// Replicas 0..n of `spec` (n ≥ 1).
-fn replicated(spec: &ShotSpec, n: u32) -> Result<Vec<ShotResult>, ShotError> {
+pub(crate) fn replicated(spec: &ShotSpec, n: u32) -> Result<Vec<ShotResult>, ShotError> {
     (0..n.max(1))
         .map(|replica| {
             run_shot(

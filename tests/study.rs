@@ -320,4 +320,19 @@ fn the_planner_picks_from_the_study_and_the_shot_keeps_its_prediction() {
         !o.status.success() && err.contains("`bogus` is not in the trade table"),
         "{err}"
     );
+    // A damaged or foreign trade table is refused, naming what is wrong.
+    for (text, want) in [
+        ("{\"table\": [1, 2", "trade table: not JSON"),
+        ("{\"date\": \"x\"}", "no `table` as `study` writes it"),
+    ] {
+        let bad = out.join("bad_table.json");
+        std::fs::write(&bad, text).unwrap();
+        let o = bin()
+            .args(["plan", "--tolerance", "0.1", "--trade-table"])
+            .arg(&bad)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && err.contains(want), "{err}");
+    }
 }

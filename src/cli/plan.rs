@@ -55,6 +55,17 @@ pub fn choose(
     energy_j: Option<f64>,
 ) -> Result<(Plan, Way, serde_json::Value)> {
     let (t, v) = table(args)?;
+    decide(&t, &v, args, geometry, energy_j)
+}
+
+/// The plan from a table already read.
+fn decide(
+    t: &TradeTable,
+    v: &serde_json::Value,
+    args: &PlanArgs,
+    geometry: Symmetry,
+    energy_j: Option<f64>,
+) -> Result<(Plan, Way, serde_json::Value)> {
     let request = Request {
         outputs: args.outputs.clone(),
         tolerance: args.tolerance,
@@ -62,14 +73,14 @@ pub fn choose(
         geometry: Some(geometry),
         energy_j,
     };
-    let p = plan(&t, &request).map_err(|e| anyhow::anyhow!("plan: {e}"))?;
+    let p = plan(t, &request).map_err(|e| anyhow::anyhow!("plan: {e}"))?;
     let way =
         Way::parse(&p.way).map_err(|e| anyhow::anyhow!("trade table way `{}`: {e}", p.way))?;
     let json = serde_json::json!({
         "way": p.way,
         "predicted_wall_s": p.predicted_wall_s,
         "predicted_errors": p.predicted_errors.iter().map(|(n, e)| (n.clone(), serde_json::json!(e))).collect::<serde_json::Map<_, _>>(),
-        "reference": t.reference_way,
+        "reference": t.reference_way.clone(),
         "energy_j": energy_j,
         "tolerance": args.tolerance,
         "budget_s": args.budget_s,
@@ -81,8 +92,8 @@ pub fn choose(
 /// `droplet-rig plan`: print the decision, its predicted cost and errors,
 /// and every way the table has for the shot's geometry.
 pub fn run(args: &PlanArgs, geometry: Symmetry, energy_j: Option<f64>) -> Result<()> {
-    let (_, _, json) = choose(args, geometry, energy_j)?;
-    let (t, _) = table(args)?;
+    let (t, v) = table(args)?;
+    let (_, _, json) = decide(&t, &v, args, geometry, energy_j)?;
     println!("{}", serde_json::to_string_pretty(&json)?);
     eprintln!(
         "ways measured in {} (largest over the study's shots):",

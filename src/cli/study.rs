@@ -44,9 +44,6 @@ pub struct StudyArgs {
     pub out: PathBuf,
 }
 
-/// The most replicas per answer.
-const MAX_REPLICAS: u32 = 16;
-
 /// `ENERGY_J[/POLARIZATION[/DIAMETER_M]]` (ignored and 49 µm by default).
 fn parse_shot(s: &str) -> Result<(f64, Polarization, f64), String> {
     let mut parts = s.split('/');
@@ -110,12 +107,7 @@ fn shots(a: &StudyArgs) -> Result<Vec<StudyShot>> {
 
 /// Run the study, print the per-way table, write the files.
 pub fn run(a: StudyArgs) -> Result<()> {
-    if !(1..=MAX_REPLICAS).contains(&a.replicas) {
-        anyhow::bail!(
-            "--replicas must be in [1, {MAX_REPLICAS}] (got {})",
-            a.replicas
-        );
-    }
+    super::validate::check_replicas(a.replicas)?;
     let shots = shots(&a)?;
     for s in &shots {
         for w in a.ways.iter().chain([&a.reference]) {

@@ -9,7 +9,8 @@ use std::path::Path;
 /// The most replicas `validate --replicas` runs per velocity case.
 const MAX_REPLICAS: u32 = 16;
 
-fn check_replicas(replicas: u32) -> Result<()> {
+/// `--replicas` of `validate` and `study`: 1 to [`MAX_REPLICAS`].
+pub fn check_replicas(replicas: u32) -> Result<()> {
     if !(1..=MAX_REPLICAS).contains(&replicas) {
         anyhow::bail!("--replicas must be in [1, {MAX_REPLICAS}] (got {replicas})");
     }

@@ -9,7 +9,7 @@ pub mod outputs;
 pub mod plan;
 
 use crate::droplet::setup::Symmetry;
-use crate::droplet::shot::{Fidelity, ShotError, ShotResult, ShotSpec, run_shot};
+use crate::droplet::shot::{Fidelity, ShotError, ShotResult, ShotSpec};
 use crate::stats::Running;
 use outputs::{ErrorKind, error, outputs};
 use plan::{ShotErrors, TradeTable, TradeWay};
@@ -207,17 +207,7 @@ fn answer(spec: &ShotSpec, way: &Way, replicas: u32) -> Result<(Vec<ShotResult>,
     let s = way.apply(spec);
     reset_peak_rss();
     let t0 = Instant::now();
-    let runs = (0..replicas.max(1))
-        .map(|replica| {
-            run_shot(
-                &ShotSpec {
-                    replica,
-                    ..s.clone()
-                },
-                &mut |_: f64| {},
-            )
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let runs = crate::validate::replicated(&s, replicas)?;
     let cost = Cost {
         wall_s: t0.elapsed().as_secs_f64(),
         peak_rss_bytes: peak_rss_bytes(),
